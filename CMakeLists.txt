@@ -1,0 +1,71 @@
+cmake_minimum_required(VERSION 3.16)
+project(CGAL_QD VERSION 0.1.0 LANGUAGES CXX)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+
+option(CGAL_QD_BUILD_TESTS "Build the test suite" ON)
+option(CGAL_QD_BUILD_BENCHMARKS "Build the benchmarks" ON)
+option(CGAL_QD_BUILD_EXAMPLES "Build the examples" ON)
+
+# CGAL 5 is header-only; do not let it force its own build type.
+set(CGAL_DO_NOT_WARN_ABOUT_CMAKE_BUILD_TYPE TRUE)
+find_package(CGAL 5.5 REQUIRED)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(Boost 1.74 REQUIRED)
+find_package(PROJ REQUIRED CONFIG)
+
+include(GNUInstallDirs)
+
+# ---------------------------------------------------------------- the library
+add_library(CGAL_QD INTERFACE)
+add_library(CGAL_QD::CGAL_QD ALIAS CGAL_QD)
+target_include_directories(CGAL_QD INTERFACE
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_compile_features(CGAL_QD INTERFACE cxx_std_17)
+target_link_libraries(CGAL_QD INTERFACE CGAL::CGAL Eigen3::Eigen PROJ::proj)
+target_compile_definitions(CGAL_QD INTERFACE CGAL_EIGEN3_ENABLED)
+
+# Warnings for our own targets only (not propagated to consumers).
+add_library(cgal_qd_warnings INTERFACE)
+target_compile_options(cgal_qd_warnings INTERFACE -Wall -Wextra -Wno-unused-parameter)
+
+# ---------------------------------------------------------------- the program
+find_package(CLI11 REQUIRED CONFIG)
+find_package(nlohmann_json 3 REQUIRED CONFIG)
+option(CGAL_QD_BUILD_PROGRAM "Build the cgal_qd command-line program" ON)
+if(CGAL_QD_BUILD_PROGRAM)
+add_executable(cgal_qd src/cgal_qd.cpp src/domain_input.cpp)
+target_link_libraries(cgal_qd PRIVATE CGAL_QD::CGAL_QD CLI11::CLI11 nlohmann_json::nlohmann_json cgal_qd_warnings)
+install(TARGETS cgal_qd RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+endif()
+
+# ---------------------------------------------------------------- install + package config
+install(DIRECTORY include/CGAL_QD DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(TARGETS CGAL_QD EXPORT CGAL_QDTargets)
+install(EXPORT CGAL_QDTargets NAMESPACE CGAL_QD:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/CGAL_QD)
+include(CMakePackageConfigHelpers)
+configure_package_config_file(cmake/CGAL_QDConfig.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/CGAL_QDConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/CGAL_QD)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/CGAL_QDConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion ARCH_INDEPENDENT)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/CGAL_QDConfig.cmake
+              ${CMAKE_CURRENT_BINARY_DIR}/CGAL_QDConfigVersion.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/CGAL_QD)
+
+if(CGAL_QD_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(test)
+endif()
+if(CGAL_QD_BUILD_BENCHMARKS AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/benchmark/CMakeLists.txt)
+  add_subdirectory(benchmark)
+endif()
+if(CGAL_QD_BUILD_EXAMPLES AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/examples/CMakeLists.txt)
+  add_subdirectory(examples)
+endif()

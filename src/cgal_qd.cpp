@@ -1,0 +1,88 @@
+// cgal_qd: coverage paths on surfaces from holomorphic quadratic differentials.
+//
+// Exit codes: 0 success; 1 unexpected internal error; 2 invalid input; 3 unsupported
+// topology (e.g. a sphere); 4 numerical failure; 5 invalid argument; 105-109 command
+// line syntax errors (CLI11).
+#include "domain_input.h"
+#include "report_json.h"
+
+#include <CGAL_QD/exceptions.h>
+#include <CGAL_QD/mesh_io.h>
+#include <CGAL_QD/topology.h>
+
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+
+#include <cstdio>
+#include <iostream>
+
+namespace {
+
+using namespace cgal_qd_cli;
+
+void add_input_options(CLI::App* cmd, std::string& input, Input_options& opt) {
+  cmd->add_option("INPUT", input, "domain: mesh (.off .obj .ply .stl) or polygon (.wkt .geojson .json .dat)")
+      ->required();
+  cmd->add_option("--geographic", opt.geographic, "polygon coordinates are lon/lat: auto, yes, no")
+      ->check(CLI::IsMember({"auto", "yes", "no"}));
+  cmd->add_option("--max-edge", opt.max_edge, "polygon meshing: longest edge (0 = from --target-faces)")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--target-faces", opt.target_faces, "polygon meshing: about this many triangles")
+      ->check(CLI::PositiveNumber);
+}
+
+int run_info(const std::string& input, const Input_options& opt, bool json) {
+  Loaded_domain d = load_domain(input, opt);
+  auto T = CGAL_QD::compute_topology(d.mesh);
+  if (json) {
+    nlohmann::json j;
+    j["input"] = input;
+    j["topology"] = topology_json(d.mesh, T);
+    if (d.geographic) j["projection"] = d.projection;
+    std::cout << j.dump(2) << "\n";
+  } else {
+    print_topology(std::cout, d.mesh, T);
+  }
+  CGAL_QD::require_supported(T);
+  return 0;
+}
+
+int run_mesh(const std::string& input, const Input_options& opt, const std::string& output) {
+  Loaded_domain d = load_domain(input, opt);
+  auto T = CGAL_QD::compute_topology(d.mesh);
+  CGAL_QD::write_triangle_mesh(output, d.mesh);
+  std::cerr << "wrote " << output << ": " << T.vertices << " vertices, " << T.faces << " faces, "
+            << T.boundary_loops.size() << " boundary loops\n";
+  return 0;
+}
+
+} // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"cgal_qd: robot coverage paths on surfaces from holomorphic quadratic differentials"};
+  app.require_subcommand(1);
+  std::string input, output;
+  Input_options in_opt;
+  bool json = false;
+
+  CLI::App* info = app.add_subcommand("info", "print the topology of a domain (loops, genus, class, area)");
+  add_input_options(info, input, in_opt);
+  info->add_flag("--json", json, "print one JSON object");
+
+  CLI::App* mesh = app.add_subcommand("mesh", "triangulate a polygon domain (or re-save a mesh)");
+  add_input_options(mesh, input, in_opt);
+  mesh->add_option("-o,--output", output, "output mesh (.off .obj .ply .stl)")->required();
+
+  CLI11_PARSE(app, argc, argv);
+  try {
+    if (info->parsed()) return run_info(input, in_opt, json);
+    if (mesh->parsed()) return run_mesh(input, in_opt, output);
+  } catch (const CGAL_QD::Error& e) {
+    std::cerr << "cgal_qd: error: " << e.what() << "\n";
+    return e.exit_code();
+  } catch (const std::exception& e) {
+    std::cerr << "cgal_qd: internal error: " << e.what() << "\n";
+    return 1;
+  }
+  return 1;
+}

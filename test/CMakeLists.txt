@@ -1,0 +1,38 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# One executable per pipeline stage; they share one precompiled header so that the
+# CGAL/Eigen templates are parsed once (2-core CI machines).
+set(CGAL_QD_TEST_DATA_DIR ${CMAKE_CURRENT_SOURCE_DIR}/data)
+set(_cgal_qd_pch_owner "")
+
+function(cgal_qd_add_test name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE CGAL_QD::CGAL_QD GTest::gtest GTest::gtest_main cgal_qd_warnings)
+  target_compile_definitions(${name} PRIVATE
+    CGAL_QD_TEST_DATA_DIR="${CGAL_QD_TEST_DATA_DIR}"
+    CGAL_QD_EXAMPLES_DATA_DIR="${PROJECT_SOURCE_DIR}/examples/data"
+    CGAL_QD_BINARY="$<TARGET_FILE:cgal_qd>")
+  if(NOT _cgal_qd_pch_owner)
+    target_precompile_headers(${name} PRIVATE pch.h)
+    set(_cgal_qd_pch_owner ${name} PARENT_SCOPE)
+  else()
+    target_precompile_headers(${name} REUSE_FROM ${_cgal_qd_pch_owner})
+  endif()
+  add_dependencies(${name} cgal_qd)
+  gtest_discover_tests(${name} WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+cgal_qd_add_test(test_input test_input.cpp)
+
+# The command-line program's behaviour on good and bad input (exit codes, messages).
+add_test(NAME cli_bad_input COMMAND ${CMAKE_COMMAND}
+  -DCGAL_QD=$<TARGET_FILE:cgal_qd> -DDATA=${CGAL_QD_TEST_DATA_DIR} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli
+  -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_bad_input.cmake)
+
+# A downstream project finds the installed package with find_package(CGAL_QD).
+add_test(NAME install_and_consume COMMAND ${CMAKE_COMMAND}
+  -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/consumer
+  -DGENERATOR=${CMAKE_GENERATOR}
+  -P ${CMAKE_CURRENT_SOURCE_DIR}/install_and_consume.cmake)
+set_tests_properties(install_and_consume PROPERTIES TIMEOUT 600)

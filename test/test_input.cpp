@@ -1,0 +1,199 @@
+// Stage 1: reading meshes and understanding their topology.
+#include <CGAL_QD/default_types.h>
+#include <CGAL_QD/mesh_io.h>
+#include <CGAL_QD/topology.h>
+
+#include <CGAL/Polyhedron_3.h>
+#include <CGAL/boost/graph/graph_traits_Polyhedron_3.h>
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+using namespace CGAL_QD;
+
+namespace {
+
+std::string data(const std::string& f) { return std::string(CGAL_QD_TEST_DATA_DIR) + "/" + f; }
+
+Topology<Surface_mesh> topology_of(const std::string& file) {
+  Surface_mesh m;
+  read_triangle_mesh(data(file), m);
+  return compute_topology(m);
+}
+
+std::string write_temp(const std::string& name, const std::string& content) {
+  std::string p = ::testing::TempDir() + name;
+  std::ofstream(p) << content;
+  return p;
+}
+
+template <class F>
+std::string error_of(F&& f) {
+  try {
+    f();
+  } catch (const Error& e) {
+    return e.what();
+  }
+  return "";
+}
+
+} // namespace
+
+TEST(Topology, EightIsClosedGenusTwo) {
+  auto T = topology_of("eight.off");
+  EXPECT_EQ(T.surface_class, Surface_class::closed_higher_genus);
+  EXPECT_EQ(T.genus, 2);
+  EXPECT_EQ(T.euler_characteristic, -2);
+  EXPECT_TRUE(T.boundary_loops.empty());
+}
+
+TEST(Topology, TorusIsClosedGenusOne) {
+  auto T = topology_of("torus.obj");
+  EXPECT_EQ(T.surface_class, Surface_class::closed_genus_one);
+  EXPECT_EQ(T.genus, 1);
+  EXPECT_EQ(T.euler_characteristic, 0);
+}
+
+TEST(Topology, BladeIsAnnulus) {
+  auto T = topology_of("blade.off");
+  EXPECT_EQ(T.surface_class, Surface_class::annulus);
+  EXPECT_EQ(T.boundary_loops.size(), 2u);
+  EXPECT_EQ(T.genus, 0);
+}
+
+TEST(Topology, PlaneAndThreePeaksAreDisks) {
+  for (const char* f : {"plane.off", "three_peaks.off"}) {
+    auto T = topology_of(f);
+    EXPECT_EQ(T.surface_class, Surface_class::disk) << f;
+    EXPECT_EQ(T.boundary_loops.size(), 1u) << f;
+    EXPECT_EQ(T.euler_characteristic, 1) << f;
+  }
+}
+
+TEST(Topology, SharkHasFourLoopsGenusZero) {
+  auto T = topology_of("mech-holes-shark.off");
+  EXPECT_EQ(T.surface_class, Surface_class::multiply_connected);
+  EXPECT_EQ(T.boundary_loops.size(), 4u);
+  EXPECT_EQ(T.holes(), 3u);
+  EXPECT_EQ(T.genus, 0);
+  EXPECT_EQ(std::count_if(T.boundary_loops.begin(), T.boundary_loops.end(), [](auto& l) { return l.is_outer; }), 1);
+}
+
+TEST(Topology, SphereIsRefusedWithReason) {
+  auto T = topology_of("sphere.off");
+  EXPECT_EQ(T.surface_class, Surface_class::sphere);
+  EXPECT_FALSE(T.supported());
+  std::string msg = error_of([&] { require_supported(T); });
+  EXPECT_NE(msg.find("sphere"), std::string::npos);
+  EXPECT_NE(msg.find("holomorphic"), std::string::npos);
+}
+
+TEST(Topology, BoundaryLoopsAreClosedCycles) {
+  Surface_mesh m;
+  read_triangle_mesh(data("mech-holes-shark.off"), m);
+  auto T = compute_topology(m);
+  std::size_t border = 0;
+  for (auto h : halfedges(m)) border += is_border(h, m);
+  std::size_t in_loops = 0;
+  for (const auto& L : T.boundary_loops) {
+    in_loops += L.halfedges.size();
+    for (std::size_t i = 0; i < L.halfedges.size(); ++i) {
+      EXPECT_TRUE(is_border(L.halfedges[i], m));
+      EXPECT_EQ(next(L.halfedges[i], m), L.halfedges[(i + 1) % L.halfedges.size()]);
+    }
+  }
+  EXPECT_EQ(in_loops, border);
+}
+
+TEST(Topology, GenericOverPolyhedron) {
+  using Polyhedron = CGAL::Polyhedron_3<Kernel>;
+  for (const char* f : {"eight.off", "mech-holes-shark.off", "blade.off"}) {
+    Polyhedron p;
+    read_triangle_mesh(data(f), p);
+    Surface_mesh s;
+    read_triangle_mesh(data(f), s);
+    auto Tp = compute_topology(p);
+    auto Ts = compute_topology(s);
+    EXPECT_EQ(Tp.surface_class, Ts.surface_class) << f;
+    EXPECT_EQ(Tp.genus, Ts.genus) << f;
+    EXPECT_EQ(Tp.boundary_loops.size(), Ts.boundary_loops.size()) << f;
+    EXPECT_NEAR(Tp.area, Ts.area, 1e-9 * Ts.area) << f;
+  }
+}
+
+TEST(BadInput, EmptyFile) {
+  Surface_mesh m;
+  auto p = write_temp("empty.off", "");
+  EXPECT_NE(error_of([&] { read_triangle_mesh(p, m); }).find("empty"), std::string::npos);
+}
+
+TEST(BadInput, Garbage) {
+  Surface_mesh m;
+  auto p = write_temp("garbage.off", "this is not a mesh\n\x01\x02 42 ???\n");
+  EXPECT_FALSE(error_of([&] { read_triangle_mesh(p, m); }).empty());
+}
+
+TEST(BadInput, TruncatedOff) {
+  Surface_mesh m;
+  auto p = write_temp("truncated.off", "OFF\n4 2 0\n0 0 0\n1 0 0\n1 1 0\n3 0 1 2\n");
+  EXPECT_FALSE(error_of([&] { read_triangle_mesh(p, m); }).empty());
+}
+
+TEST(BadInput, NanCoordinates) {
+  Surface_mesh m;
+  auto p = write_temp("nan.off", "OFF\n3 1 0\n0 0 0\nnan 0 0\n1 1 0\n3 0 1 2\n");
+  std::string msg = error_of([&] { read_triangle_mesh(p, m); });
+  EXPECT_FALSE(msg.empty());
+}
+
+TEST(BadInput, NonManifoldEdge) {
+  // Three triangles sharing the edge 0-1.
+  Surface_mesh m;
+  auto p = write_temp("nonmanifold.off",
+                      "OFF\n5 3 0\n0 0 0\n1 0 0\n0.5 1 0\n0.5 -1 0\n0.5 0 1\n3 0 1 2\n3 1 0 3\n3 0 1 4\n");
+  EXPECT_NE(error_of([&] { read_triangle_mesh(p, m); }).find("manifold"), std::string::npos);
+}
+
+TEST(BadInput, NonManifoldVertex) {
+  // Two triangles touching at one vertex: the soup is read, the topology says why it is unusable.
+  Surface_mesh m;
+  auto p = write_temp("bowtie.off", "OFF\n5 2 0\n0 0 0\n1 0 0\n1 1 0\n-1 0 0\n-1 -1 0\n3 0 1 2\n3 0 3 4\n");
+  std::string msg = error_of([&] {
+    read_triangle_mesh(p, m);
+    require_supported(compute_topology(m));
+  });
+  EXPECT_TRUE(msg.find("manifold") != std::string::npos || msg.find("component") != std::string::npos) << msg;
+}
+
+TEST(BadInput, TwoComponents) {
+  Surface_mesh m;
+  auto p = write_temp("two.off", "OFF\n6 2 0\n0 0 0\n1 0 0\n0 1 0\n5 0 0\n6 0 0\n5 1 0\n3 0 1 2\n3 3 4 5\n");
+  read_triangle_mesh(p, m);
+  auto T = compute_topology(m);
+  EXPECT_EQ(T.components, 2u);
+  EXPECT_EQ(T.surface_class, Surface_class::invalid);
+  EXPECT_NE(error_of([&] { require_supported(T); }).find("2 connected components"), std::string::npos);
+}
+
+TEST(BadInput, UnknownExtension) {
+  Surface_mesh m;
+  EXPECT_NE(error_of([&] { read_triangle_mesh("foo.xyz", m); }).find("format"), std::string::npos);
+}
+
+TEST(Input, PolygonalFacesAreTriangulatedAndStlMerged) {
+  Surface_mesh m;
+  auto p = write_temp("quad.off", "OFF\n4 1 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n4 0 1 2 3\n");
+  read_triangle_mesh(p, m);
+  EXPECT_EQ(num_faces(m), 2u);
+  EXPECT_EQ(compute_topology(m).surface_class, Surface_class::disk);
+  // Write as STL (corners stored per triangle) and read back: connectivity restored.
+  Surface_mesh s;
+  read_triangle_mesh(data("mech-holes-shark.off"), s);
+  std::string stl = ::testing::TempDir() + "shark.stl";
+  write_triangle_mesh(stl, s);
+  Surface_mesh back;
+  read_triangle_mesh(stl, back);
+  EXPECT_EQ(num_vertices(back), num_vertices(s));
+  EXPECT_EQ(compute_topology(back).boundary_loops.size(), 4u);
+}
