@@ -18,6 +18,7 @@ find_package(CGAL 5.5 REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Boost 1.74 REQUIRED)
 find_package(PROJ REQUIRED CONFIG)
+find_package(nlohmann_json 3 REQUIRED CONFIG)
 
 include(GNUInstallDirs)
 
@@ -28,7 +29,7 @@ target_include_directories(CGAL_QD INTERFACE
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_compile_features(CGAL_QD INTERFACE cxx_std_17)
-target_link_libraries(CGAL_QD INTERFACE CGAL::CGAL Eigen3::Eigen PROJ::proj)
+target_link_libraries(CGAL_QD INTERFACE CGAL::CGAL Eigen3::Eigen PROJ::proj nlohmann_json::nlohmann_json)
 target_compile_definitions(CGAL_QD INTERFACE CGAL_EIGEN3_ENABLED)
 
 # Warnings for our own targets only (not propagated to consumers).
@@ -37,7 +38,6 @@ target_compile_options(cgal_qd_warnings INTERFACE -Wall -Wextra -Wno-unused-para
 
 # ---------------------------------------------------------------- the program
 find_package(CLI11 REQUIRED CONFIG)
-find_package(nlohmann_json 3 REQUIRED CONFIG)
 option(CGAL_QD_BUILD_PROGRAM "Build the cgal_qd command-line program" ON)
 if(CGAL_QD_BUILD_PROGRAM)
 add_executable(cgal_qd src/cgal_qd.cpp src/domain_input.cpp)

@@ -3,7 +3,10 @@
 #define CGAL_QD_SRC_DOMAIN_INPUT_H
 
 #include <CGAL_QD/default_types.h>
+#include <CGAL_QD/geographic_projection.h>
 #include <CGAL_QD/mesh_io.h>
+
+#include <memory>
 
 #include <optional>
 #include <string>
@@ -23,6 +26,7 @@ struct Loaded_domain {
   bool from_polygon = false;
   bool geographic = false;
   std::string projection; // description of the lon/lat -> metres transform, if any
+  std::shared_ptr<CGAL_QD::Geographic_projection> polygon_projection; // to write outputs back in lon/lat
 };
 
 Loaded_domain load_domain(const std::string& path, const Input_options& opt);

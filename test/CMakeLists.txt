@@ -23,7 +23,8 @@ function(cgal_qd_add_test name)
   gtest_discover_tests(${name} WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR} DISCOVERY_TIMEOUT 60)
 endfunction()
 
-cgal_qd_add_test(test_input test_input.cpp)
+cgal_qd_add_test(test_input test_input.cpp test_polygon_input.cpp)
+cgal_qd_add_test(test_measures test_measures.cpp)
 
 # The command-line program's behaviour on good and bad input (exit codes, messages).
 add_test(NAME cli_bad_input COMMAND ${CMAKE_COMMAND}

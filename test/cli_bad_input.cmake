@@ -18,7 +18,7 @@ set(cases
   "info|${WORK}/two.off|components"
   "info|${DATA}/sphere.off|sphere"
   "info|${WORK}/does_not_exist.off|cannot open"
-  "info|${WORK}/unknown.xyz|format")
+  "info|${WORK}/unknown.xyz|cannot open")
 file(GLOB bad_polygons ${DATA}/bad/*)
 foreach(p ${bad_polygons})
   list(APPEND cases "info|${p}|")

@@ -15,6 +15,7 @@
 #include <proj.h>
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <iomanip>
 #include <limits>
@@ -95,13 +96,13 @@ public:
   /// The PROJ pipeline used (input: lon, lat in degrees; output: metres).
   std::string proj_definition() const
   {
-    std::ostringstream s;
-    s.imbue(std::locale::classic());
-    s << std::setprecision(17)
-      << "+proj=pipeline +step +proj=unitconvert +xy_in=deg +xy_out=rad"
-      << " +step +proj=tmerc +lat_0=" << lat0_ << " +lon_0=" << lon0_
-      << " +k=1 +x_0=0 +y_0=0 +ellps=WGS84";
-    return s.str();
+    // Shortest round-trip form: the string reproduces the projection exactly.
+    auto number = [](double v) {
+      char buf[32];
+      return std::string(buf, std::to_chars(buf, buf + sizeof buf, v).ptr);
+    };
+    return "+proj=pipeline +step +proj=unitconvert +xy_in=deg +xy_out=rad +step +proj=tmerc +lat_0=" +
+           number(lat0_) + " +lon_0=" + number(lon0_) + " +k=1 +x_0=0 +y_0=0 +ellps=WGS84";
   }
 
   /// A sentence for logs and reports: what the planar coordinates mean.

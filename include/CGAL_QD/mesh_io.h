@@ -8,6 +8,7 @@
 /// checks that turn a bad file into a clear message instead of a wrong result.
 
 #include <CGAL_QD/exceptions.h>
+#include <CGAL_QD/internal/file_names.h>
 
 #include <CGAL/IO/polygon_soup_io.h>
 #include <CGAL/boost/graph/IO/polygon_mesh_io.h>
@@ -28,17 +29,6 @@
 
 namespace CGAL_QD {
 
-namespace internal {
-
-inline std::string lower_extension(const std::string& path) {
-  const auto dot = path.find_last_of('.');
-  if (dot == std::string::npos) return "";
-  std::string e = path.substr(dot + 1);
-  std::transform(e.begin(), e.end(), e.begin(), [](unsigned char c) { return char(std::tolower(c)); });
-  return e;
-}
-
-} // namespace internal
 
 /// True when the file extension is one `read_triangle_mesh()` understands.
 inline bool is_mesh_file(const std::string& path) {

@@ -13,7 +13,7 @@
 #include <CGAL_QD/exceptions.h>
 
 #include <CGAL/Bbox_2.h>
-#include <CGAL/Polygon_2.h>
+#include <CGAL/Polygon_2_algorithms.h>
 #include <CGAL/box_intersection_d.h>
 #include <CGAL/intersections.h>
 
@@ -21,7 +21,6 @@
 #include <cstddef>
 #include <iomanip>
 #include <limits>
-#include <memory>
 #include <sstream>
 #include <string>
 #include <tuple>
@@ -201,8 +200,9 @@ inline void throw_boundary_defect(const Boundary_defect& d)
 /// outside another ring, so one vertex decides. Bounding boxes filter the pairs.
 inline void check_nesting(const std::vector<std::vector<Point_2>>& rings)
 {
-  using Polygon_2 = CGAL::Polygon_2<Kernel>;
-  const Polygon_2 outer(rings[0].begin(), rings[0].end());
+  auto inside = [](const std::vector<Point_2>& ring, const Point_2& p) {
+    return CGAL::bounded_side_2(ring.begin(), ring.end(), p, Kernel()) == CGAL::ON_BOUNDED_SIDE;
+  };
   std::vector<CGAL::Bbox_2> boxes;
   for (const auto& r : rings) {
     CGAL::Bbox_2 b = r[0].bbox();
@@ -210,7 +210,7 @@ inline void check_nesting(const std::vector<std::vector<Point_2>>& rings)
     boxes.push_back(b);
   }
   for (std::size_t k = 1; k < rings.size(); ++k) {
-    if (outer.bounded_side(rings[k][0]) != CGAL::ON_BOUNDED_SIDE)
+    if (!inside(rings[0], rings[k][0]))
       throw invalid_input(ring_name(k) + " lies outside the outer ring (its vertex " +
                           format_point(rings[k][0]) + " is not inside); every hole must lie inside the outer ring");
   }
@@ -218,11 +218,9 @@ inline void check_nesting(const std::vector<std::vector<Point_2>>& rings)
     return a.xmin() >= b.xmin() && a.xmax() <= b.xmax() && a.ymin() >= b.ymin() && a.ymax() <= b.ymax();
   };
   for (std::size_t j = 1; j < rings.size(); ++j) {
-    std::unique_ptr<Polygon_2> hole_j; // built only when some hole might be inside it
     for (std::size_t k = 1; k < rings.size(); ++k) {
       if (k == j || !box_inside(boxes[k], boxes[j])) continue;
-      if (!hole_j) hole_j.reset(new Polygon_2(rings[j].begin(), rings[j].end()));
-      if (hole_j->bounded_side(rings[k][0]) == CGAL::ON_BOUNDED_SIDE)
+      if (inside(rings[j], rings[k][0]))
         throw invalid_input(ring_name(k) + " lies inside " + ring_name(j) +
                             "; nested holes (an island in a lake) are not supported: "
                             "remove the inner ring or mesh the island as its own domain");

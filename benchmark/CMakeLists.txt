@@ -1,0 +1,5 @@
+# Benchmarks: plain executables that print Markdown tables (see doc/benchmarks.md).
+# Build in Release; benchmark/run_all.sh builds and runs all of them.
+
+add_executable(bench_pipeline bench_pipeline.cpp)
+target_link_libraries(bench_pipeline PRIVATE CGAL_QD::CGAL_QD cgal_qd_warnings)

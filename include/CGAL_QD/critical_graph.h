@@ -1,0 +1,81 @@
+// Copyright (c) 2026 CGAL_QD contributors.
+// SPDX-License-Identifier: LGPL-3.0-or-later
+#ifndef CGAL_QD_CRITICAL_GRAPH_H
+#define CGAL_QD_CRITICAL_GRAPH_H
+
+/// \file critical_graph.h
+/// Seventh stage: the critical trajectories (paper Algorithm 5). From each zero of
+/// order k, the k + 2 prongs are the faces of its fan whose opposite edge straddles
+/// the zero's level of h = Im xi; each is traced as an exact level set until it
+/// reaches the boundary, a zero, or closes. Every trace is bounded.
+
+#include <CGAL_QD/internal/level_set_tracer.h>
+#include <CGAL_QD/natural_coordinates.h>
+#include <CGAL_QD/zeros.h>
+
+#include <vector>
+
+namespace CGAL_QD {
+
+struct Critical_trajectory {
+  int zero = -1;     ///< index into Critical_graph::zeros
+  Leaf leaf;         ///< starts at the zero's vertex
+};
+
+struct Critical_graph {
+  std::vector<Zero> zeros;
+  std::vector<Critical_trajectory> trajectories;
+  std::vector<int> prongs_per_zero;
+  std::size_t unfinished = 0; ///< traces that hit the step bound or got stuck
+};
+
+struct Critical_graph_options {
+  double max_length = 0; ///< 0: unbounded (the step bound 4 F + 100 still applies)
+};
+
+inline Critical_graph trace_critical_graph(const internal::Mesh_arrays& A, const Natural_coordinates& N,
+                                           const Zeros& Z, const Critical_graph_options& opt = {}) {
+  using namespace internal;
+  Critical_graph G;
+  G.zeros = Z.zeros;
+  std::vector<char> is_zero(A.num_vertices(), 0);
+  for (const Zero& z : Z.zeros) is_zero[z.vertex] = 1;
+  Level_set_tracer tracer(A, N, is_zero);
+  tracer.max_length = opt.max_length;
+  for (std::size_t zi = 0; zi < G.zeros.size(); ++zi) {
+    const int v = G.zeros[zi].vertex;
+    int prongs = 0;
+    for (int f : A.vertex_faces[v]) {
+      int k = corner_of(A, f, v);
+      double L = N.h_at(f, k);
+      int j = (k + 1) % 3; // the edge opposite the zero
+      bool a = Level_set_tracer::above(N.h_at(f, j), L), b = Level_set_tracer::above(N.h_at(f, (j + 1) % 3), L);
+      if (a == b) continue;
+      ++prongs;
+      Critical_trajectory T;
+      T.zero = int(zi);
+      double t = tracer.crossing(f, j, L);
+      Vec3 q = tracer.point_on_edge(f, j, t);
+      T.leaf.points = {A.position[v], q};
+      T.leaf.segments.push_back({f, L, -1, j, 0, t, k, -1});
+      T.leaf.length = (q - A.position[v]).norm();
+      tracer.continue_leaf(T.leaf, f, j, t, L, /*exclude_zero=*/-1);
+      // a prong may come back to its own zero (figure-eight leaves of Strebel
+      // differentials); it must not end in the zero's own first ring
+      if (T.leaf.end == Leaf_end::zero && T.leaf.end_zero == v && T.leaf.segments.size() <= 2) {
+        T.leaf.points = {A.position[v], q};
+        T.leaf.segments.resize(1);
+        T.leaf.length = (q - A.position[v]).norm();
+        tracer.continue_leaf(T.leaf, f, j, t, L, /*exclude_zero=*/v);
+      }
+      if (T.leaf.end == Leaf_end::bound_reached || T.leaf.end == Leaf_end::stuck) ++G.unfinished;
+      G.trajectories.push_back(std::move(T));
+    }
+    G.prongs_per_zero.push_back(prongs);
+  }
+  return G;
+}
+
+} // namespace CGAL_QD
+
+#endif // CGAL_QD_CRITICAL_GRAPH_H

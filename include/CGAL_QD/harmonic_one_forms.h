@@ -1,0 +1,340 @@
+// Copyright (c) 2026 CGAL_QD contributors.
+// SPDX-License-Identifier: LGPL-3.0-or-later
+#ifndef CGAL_QD_HARMONIC_ONE_FORMS_H
+#define CGAL_QD_HARMONIC_ONE_FORMS_H
+
+/// \file harmonic_one_forms.h
+/// Second stage: harmonic one-forms (DESIGN.md §3, paper Algorithms 2-3).
+///
+/// * genus 0 with b >= 2 boundary loops: exact forms du_k, u_k harmonic, 1 on
+///   loop k and 0 on every other loop, for the b-1 loops other than the outer one
+///   (any choice spans the same space, so which loop is "outer" does not matter);
+///   all from one factorization.
+/// * disk: there is no holomorphic form on its double; the substitute is du for the
+///   harmonic u = 0 / 1 on two opposite boundary arcs with zero Neumann data on the
+///   two others — the real part of the conformal map to a rectangle with four
+///   boundary corners (doc/forms.md).
+/// * closed genus g: a cohomology basis from a tree-cotree homology basis
+///   (Boost.Graph BFS), projected onto harmonic forms by one Laplacian solve each.
+///   Each form has integer periods (0 or 1) on the generator loops.
+
+#include <CGAL_QD/cotangent_laplacian.h>
+#include <CGAL_QD/exceptions.h>
+#include <CGAL_QD/internal/boundary_loops.h>
+#include <CGAL_QD/internal/mesh_arrays.h>
+
+#include <boost/graph/adjacency_list.hpp>
+#include <boost/graph/breadth_first_search.hpp>
+
+#include <Eigen/Dense>
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <string>
+#include <vector>
+
+namespace CGAL_QD {
+
+enum class One_form_kind { exact_dirichlet, disk_rectangle, closed_cohomology };
+
+/// \brief Harmonic one-forms on the mesh arrays.
+struct Harmonic_one_forms {
+  One_form_kind kind = One_form_kind::exact_dirichlet;
+  std::vector<internal::Array_loop> loops;      ///< boundary loops (empty when closed)
+  std::vector<int> form_loop;                   ///< exact forms: the loop where u_k = 1
+  std::vector<std::vector<double>> potential;   ///< exact forms: u_k per vertex
+  std::vector<std::vector<double>> edge_value;  ///< omega_k on edge e, oriented edge_vertices[e][0] -> [1]
+  std::vector<std::vector<internal::Vec3>> face_gradient; ///< the constant covector of omega_k on each face
+  Eigen::MatrixXd flux;            ///< exact forms: flux(k, m) of u_k through loop m (outward conormal)
+  std::vector<std::array<int, 4>> disk_corners; ///< disk: the four corner vertices
+  std::vector<std::vector<int>> generator_loops; ///< closed: the 2g homology generators (vertex cycles)
+  std::size_t negative_cotangent_edges = 0;
+
+  std::size_t size() const { return face_gradient.size(); }
+};
+
+namespace internal {
+
+inline void edge_values_from_potential(const Mesh_arrays& A, const std::vector<double>& u, std::vector<double>& ev) {
+  ev.resize(A.num_edges());
+  for (int e = 0; e < A.num_edges(); ++e) ev[e] = u[A.edge_vertices[e][1]] - u[A.edge_vertices[e][0]];
+}
+
+/// Value of the edge 1-form on local edge j of face f, oriented corner j -> j+1.
+inline double oriented_edge_value(const Mesh_arrays& A, const std::vector<double>& ev, int f, int j) {
+  int e = A.edge_id[f][j];
+  return A.edge_vertices[e][0] == A.corner[f][j] ? ev[e] : -ev[e];
+}
+
+inline std::vector<Vec3> face_gradients_of_closed_form(const Mesh_arrays& A, const std::vector<double>& ev) {
+  std::vector<Vec3> g(A.num_faces());
+  for (int f = 0; f < A.num_faces(); ++f) {
+    double w01 = oriented_edge_value(A, ev, f, 0);
+    double w20 = oriented_edge_value(A, ev, f, 2);
+    g[f] = A.gradient(f, {0.0, w01, -w20});
+  }
+  return g;
+}
+
+/// Flux of u through each boundary loop: sum over the loop's vertices of (L u)_v.
+inline Eigen::VectorXd loop_fluxes(const Mesh_arrays& A, const Cotangent_weights& W, const std::vector<double>& u,
+                                   const std::vector<Array_loop>& loops) {
+  std::vector<double> Lu(A.num_vertices(), 0.0);
+  for (int e = 0; e < A.num_edges(); ++e) {
+    int a = A.edge_vertices[e][0], b = A.edge_vertices[e][1];
+    double d = W.edge_weight[e] * (u[a] - u[b]);
+    Lu[a] += d;
+    Lu[b] -= d;
+  }
+  Eigen::VectorXd F(loops.size());
+  for (std::size_t m = 0; m < loops.size(); ++m) {
+    double s = 0;
+    for (int v : loops[m].vertices) s += Lu[v];
+    F[m] = s;
+  }
+  return F;
+}
+
+/// Four corners of a disk's boundary: the four sharpest turns when the boundary has
+/// at least four clear corners (a rectangle keeps its corners), otherwise the
+/// points at quarter arc length.
+inline std::array<int, 4> disk_corners(const Mesh_arrays& A, const Array_loop& L) {
+  const int n = int(L.vertices.size());
+  if (n < 4) throw invalid_input("the disk's boundary has fewer than four vertices");
+  std::vector<double> turn(n, 0.0);
+  for (int i = 0; i < n; ++i) {
+    // interior angle at the vertex = sum of the corner angles of its faces
+    int v = L.vertices[i];
+    double ang = 0;
+    for (int f : A.vertex_faces[v]) ang += corner_angle(A, f, corner_of(A, f, v));
+    turn[i] = std::abs(M_PI - ang);
+  }
+  std::vector<int> idx(n);
+  std::iota(idx.begin(), idx.end(), 0);
+  std::partial_sort(idx.begin(), idx.begin() + 4, idx.end(), [&](int a, int b) { return turn[a] > turn[b]; });
+  std::array<int, 4> pick;
+  if (turn[idx[3]] > 20.0 * M_PI / 180.0) {
+    std::array<int, 4> p = {idx[0], idx[1], idx[2], idx[3]};
+    std::sort(p.begin(), p.end());
+    pick = p;
+  } else {
+    std::vector<double> s(n + 1, 0.0);
+    for (int i = 0; i < n; ++i)
+      s[i + 1] = s[i] + (A.position[L.vertices[(i + 1) % n]] - A.position[L.vertices[i]]).norm();
+    for (int q = 0; q < 4; ++q) {
+      double target = s[n] * q / 4.0;
+      pick[q] = int(std::lower_bound(s.begin(), s.end(), target) - s.begin()) % n;
+    }
+    for (int q = 1; q < 4; ++q)
+      if (pick[q] <= pick[q - 1]) pick[q] = std::min(n - 4 + q, pick[q - 1] + 1);
+  }
+  return pick; // indices into L.vertices, increasing
+}
+
+/// Tree-cotree (Eppstein): a BFS spanning tree of the vertices, a BFS spanning tree
+/// of the faces across edges not in the first tree; the 2g remaining edges close
+/// the homology generators.
+struct Tree_cotree {
+  std::vector<int> vertex_parent_edge; // -1 at the root
+  std::vector<char> in_tree, in_cotree;
+  std::vector<int> face_order;          // BFS order of the cotree
+  std::vector<int> face_parent_edge;    // cotree edge to the parent face, -1 at the root
+  std::vector<int> generators;          // edges in neither tree
+};
+
+/// Records the tree edge by which BFS discovers each vertex (and, optionally, the order).
+struct Bfs_tree_recorder : boost::default_bfs_visitor {
+  std::vector<int>* parent_edge = nullptr;
+  std::vector<int>* order = nullptr;
+  template <class Edge, class G>
+  void tree_edge(Edge e, const G& g) const {
+    (*parent_edge)[boost::target(e, g)] = boost::get(boost::edge_index, g, e);
+  }
+  template <class V, class G>
+  void discover_vertex(V v, const G&) const {
+    if (order) order->push_back(int(v));
+  }
+};
+
+inline Tree_cotree tree_cotree(const Mesh_arrays& A) {
+  using Graph = boost::adjacency_list<boost::vecS, boost::vecS, boost::undirectedS, boost::no_property,
+                                      boost::property<boost::edge_index_t, int>>;
+  Tree_cotree T;
+  const int nv = A.num_vertices(), nf = A.num_faces(), ne = A.num_edges();
+  T.in_tree.assign(ne, 0);
+  T.in_cotree.assign(ne, 0);
+  T.vertex_parent_edge.assign(nv, -1);
+  T.face_parent_edge.assign(nf, -1);
+
+  {
+    Graph G(nv);
+    for (int e = 0; e < ne; ++e) boost::add_edge(A.edge_vertices[e][0], A.edge_vertices[e][1], e, G);
+    Bfs_tree_recorder vis;
+    vis.parent_edge = &T.vertex_parent_edge;
+    boost::breadth_first_search(G, boost::vertex(0, G), boost::visitor(vis));
+    for (int v = 0; v < nv; ++v)
+      if (T.vertex_parent_edge[v] >= 0) T.in_tree[T.vertex_parent_edge[v]] = 1;
+  }
+  {
+    Graph D(nf);
+    for (int e = 0; e < ne; ++e)
+      if (!T.in_tree[e] && A.edge_faces[e][0] >= 0 && A.edge_faces[e][1] >= 0)
+        boost::add_edge(A.edge_faces[e][0], A.edge_faces[e][1], e, D);
+    Bfs_tree_recorder vis;
+    vis.parent_edge = &T.face_parent_edge;
+    vis.order = &T.face_order;
+    boost::breadth_first_search(D, boost::vertex(0, D), boost::visitor(vis));
+    for (int f = 0; f < nf; ++f)
+      if (T.face_parent_edge[f] >= 0) T.in_cotree[T.face_parent_edge[f]] = 1;
+  }
+  for (int e = 0; e < ne; ++e)
+    if (!T.in_tree[e] && !T.in_cotree[e]) T.generators.push_back(e);
+  return T;
+}
+
+/// The closed 1-form equal to 1 on generator edge `g`, 0 on the other generators and
+/// on the tree; cotree edges are solved leaf to root so every face sums to zero.
+inline std::vector<double> cohomology_form(const Mesh_arrays& A, const Tree_cotree& T, int g) {
+  std::vector<double> ev(A.num_edges(), 0.0);
+  ev[g] = 1.0;
+  for (auto it = T.face_order.rbegin(); it != T.face_order.rend(); ++it) {
+    int f = *it, pe = T.face_parent_edge[f];
+    if (pe < 0) continue;
+    double sum = 0;
+    int jp = -1;
+    for (int j = 0; j < 3; ++j) {
+      if (A.edge_id[f][j] == pe) { jp = j; continue; }
+      sum += oriented_edge_value(A, ev, f, j);
+    }
+    // oriented value on jp must be -sum
+    ev[pe] = (A.edge_vertices[pe][0] == A.corner[f][jp]) ? -sum : sum;
+  }
+  return ev;
+}
+
+/// Vertex cycle of the generator through edge g: tree path, g, tree path back.
+inline std::vector<int> generator_loop(const Mesh_arrays& A, const Tree_cotree& T, int g) {
+  auto path_to_root = [&](int v) {
+    std::vector<int> p{v};
+    for (int guard = 0; guard < A.num_vertices() && T.vertex_parent_edge[v] >= 0; ++guard) {
+      int e = T.vertex_parent_edge[v];
+      v = A.edge_vertices[e][0] == v ? A.edge_vertices[e][1] : A.edge_vertices[e][0];
+      p.push_back(v);
+    }
+    return p;
+  };
+  std::vector<int> a = path_to_root(A.edge_vertices[g][0]), b = path_to_root(A.edge_vertices[g][1]);
+  while (a.size() > 1 && b.size() > 1 && a[a.size() - 2] == b[b.size() - 2]) { a.pop_back(); b.pop_back(); }
+  // a = v0 ... lca, b = v1 ... lca; the cycle is v0, v1 ... lca ... a[1] (then back to v0)
+  std::vector<int> loop{a[0]};
+  loop.insert(loop.end(), b.begin(), b.end());
+  for (std::size_t i = a.size() - 1; i-- > 1;) loop.push_back(a[i]);
+  return loop;
+}
+
+} // namespace internal
+
+/// \brief Options of `compute_harmonic_one_forms()`.
+struct Harmonic_one_form_options {
+  /// Disk only: indices (into the boundary loop's vertices, increasing) of the four
+  /// rectangle corners; empty = chosen automatically.
+  std::vector<int> disk_corners;
+};
+
+/// \brief Computes the harmonic one-forms of an indexed mesh whose topology is
+/// `num_loops` boundary loops and genus `genus` (see `compute_topology()`).
+template <class SparseSolver = Default_sparse_solver>
+Harmonic_one_forms compute_harmonic_one_forms(const internal::Mesh_arrays& A, long genus,
+                                              const Harmonic_one_form_options& opt = {},
+                                              SparseSolver solver = SparseSolver()) {
+  using namespace internal;
+  Harmonic_one_forms H;
+  const Cotangent_weights W = cotangent_weights(A);
+  H.negative_cotangent_edges = W.negative;
+  H.loops = boundary_loops(A, is_planar_z(A));
+  const int nv = A.num_vertices();
+
+  if (H.loops.empty()) {
+    if (genus < 1)
+      throw unsupported_topology("a closed surface of genus 0 (a sphere) has no harmonic one-form");
+    H.kind = One_form_kind::closed_cohomology;
+    Tree_cotree T = tree_cotree(A);
+    if (long(T.generators.size()) != 2 * genus)
+      throw numerical_failure("tree-cotree found " + std::to_string(T.generators.size()) +
+                              " generators, expected 2g = " + std::to_string(2 * genus));
+    std::vector<char> fixed(nv, 0);
+    fixed[0] = 1; // the Laplacian of a closed surface is singular: pin one vertex
+    Dirichlet_solver<SparseSolver> D(A, W, fixed, solver);
+    for (int g : T.generators) {
+      std::vector<double> ev = cohomology_form(A, T, g);
+      // harmonic projection: omega - df with L f = -sum_w w_vw omega(v->w)
+      std::vector<double> rhs(nv, 0.0);
+      for (int e = 0; e < A.num_edges(); ++e) {
+        double w = W.edge_weight[e] * ev[e];
+        rhs[A.edge_vertices[e][0]] -= w;
+        rhs[A.edge_vertices[e][1]] += w;
+      }
+      std::vector<double> fpot = D.solve_rhs(rhs);
+      for (int e = 0; e < A.num_edges(); ++e) ev[e] -= fpot[A.edge_vertices[e][1]] - fpot[A.edge_vertices[e][0]];
+      H.face_gradient.push_back(face_gradients_of_closed_form(A, ev));
+      H.edge_value.push_back(std::move(ev));
+      H.generator_loops.push_back(generator_loop(A, T, g));
+    }
+    return H;
+  }
+
+  if (genus != 0)
+    throw unsupported_topology("open surfaces of genus " + std::to_string(genus) + " are not supported");
+
+  std::vector<char> fixed(nv, 0);
+  std::vector<std::vector<double>> boundary_values;
+  if (H.loops.size() == 1) {
+    H.kind = One_form_kind::disk_rectangle;
+    const Array_loop& L = H.loops[0];
+    std::array<int, 4> c;
+    if (opt.disk_corners.size() == 4) {
+      for (int q = 0; q < 4; ++q) c[q] = opt.disk_corners[q];
+      if (!std::is_sorted(c.begin(), c.end()) || c[0] < 0 || c[3] >= int(L.vertices.size()))
+        throw invalid_argument("disk corners must be four increasing indices into the boundary loop");
+    } else {
+      c = disk_corners(A, L);
+    }
+    H.disk_corners.push_back({L.vertices[c[0]], L.vertices[c[1]], L.vertices[c[2]], L.vertices[c[3]]});
+    std::vector<double> val(nv, 0.0);
+    for (int i = c[0]; i <= c[1]; ++i) fixed[L.vertices[i]] = 1; // u = 0 on arc [c0, c1]
+    for (int i = c[2]; i <= c[3]; ++i) { fixed[L.vertices[i]] = 1; val[L.vertices[i]] = 1.0; }
+    boundary_values.push_back(val);
+    H.form_loop.push_back(0);
+  } else {
+    H.kind = One_form_kind::exact_dirichlet;
+    for (const Array_loop& L : H.loops)
+      for (int v : L.vertices) fixed[v] = 1;
+    for (std::size_t k = 0; k < H.loops.size(); ++k) {
+      if (H.loops[k].is_outer) continue;
+      std::vector<double> val(nv, 0.0);
+      for (int v : H.loops[k].vertices) val[v] = 1.0;
+      boundary_values.push_back(val);
+      H.form_loop.push_back(int(k));
+    }
+  }
+  Dirichlet_solver<SparseSolver> D(A, W, fixed, solver);
+  H.flux.resize(boundary_values.size(), H.loops.size());
+  for (std::size_t k = 0; k < boundary_values.size(); ++k) {
+    std::vector<double> u = D.solve(boundary_values[k]);
+    std::vector<double> ev;
+    edge_values_from_potential(A, u, ev);
+    std::vector<Vec3> g(A.num_faces());
+    for (int f = 0; f < A.num_faces(); ++f)
+      g[f] = A.gradient(f, {u[A.corner[f][0]], u[A.corner[f][1]], u[A.corner[f][2]]});
+    H.flux.row(k) = loop_fluxes(A, W, u, H.loops).transpose();
+    H.face_gradient.push_back(std::move(g));
+    H.edge_value.push_back(std::move(ev));
+    H.potential.push_back(std::move(u));
+  }
+  return H;
+}
+
+} // namespace CGAL_QD
+
+#endif // CGAL_QD_HARMONIC_ONE_FORMS_H

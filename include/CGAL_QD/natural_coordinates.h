@@ -1,0 +1,299 @@
+// Copyright (c) 2026 CGAL_QD contributors.
+// SPDX-License-Identifier: LGPL-3.0-or-later
+#ifndef CGAL_QD_NATURAL_COORDINATES_H
+#define CGAL_QD_NATURAL_COORDINATES_H
+
+/// \file natural_coordinates.h
+/// Sixth stage: the natural coordinate xi = int sqrt(Phi) as a piecewise-linear map
+/// on a cut mesh (DESIGN.md §3, "Natural coordinates and trajectories").
+///
+/// The mesh is cut so that sqrt(Phi) has one sign and xi one value per corner: each
+/// odd zero and each non-outer boundary loop is joined to the outer loop by a
+/// shortest path (closed surfaces: the 2g tree-cotree generator loops, plus paths from
+/// odd zeros). On the cut mesh a face's sign is aligned with its neighbours by BFS,
+/// and h = Im xi, r = Re xi are the least-squares piecewise-linear fits of the target
+/// gradients (one factorization, two right-hand sides; the normal matrix is the
+/// cotangent Laplacian of the cut mesh).
+///
+/// Across the cut the two sheets are related by xi' = +-xi + c. We do not impose it:
+/// a leaf that crosses the cut continues from the exact crossing point on the other
+/// sheet, so leaves stay continuous and, being level sets of one linear function in
+/// every face, never cross. The report gives the mismatch along the cut.
+
+#include <CGAL_QD/exceptions.h>
+#include <CGAL_QD/harmonic_one_forms.h>
+#include <CGAL_QD/internal/boundary_loops.h>
+#include <CGAL_QD/internal/mesh_arrays.h>
+#include <CGAL_QD/zeros.h>
+
+#include <Eigen/Sparse>
+#include <Eigen/SparseCholesky>
+
+#include <array>
+#include <complex>
+#include <deque>
+#include <limits>
+#include <numeric>
+#include <queue>
+#include <vector>
+
+namespace CGAL_QD {
+
+struct Natural_coordinates {
+  std::vector<char> cut_edge;                 ///< per edge
+  std::vector<std::complex<double>> root;      ///< sqrt(Phi) per face, sign aligned on the cut mesh
+  std::vector<std::array<int, 3>> wedge;       ///< per face corner: wedge (vertex copy of the cut mesh)
+  int num_wedges = 0;
+  std::vector<double> h, r;                    ///< per wedge: Im xi and Re xi
+  double relative_residual = 0;                ///< relative L2 misfit of grad h
+  double cut_mismatch = 0;                     ///< max over cut edges of |jump variation| / range of h
+  std::size_t sign_violations = 0;             ///< non-cut edges where the aligned signs still disagree
+
+  double h_at(int f, int k) const { return h[wedge[f][k]]; }
+  double r_at(int f, int k) const { return r[wedge[f][k]]; }
+  std::array<double, 3> h_face(int f) const { return {h_at(f, 0), h_at(f, 1), h_at(f, 2)}; }
+  /// Gradient of Im xi in face f implied by the aligned root: Im(s) e1 + Re(s) e2.
+};
+
+namespace internal {
+
+inline Vec3 target_gradient_im(const Mesh_arrays& A, int f, std::complex<double> s) {
+  return s.imag() * A.e1[f] + s.real() * A.e2[f];
+}
+inline Vec3 target_gradient_re(const Mesh_arrays& A, int f, std::complex<double> s) {
+  return s.real() * A.e1[f] - s.imag() * A.e2[f];
+}
+
+/// Marks the edges of shortest paths (Dijkstra, multi-source) from `starts` to `targets`.
+inline void cut_paths(const Mesh_arrays& A, const std::vector<int>& targets, const std::vector<int>& starts,
+                      std::vector<char>& cut) {
+  const int n = A.num_vertices();
+  std::vector<std::vector<std::pair<int, int>>> adj(n);
+  for (int e = 0; e < A.num_edges(); ++e) {
+    adj[A.edge_vertices[e][0]].push_back({A.edge_vertices[e][1], e});
+    adj[A.edge_vertices[e][1]].push_back({A.edge_vertices[e][0], e});
+  }
+  std::vector<double> dist(n, std::numeric_limits<double>::infinity());
+  std::vector<int> pred_edge(n, -1);
+  using Item = std::pair<double, int>;
+  std::priority_queue<Item, std::vector<Item>, std::greater<Item>> pq;
+  for (int t : targets) { dist[t] = 0; pq.push({0, t}); }
+  while (!pq.empty()) {
+    auto [d, v] = pq.top(); pq.pop();
+    if (d > dist[v]) continue;
+    for (auto [w, e] : adj[v]) {
+      bool border = A.edge_faces[e][0] < 0 || A.edge_faces[e][1] < 0;
+      // travelling along a boundary costs (almost) nothing: it is already a cut
+      double len = border ? 1e-9 * A.mean_edge_length : (A.position[v] - A.position[w]).norm();
+      if (d + len < dist[w]) { dist[w] = d + len; pred_edge[w] = e; pq.push({dist[w], w}); }
+    }
+  }
+  for (int s : starts) {
+    int v = s;
+    for (int guard = 0; guard < n && pred_edge[v] >= 0 && dist[v] > 0; ++guard) {
+      int e = pred_edge[v];
+      if (A.edge_faces[e][0] >= 0 && A.edge_faces[e][1] >= 0) cut[e] = 1;
+      v = A.edge_vertices[e][0] == v ? A.edge_vertices[e][1] : A.edge_vertices[e][0];
+    }
+  }
+}
+
+struct Union_find {
+  std::vector<int> p;
+  explicit Union_find(int n) : p(n) { std::iota(p.begin(), p.end(), 0); }
+  int find(int x) { while (p[x] != x) { p[x] = p[p[x]]; x = p[x]; } return x; }
+  void unite(int a, int b) { a = find(a); b = find(b); if (a != b) p[a] = b; }
+};
+
+} // namespace internal
+
+/// \brief Computes the cut, the aligned square root and the natural coordinates.
+inline Natural_coordinates compute_natural_coordinates(const internal::Mesh_arrays& A, const Harmonic_one_forms& H,
+                                                       const std::vector<std::complex<double>>& phi,
+                                                       const Zeros& zeros) {
+  using namespace internal;
+  Natural_coordinates N;
+  const int nf = A.num_faces(), ne = A.num_edges();
+  N.cut_edge.assign(ne, 0);
+
+  std::vector<int> odd;
+  for (const Zero& z : zeros.zeros)
+    if (z.order % 2 != 0) odd.push_back(z.vertex);
+  for (const Zero& z : zeros.corner_artefacts)
+    if (z.order % 2 != 0) odd.push_back(z.vertex); // still branch points of the discrete field
+  if (H.loops.empty()) {
+    std::vector<int> loop_vertices;
+    for (const auto& L : H.generator_loops) {
+      for (std::size_t i = 0; i < L.size(); ++i) {
+        int a = L[i], b = L[(i + 1) % L.size()];
+        loop_vertices.push_back(a);
+        for (int f : A.vertex_faces[a])
+          for (int j = 0; j < 3; ++j)
+            if ((A.corner[f][j] == a && A.corner[f][(j + 1) % 3] == b) ||
+                (A.corner[f][j] == b && A.corner[f][(j + 1) % 3] == a))
+              N.cut_edge[A.edge_id[f][j]] = 1;
+      }
+    }
+    if (!odd.empty()) cut_paths(A, loop_vertices, odd, N.cut_edge);
+  } else {
+    std::vector<int> outer, starts = odd;
+    for (const auto& L : H.loops) {
+      if (L.is_outer) outer = L.vertices;
+      else starts.push_back(L.vertices[0]);
+    }
+    cut_paths(A, outer, starts, N.cut_edge);
+  }
+
+  // Wedges: corners glued across non-cut interior edges.
+  Union_find uf(3 * nf);
+  for (int f = 0; f < nf; ++f)
+    for (int j = 0; j < 3; ++j) {
+      int g = A.neighbor[f][j];
+      if (g < 0 || g < f || N.cut_edge[A.edge_id[f][j]]) continue;
+      int jj = A.neighbor_edge[f][j];
+      uf.unite(3 * f + j, 3 * g + (jj + 1) % 3);
+      uf.unite(3 * f + (j + 1) % 3, 3 * g + jj);
+    }
+  std::vector<int> label(3 * nf, -1);
+  N.wedge.resize(nf);
+  for (int f = 0; f < nf; ++f)
+    for (int k = 0; k < 3; ++k) {
+      int r = uf.find(3 * f + k);
+      if (label[r] < 0) label[r] = N.num_wedges++;
+      N.wedge[f][k] = label[r];
+    }
+
+  // Sign of sqrt(Phi): BFS across non-cut edges.
+  N.root = principal_sqrt(phi);
+  std::vector<char> seen(nf, 0);
+  auto agree = [&](int f, int j) {
+    int g = A.neighbor[f][j];
+    Vec3 e = A.edge_vector(f, j);
+    return (N.root[f] * A.in_frame(f, e) * std::conj(N.root[g] * A.in_frame(g, e))).real() >= 0;
+  };
+  int components = 0;
+  for (int f0 = 0; f0 < nf; ++f0) {
+    if (seen[f0]) continue;
+    ++components;
+    std::deque<int> q{f0};
+    seen[f0] = 1;
+    while (!q.empty()) {
+      int f = q.front(); q.pop_front();
+      for (int j = 0; j < 3; ++j) {
+        int g = A.neighbor[f][j];
+        if (g < 0 || seen[g] || N.cut_edge[A.edge_id[f][j]]) continue;
+        if (!agree(f, j)) N.root[g] = -N.root[g];
+        seen[g] = 1;
+        q.push_back(g);
+      }
+    }
+  }
+  for (int f = 0; f < nf; ++f)
+    for (int j = 0; j < 3; ++j) {
+      int g = A.neighbor[f][j];
+      if (g > f && !N.cut_edge[A.edge_id[f][j]] && !agree(f, j)) ++N.sign_violations;
+    }
+
+  // Least squares: min sum_f area |grad h - G_f|^2 over wedge values; one wedge per
+  // component pinned to 0.
+  const int W = N.num_wedges;
+  std::vector<Eigen::Triplet<double>> trip;
+  Eigen::MatrixXd rhs = Eigen::MatrixXd::Zero(W, 2);
+  for (int f = 0; f < nf; ++f) {
+    Vec3 gi = target_gradient_im(A, f, N.root[f]), gr = target_gradient_re(A, f, N.root[f]);
+    for (int a = 0; a < 3; ++a) {
+      rhs(N.wedge[f][a], 0) += A.area[f] * A.hat_gradient[f][a].dot(gi);
+      rhs(N.wedge[f][a], 1) += A.area[f] * A.hat_gradient[f][a].dot(gr);
+      for (int b = 0; b < 3; ++b)
+        trip.emplace_back(N.wedge[f][a], N.wedge[f][b],
+                          A.area[f] * A.hat_gradient[f][a].dot(A.hat_gradient[f][b]));
+    }
+  }
+  // pin: one wedge per connected component of the cut mesh
+  std::vector<char> pinned(W, 0);
+  {
+    Union_find comp(W);
+    for (int f = 0; f < nf; ++f) { comp.unite(N.wedge[f][0], N.wedge[f][1]); comp.unite(N.wedge[f][0], N.wedge[f][2]); }
+    std::vector<char> done(W, 0);
+    for (int w = 0; w < W; ++w)
+      if (!done[comp.find(w)]) { done[comp.find(w)] = 1; pinned[w] = 1; }
+  }
+  const double big = 1.0;
+  for (int w = 0; w < W; ++w)
+    if (pinned[w]) { trip.emplace_back(w, w, big); rhs.row(w).setZero(); }
+  Eigen::SparseMatrix<double> M(W, W);
+  M.setFromTriplets(trip.begin(), trip.end());
+  // Remove the pinned rows/cols coupling: simplest exact way is to zero them.
+  for (int k = 0; k < M.outerSize(); ++k)
+    for (Eigen::SparseMatrix<double>::InnerIterator it(M, k); it; ++it)
+      if ((pinned[it.row()] || pinned[it.col()]) && it.row() != it.col()) it.valueRef() = 0;
+  M.prune(0.0);
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver(M);
+  if (solver.info() != Eigen::Success) throw numerical_failure("the natural-coordinate system could not be factored");
+  Eigen::MatrixXd x = solver.solve(rhs);
+  if (solver.info() != Eigen::Success || !x.allFinite())
+    throw numerical_failure("the natural-coordinate solve failed");
+  N.h.assign(x.col(0).data(), x.col(0).data() + W);
+  N.r.assign(x.col(1).data(), x.col(1).data() + W);
+
+  // A branch point is a fixed point of the transition h' = -h + c of the cut that
+  // ends there, so its value is c / 2. Imposing it makes the level through the zero
+  // symmetric across the cut; otherwise a prong leaving along the cut is lost.
+  for (int z : odd) {
+    const auto& inc = A.vertex_faces[z];
+    int wz = -1;
+    bool single = true;
+    for (int f : inc) {
+      int w = N.wedge[f][corner_of(A, f, z)];
+      if (wz >= 0 && w != wz) single = false;
+      wz = w;
+    }
+    if (!single || wz < 0) continue;
+    double csum = 0;
+    int count = 0;
+    for (int f : inc) {
+      int k = corner_of(A, f, z);
+      for (int j : {k, (k + 2) % 3}) { // the two edges of f at z
+        int g = A.neighbor[f][j];
+        if (g < 0 || g < f || !N.cut_edge[A.edge_id[f][j]] || agree(f, j)) continue;
+        int far_f = j == k ? (k + 1) % 3 : (k + 2) % 3;
+        int far_v = A.corner[f][far_f];
+        int kg = corner_of(A, g, far_v);
+        csum += N.h[N.wedge[f][far_f]] + N.h[N.wedge[g][kg]];
+        ++count;
+      }
+    }
+    if (count > 0) {
+      N.h[wz] = 0.5 * csum / count;
+    }
+  }
+
+  double res = 0, nrm = 0, hmin = 1e300, hmax = -1e300;
+  for (int f = 0; f < nf; ++f) {
+    Vec3 g = A.gradient(f, N.h_face(f));
+    Vec3 t = target_gradient_im(A, f, N.root[f]);
+    res += A.area[f] * (g - t).squaredNorm();
+    nrm += A.area[f] * t.squaredNorm();
+  }
+  for (double v : N.h) { hmin = std::min(hmin, v); hmax = std::max(hmax, v); }
+  N.relative_residual = nrm > 0 ? std::sqrt(res / nrm) : 0;
+  // mismatch along the cut: the transition xi' = +-xi + c should have the same c at
+  // both ends of a cut edge
+  double mis = 0;
+  for (int f = 0; f < nf; ++f)
+    for (int j = 0; j < 3; ++j) {
+      int g = A.neighbor[f][j];
+      if (g < 0 || g < f || !N.cut_edge[A.edge_id[f][j]]) continue;
+      int jj = A.neighbor_edge[f][j];
+      double a0 = N.h_at(f, j), a1 = N.h_at(f, (j + 1) % 3);
+      double b0 = N.h_at(g, (jj + 1) % 3), b1 = N.h_at(g, jj); // same vertices as a0, a1
+      double sig = agree(f, j) ? 1.0 : -1.0;
+      mis = std::max(mis, std::abs((b0 - sig * a0) - (b1 - sig * a1)));
+    }
+  N.cut_mismatch = hmax > hmin ? mis / (hmax - hmin) : 0;
+  return N;
+}
+
+} // namespace CGAL_QD
+
+#endif // CGAL_QD_NATURAL_COORDINATES_H

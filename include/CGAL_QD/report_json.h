@@ -1,0 +1,53 @@
+// Copyright (c) 2026 CGAL_QD contributors.
+// SPDX-License-Identifier: LGPL-3.0-or-later
+#ifndef CGAL_QD_REPORT_JSON_H
+#define CGAL_QD_REPORT_JSON_H
+
+/// \file report_json.h
+/// JSON rendering of the coverage measures (the `evaluate --json` report), kept
+/// out of coverage_measures.h so that users of the measures do not need
+/// nlohmann::json.
+
+#include <CGAL_QD/coverage_measures.h>
+
+#include <nlohmann/json.hpp>
+
+namespace CGAL_QD {
+
+/// \brief The measures as a JSON object. Rates are fractions in [0, 1] (not
+/// percent); lengths and areas are in the units of the domain.
+inline nlohmann::json to_json(const Coverage_measures& m) {
+  nlohmann::json j;
+  j["method"] = m.method;
+  j["radius"] = m.radius;
+  j["domain_area"] = m.domain_area;
+  j["coverage_rate"] = m.coverage_rate;
+  j["covered_area"] = m.covered_area;
+  j["uncovered_area"] = m.uncovered_area;
+  j["overlap_rate"] = m.overlap_rate;
+  j["overlap_area"] = m.overlap_area;
+  j["length"] = m.length;
+  j["length_by_tag"] = {{"lane", m.length_lane}, {"turn", m.length_turn}, {"transfer", m.length_transfer}};
+  j["lower_bound"] = m.lower_bound;
+  j["length_ratio"] = m.length_ratio;
+  j["turns"] = m.turns;
+  j["turn_angle_deg"] = m.turn_angle_deg;
+  j["length_outside_domain"] = m.length_outside_domain;
+  j["length_tool_outside"] = m.length_tool_outside;
+  j["robot_count"] = m.robot_count;
+  nlohmann::json robots = nlohmann::json::array();
+  for (std::size_t r = 0; r < m.robot_lengths.size(); ++r)
+    robots.push_back({{"length", m.robot_lengths[r]}, {"turns", r < m.robot_turns.size() ? m.robot_turns[r] : 0}});
+  j["robots"] = robots;
+  j["samples"] = {{"count", m.sample_count}, {"spacing", m.sample_spacing}, {"cap_reached", m.sample_cap_reached}};
+  j["face_count"] = m.face_count;
+  j["path_points"] = m.path_points;
+  return j;
+}
+
+/// \brief nlohmann's ADL hook, so that `nlohmann::json j = measures;` works.
+inline void to_json(nlohmann::json& j, const Coverage_measures& m) { j = to_json(m); }
+
+} // namespace CGAL_QD
+
+#endif // CGAL_QD_REPORT_JSON_H

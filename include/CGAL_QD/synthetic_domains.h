@@ -1,0 +1,224 @@
+// Copyright (c) 2026 CGAL_QD contributors.
+// SPDX-License-Identifier: LGPL-3.0-or-later
+#ifndef CGAL_QD_SYNTHETIC_DOMAINS_H
+#define CGAL_QD_SYNTHETIC_DOMAINS_H
+
+/// \file synthetic_domains.h
+/// The project's test domains, defined in code so that tests, benchmarks and
+/// examples agree on them exactly and the numbers quoted in DESIGN.md can be
+/// reproduced. Every function returns a validated, oriented domain (outer ring
+/// counterclockwise, holes clockwise). Circles are regular polygons with a
+/// vertex at angle 0, like the Python prototype's.
+
+#include <CGAL_QD/default_types.h>
+#include <CGAL_QD/exceptions.h>
+#include <CGAL_QD/mesh_polygon_domain.h>
+#include <CGAL_QD/polygon_domain.h>
+
+#include <cmath>
+#include <cstddef>
+#include <string>
+#include <vector>
+
+namespace CGAL_QD {
+
+namespace internal {
+
+/// Regular n-gon inscribed in the circle of centre (cx, cy) and radius r,
+/// counterclockwise, first vertex at angle `phase`.
+inline std::vector<Point_2> circle_ring(double cx, double cy, double r, std::size_t n, double phase = 0)
+{
+  std::vector<Point_2> ring;
+  ring.reserve(n);
+  const double pi = std::acos(-1.0);
+  for (std::size_t i = 0; i < n; ++i) {
+    const double t = phase + 2 * pi * static_cast<double>(i) / static_cast<double>(n);
+    ring.emplace_back(cx + r * std::cos(t), cy + r * std::sin(t));
+  }
+  return ring;
+}
+
+/// Ellipse with semi-axes a, b, its a-axis rotated by `angle`, as an n-gon.
+inline std::vector<Point_2> ellipse_ring(double cx, double cy, double a, double b, double angle, std::size_t n)
+{
+  std::vector<Point_2> ring;
+  ring.reserve(n);
+  const double pi = std::acos(-1.0), c = std::cos(angle), s = std::sin(angle);
+  for (std::size_t i = 0; i < n; ++i) {
+    const double t = 2 * pi * static_cast<double>(i) / static_cast<double>(n);
+    const double x = a * std::cos(t), y = b * std::sin(t);
+    ring.emplace_back(cx + c * x - s * y, cy + s * x + c * y);
+  }
+  return ring;
+}
+
+inline void check_segments(std::size_t n, const char* who)
+{
+  if (n < 3) throw invalid_argument(std::string(who) + ": a circle needs at least 3 segments");
+}
+
+inline Polygon_domain validated(Polygon_domain d)
+{
+  validate_and_orient(d);
+  return d;
+}
+
+} // namespace internal
+
+/// \brief The paper's three-hole domain, identical to the prototype's
+/// (reference/qd.py): the square [0,10]² with round holes of centre (3,3)
+/// radius 1.2, centre (7,3.5) radius 1.0 and centre (5,7.5) radius 1.3, each
+/// circle a regular polygon with `segments_per_circle` sides.
+/// Expected with an SPD coefficient matrix: 4 simple zeros, 6 strip cells.
+inline Polygon_domain three_hole_donut(std::size_t segments_per_circle = 96)
+{
+  internal::check_segments(segments_per_circle, "three_hole_donut");
+  Polygon_domain d;
+  d.outer = {Point_2(0, 0), Point_2(10, 0), Point_2(10, 10), Point_2(0, 10)};
+  d.holes.push_back(internal::circle_ring(3.0, 3.0, 1.2, segments_per_circle));
+  d.holes.push_back(internal::circle_ring(7.0, 3.5, 1.0, segments_per_circle));
+  d.holes.push_back(internal::circle_ring(5.0, 7.5, 1.3, segments_per_circle));
+  return internal::validated(std::move(d));
+}
+
+/// \brief A non-convex domain with four holes of mixed shapes, in the spirit of
+/// the paper's Fig. 13 ("monster") domain.
+///
+/// Outer ring: the L-shape (0,0) (12,0) (12,5) (6,5) (6,10) (0,10), whose
+/// re-entrant corner at (6,5) is where harmonic functions are singular.
+/// Holes: a circle centre (2.5,2.5) radius 1; a circle centre (9.5,2.5) radius
+/// 1.2; a regular hexagon centre (3,7.5) circumradius 1.2 (convex polygon); a
+/// five-pointed star centre (6,2.5), outer radius 1.3, inner radius 0.6
+/// (non-convex). Circles have `segments_per_circle` sides.
+/// Expected with an SPD coefficient matrix: 2·4−2 = 6 simple zeros.
+inline Polygon_domain four_hole_domain(std::size_t segments_per_circle = 64)
+{
+  internal::check_segments(segments_per_circle, "four_hole_domain");
+  Polygon_domain d;
+  d.outer = {Point_2(0, 0), Point_2(12, 0), Point_2(12, 5), Point_2(6, 5), Point_2(6, 10), Point_2(0, 10)};
+  d.holes.push_back(internal::circle_ring(2.5, 2.5, 1.0, segments_per_circle));
+  d.holes.push_back(internal::circle_ring(9.5, 2.5, 1.2, segments_per_circle));
+  d.holes.push_back(internal::circle_ring(3.0, 7.5, 1.2, 6));
+  const double pi = std::acos(-1.0);
+  std::vector<Point_2> star;
+  for (int i = 0; i < 10; ++i) {
+    const double r = i % 2 == 0 ? 1.3 : 0.6;
+    const double t = pi / 2 + i * pi / 5;
+    star.emplace_back(6.0 + r * std::cos(t), 2.5 + r * std::sin(t));
+  }
+  d.holes.push_back(star);
+  return internal::validated(std::move(d));
+}
+
+/// \brief A convex outer polygon with five holes.
+///
+/// Outer ring: the heptagon (0,1) (4,0) (11,0) (14,4) (13,9) (6,11) (1,8).
+/// Holes: circles centre (3.5,3) radius 1, centre (10,2.8) radius 1.1 and
+/// centre (7,5.5) radius 1.2; an ellipse centre (3.5,7) semi-axes 1.4 and 0.7
+/// rotated by 30°; an ellipse centre (10.8,7) semi-axes 1.5 and 0.8 rotated by
+/// −20°. Circles and ellipses have `segments_per_circle` sides.
+/// Expected with an SPD coefficient matrix: 2·5−2 = 8 simple zeros.
+inline Polygon_domain five_hole_domain(std::size_t segments_per_circle = 64)
+{
+  internal::check_segments(segments_per_circle, "five_hole_domain");
+  const double pi = std::acos(-1.0);
+  Polygon_domain d;
+  d.outer = {Point_2(0, 1), Point_2(4, 0), Point_2(11, 0), Point_2(14, 4),
+             Point_2(13, 9), Point_2(6, 11), Point_2(1, 8)};
+  d.holes.push_back(internal::circle_ring(3.5, 3.0, 1.0, segments_per_circle));
+  d.holes.push_back(internal::circle_ring(10.0, 2.8, 1.1, segments_per_circle));
+  d.holes.push_back(internal::circle_ring(7.0, 5.5, 1.2, segments_per_circle));
+  d.holes.push_back(internal::ellipse_ring(3.5, 7.0, 1.4, 0.7, pi / 6, segments_per_circle));
+  d.holes.push_back(internal::ellipse_ring(10.8, 7.0, 1.5, 0.8, -pi / 9, segments_per_circle));
+  return internal::validated(std::move(d));
+}
+
+/// \brief The annulus r1 < |p| < r2 around the origin, both circles n-gons
+/// (a one-hole domain: one holomorphic form, all leaves closed).
+inline Polygon_domain annulus(double r1, double r2, std::size_t n = 96)
+{
+  if (!(r1 > 0 && r2 > r1 && std::isfinite(r2)))
+    throw invalid_argument("annulus: need 0 < r1 < r2, got r1 = " + std::to_string(r1) + ", r2 = " + std::to_string(r2));
+  internal::check_segments(n, "annulus");
+  Polygon_domain d;
+  d.outer = internal::circle_ring(0, 0, r2, n);
+  d.holes.push_back(internal::circle_ring(0, 0, r1, n));
+  return internal::validated(std::move(d));
+}
+
+/// \brief The disk |p| < r around the origin as an n-gon (a simply connected domain).
+inline Polygon_domain disk(double r, std::size_t n = 96)
+{
+  if (!(r > 0 && std::isfinite(r))) throw invalid_argument("disk: the radius must be positive, got " + std::to_string(r));
+  internal::check_segments(n, "disk");
+  Polygon_domain d;
+  d.outer = internal::circle_ring(0, 0, r, n);
+  return internal::validated(std::move(d));
+}
+
+/// \brief The rectangle [0,a] × [0,b] (four convex corners: the case that needs
+/// the boundary-triangle split).
+inline Polygon_domain rectangle(double a, double b)
+{
+  if (!(a > 0 && b > 0 && std::isfinite(a) && std::isfinite(b)))
+    throw invalid_argument("rectangle: the sides must be positive, got " + std::to_string(a) + " x " + std::to_string(b));
+  Polygon_domain d;
+  d.outer = {Point_2(0, 0), Point_2(a, 0), Point_2(a, b), Point_2(0, b)};
+  return internal::validated(std::move(d));
+}
+
+/// \brief The planar outline of `terrain_with_three_lakes()`: the rectangle
+/// [0,100] × [0,80] (metres) with three lakes, an ellipse centre (28,30)
+/// semi-axes 10 and 6 rotated by 25°, a lobed lake centre (70,24) with radius
+/// 7·(1 + 0.18·cos 3t) and an ellipse centre (55,60) semi-axes 11 and 5
+/// rotated by −10°; lake shores have 72 vertices.
+inline Polygon_domain terrain_three_lakes_domain()
+{
+  const double pi = std::acos(-1.0);
+  Polygon_domain d;
+  d.outer = {Point_2(0, 0), Point_2(100, 0), Point_2(100, 80), Point_2(0, 80)};
+  d.holes.push_back(internal::ellipse_ring(28, 30, 10, 6, 25 * pi / 180, 72));
+  std::vector<Point_2> lobed;
+  for (int i = 0; i < 72; ++i) {
+    const double t = 2 * pi * i / 72.0;
+    const double r = 7 * (1 + 0.18 * std::cos(3 * t));
+    lobed.emplace_back(70 + r * std::cos(t), 24 + r * std::sin(t));
+  }
+  d.holes.push_back(lobed);
+  d.holes.push_back(internal::ellipse_ring(55, 60, 11, 5, -10 * pi / 180, 72));
+  return internal::validated(std::move(d));
+}
+
+/// \brief Height (metres) of `terrain_with_three_lakes()` at (x, y): three
+/// Gaussian hills of heights 24, 18 and 12 m (standard deviations 16, 12 and
+/// 9 m) at (15,65), (85,55) and (45,15), plus a gentle tilt of 0.05 rising
+/// towards +x. Relief of about 25 % of the 100 m extent: enough for the
+/// surface metric to differ clearly from the plane. The lake shores are not
+/// level; this is a test surface, not a hydrological model.
+inline double terrain_three_lakes_height(double x, double y)
+{
+  auto hill = [x, y](double cx, double cy, double h, double s) {
+    const double dx = x - cx, dy = y - cy;
+    return h * std::exp(-(dx * dx + dy * dy) / (2 * s * s));
+  };
+  return hill(15, 65, 24, 16) + hill(85, 55, 18, 12) + hill(45, 15, 12, 9) + 0.05 * x;
+}
+
+/// \brief A terrain with three lakes: `terrain_three_lakes_domain()` meshed
+/// with about `target_faces` triangles and lifted to z =
+/// `terrain_three_lakes_height(x, y)`. A surface in 3D with four boundary loops.
+inline Surface_mesh terrain_with_three_lakes(std::size_t target_faces = 20000)
+{
+  Polygon_meshing_options opt;
+  opt.target_faces = target_faces;
+  Surface_mesh mesh = mesh_polygon_domain(terrain_three_lakes_domain(), opt);
+  for (const auto v : mesh.vertices()) {
+    const Point_3& p = mesh.point(v);
+    mesh.point(v) = Point_3(p.x(), p.y(), terrain_three_lakes_height(p.x(), p.y()));
+  }
+  return mesh;
+}
+
+} // namespace CGAL_QD
+
+#endif // CGAL_QD_SYNTHETIC_DOMAINS_H

@@ -1,0 +1,157 @@
+// Copyright (c) 2026 CGAL_QD contributors.
+// SPDX-License-Identifier: LGPL-3.0-or-later
+#ifndef CGAL_QD_ZEROS_H
+#define CGAL_QD_ZEROS_H
+
+/// \file zeros.h
+/// Fifth stage: the zeros of a per-face field (a quadratic differential Phi, or a
+/// one-form), with their order.
+///
+/// Two independent tests, which must agree on parity:
+/// * sign monodromy: sqrt(Phi) is compared across each interior edge through the
+///   value dxi = sqrt(Phi)(e) of the shared edge in both faces (frame independent);
+///   an odd number of sign flips around a vertex makes it a branch point.
+/// * winding (the paper's angle-sum test, Algorithm 4, made frame independent): the
+///   argument of Phi(e, e) is followed around the fan; within a face it turns by
+///   twice the corner angle, across an edge by the jump between the two faces. The
+///   total is 2 pi (k + 2) for a zero of order k (the loop of values closes, so the
+///   total is an exact multiple of 2 pi on curved vertices too).
+///
+/// Corner artefacts (DESIGN.md §3): at a polygon corner of angle alpha, Phi behaves
+/// like z^(2 pi / alpha - 2) and the discrete field shows spurious zeros in the first
+/// rings next to the corner. A corner is not a zero in the conformal sense: such
+/// candidates within `corner_rings` rings of a boundary vertex whose angle differs from
+/// pi by more than `corner_angle_deg` are discarded and counted in the report.
+
+#include <CGAL_QD/internal/mesh_arrays.h>
+
+#include <cmath>
+#include <complex>
+#include <deque>
+#include <vector>
+
+namespace CGAL_QD {
+
+struct Zero {
+  int vertex = -1; ///< index in the mesh arrays
+  int order = 0;   ///< k: Phi ~ z^k dz^2 (a simple zero has order 1 and k+2 = 3 prongs)
+  bool monodromy_odd = false;
+};
+
+struct Zero_options {
+  /// power of the field: 2 for a quadratic differential, 1 for a one-form
+  int power = 2;
+  double corner_angle_deg = 30;
+  int corner_rings = 2;
+};
+
+struct Zeros {
+  std::vector<Zero> zeros;
+  std::vector<Zero> corner_artefacts; ///< discarded, next to sharp boundary corners
+  std::size_t parity_mismatches = 0;  ///< vertices where monodromy and winding disagree
+  int total_order() const {
+    int s = 0;
+    for (const Zero& z : zeros) s += z.order;
+    return s;
+  }
+};
+
+namespace internal {
+
+/// Value of the field (power p) on the oriented edge vector e of face f.
+inline Complex edge_value(const Mesh_arrays& A, const std::vector<Complex>& field, int f, const Vec3& e, int p) {
+  Complex c = A.in_frame(f, e);
+  return p == 2 ? field[f] * c * c : field[f] * c;
+}
+
+/// Sharp boundary corners: border vertices whose interior angle differs from pi.
+inline std::vector<char> sharp_corners(const Mesh_arrays& A, double angle_deg) {
+  std::vector<char> sharp(A.num_vertices(), 0);
+  for (int v = 0; v < A.num_vertices(); ++v) {
+    if (!A.on_border[v]) continue;
+    double ang = 0;
+    for (int f : A.vertex_faces[v]) ang += corner_angle(A, f, corner_of(A, f, v));
+    sharp[v] = std::abs(ang - M_PI) > angle_deg * M_PI / 180.0;
+  }
+  return sharp;
+}
+
+/// Vertices within `rings` edges of a marked vertex.
+inline std::vector<char> ring_neighbourhood(const Mesh_arrays& A, const std::vector<char>& seed, int rings) {
+  std::vector<int> depth(A.num_vertices(), -1);
+  std::deque<int> q;
+  for (int v = 0; v < A.num_vertices(); ++v)
+    if (seed[v]) { depth[v] = 0; q.push_back(v); }
+  std::vector<std::vector<int>> adj(A.num_vertices());
+  for (const auto& e : A.edge_vertices) { adj[e[0]].push_back(e[1]); adj[e[1]].push_back(e[0]); }
+  while (!q.empty()) {
+    int v = q.front(); q.pop_front();
+    if (depth[v] >= rings) continue;
+    for (int w : adj[v])
+      if (depth[w] < 0) { depth[w] = depth[v] + 1; q.push_back(w); }
+  }
+  std::vector<char> in(A.num_vertices(), 0);
+  for (int v = 0; v < A.num_vertices(); ++v) in[v] = depth[v] >= 0;
+  return in;
+}
+
+} // namespace internal
+
+/// Principal square root of Phi per face (the sign is chosen later, on a cut mesh).
+inline std::vector<std::complex<double>> principal_sqrt(const std::vector<std::complex<double>>& phi) {
+  std::vector<std::complex<double>> s(phi.size());
+  for (std::size_t f = 0; f < phi.size(); ++f) s[f] = std::sqrt(phi[f]);
+  return s;
+}
+
+/// \brief Finds the zeros of a per-face field (DESIGN.md §3). Interior vertices only:
+/// with vertical or horizontal boundaries the zeros are interior.
+inline Zeros find_zeros(const internal::Mesh_arrays& A, const std::vector<std::complex<double>>& field,
+                        const Zero_options& opt = {}) {
+  using namespace internal;
+  Zeros Z;
+  const int p = opt.power;
+  std::vector<Complex> root = p == 2 ? principal_sqrt(field) : field;
+  const std::vector<char> near_corner =
+      ring_neighbourhood(A, sharp_corners(A, opt.corner_angle_deg), opt.corner_rings);
+  for (int v = 0; v < A.num_vertices(); ++v) {
+    if (A.on_border[v]) continue;
+    Vertex_fan fan = vertex_fan(A, v);
+    const int n = int(fan.faces.size());
+    if (n < 3 || !fan.closed) continue;
+    double jumps = 0, angle_sum = 0;
+    int flips = 0;
+    bool zero_field = false;
+    for (int i = 0; i < n; ++i) {
+      int f = fan.faces[i], g = fan.faces[(i + 1) % n];
+      int k = corner_of(A, f, v);
+      angle_sum += corner_angle(A, f, k);
+      Vec3 e = A.position[A.corner[f][(k + 2) % 3]] - A.position[v]; // edge shared with g
+      Complex qf = edge_value(A, field, f, e, p), qg = edge_value(A, field, g, e, p);
+      if (std::abs(qf) == 0 || std::abs(qg) == 0) { zero_field = true; break; }
+      jumps += std::arg(qg / qf);
+      if (p == 2) {
+        Complex rf = edge_value(A, root, f, e, 1), rg = edge_value(A, root, g, e, 1);
+        if ((rf * std::conj(rg)).real() < 0) ++flips;
+      }
+    }
+    if (zero_field) continue;
+    // arg field(e, e) turns by p * (corner angle) inside each face and by the jump
+    // across each edge; around the closed fan the total is exactly 2 pi N, and N = k + p.
+    double w = (jumps + p * angle_sum) / (2 * M_PI) - p;
+    int order = int(std::lround(w));
+    bool odd = p == 2 ? (flips % 2 == 1) : false;
+    if (p == 2 && (order % 2 != 0) != odd) ++Z.parity_mismatches;
+    if (order == 0 && !odd) continue;
+    Zero z;
+    z.vertex = v;
+    z.order = order;
+    z.monodromy_odd = odd;
+    (near_corner[v] ? Z.corner_artefacts : Z.zeros).push_back(z);
+  }
+  return Z;
+}
+
+} // namespace CGAL_QD
+
+#endif // CGAL_QD_ZEROS_H

@@ -1,0 +1,577 @@
+// Copyright (c) 2026 CGAL_QD contributors.
+// SPDX-License-Identifier: LGPL-3.0-or-later
+//
+// Planar-domain input: readers (WKT, GeoJSON, CGAL text), validation, lon/lat
+// projection, meshing, and the synthetic test domains. Expected values are
+// computed here independently of the code under test (shoelace areas, an
+// equirectangular area estimate, boundary loops walked on the mesh).
+
+#include <CGAL_QD/exceptions.h>
+#include <CGAL_QD/geographic_projection.h>
+#include <CGAL_QD/mesh_polygon_domain.h>
+#include <CGAL_QD/polygon_domain.h>
+#include <CGAL_QD/synthetic_domains.h>
+
+#include <CGAL/IO/OFF.h>
+#include <CGAL/Polyhedron_3.h>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <iterator>
+#include <set>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace {
+
+using namespace CGAL_QD;
+
+const std::string test_data = CGAL_QD_TEST_DATA_DIR;
+const std::string examples_data = CGAL_QD_EXAMPLES_DATA_DIR;
+
+double shoelace(const std::vector<Point_2>& r)
+{
+  double a = 0;
+  for (std::size_t i = 0; i < r.size(); ++i) {
+    const Point_2& p = r[i];
+    const Point_2& q = r[(i + 1) % r.size()];
+    a += p.x() * q.y() - q.x() * p.y();
+  }
+  return 0.5 * a;
+}
+
+std::string slurp(const std::string& path)
+{
+  std::ifstream in(path, std::ios::binary);
+  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
+/// Rings of a CGAL polygon-with-holes text file, read with plain iostreams.
+std::vector<std::vector<Point_2>> read_rings_independently(const std::string& text)
+{
+  std::istringstream in(text);
+  std::vector<std::vector<Point_2>> rings;
+  auto ring = [&in]() {
+    std::size_t n = 0;
+    in >> n;
+    std::vector<Point_2> r;
+    for (std::size_t i = 0; i < n; ++i) {
+      double x, y;
+      in >> x >> y;
+      r.emplace_back(x, y);
+    }
+    return r;
+  };
+  rings.push_back(ring());
+  std::size_t holes = 0;
+  in >> holes;
+  for (std::size_t k = 0; k < holes; ++k) rings.push_back(ring());
+  return rings;
+}
+
+/// Boundary loops counted by walking border halfedges (not with the library).
+std::size_t count_boundary_loops(const Surface_mesh& m)
+{
+  std::set<Surface_mesh::Halfedge_index> seen;
+  std::size_t loops = 0;
+  for (auto h : m.halfedges()) {
+    if (!m.is_border(h) || seen.count(h)) continue;
+    ++loops;
+    auto c = h;
+    do {
+      seen.insert(c);
+      c = m.next(c);
+    } while (c != h);
+  }
+  return loops;
+}
+
+double mesh_area(const Surface_mesh& m)
+{
+  double a = 0;
+  for (auto f : m.faces()) {
+    auto h = m.halfedge(f);
+    const Point_3& p = m.point(m.source(h));
+    const Point_3& q = m.point(m.target(h));
+    const Point_3& r = m.point(m.target(m.next(h)));
+    a += 0.5 * ((q.x() - p.x()) * (r.y() - p.y()) - (r.x() - p.x()) * (q.y() - p.y()));
+  }
+  return a; // signed: positive only if every face is counterclockwise from +z
+}
+
+double max_edge_length(const Surface_mesh& m)
+{
+  double e = 0;
+  for (auto ed : m.edges()) {
+    auto h = m.halfedge(ed);
+    e = std::max(e, std::sqrt(CGAL::squared_distance(m.point(m.source(h)), m.point(m.target(h)))));
+  }
+  return e;
+}
+
+/// Faces with three boundary vertices and at least one interior edge (the
+/// configuration on which the harmonic forms vanish, DESIGN.md §3).
+std::size_t count_boundary_only_faces(const Surface_mesh& m)
+{
+  std::size_t bad = 0;
+  for (auto f : m.faces()) {
+    bool all_boundary = true, some_interior_edge = false;
+    for (auto h : CGAL::halfedges_around_face(m.halfedge(f), m)) {
+      all_boundary = all_boundary && m.is_border(m.target(h));
+      some_interior_edge = some_interior_edge || !m.is_border(m.opposite(h));
+    }
+    if (all_boundary && some_interior_edge) ++bad;
+  }
+  return bad;
+}
+
+bool all_faces_ccw(const Surface_mesh& m)
+{
+  for (auto f : m.faces()) {
+    auto h = m.halfedge(f);
+    const Point_3& p = m.point(m.source(h));
+    const Point_3& q = m.point(m.target(h));
+    const Point_3& r = m.point(m.target(m.next(h)));
+    if ((q.x() - p.x()) * (r.y() - p.y()) - (r.x() - p.x()) * (q.y() - p.y()) <= 0) return false;
+  }
+  return true;
+}
+
+/// Expects `f` to throw CGAL_QD::Error of kind invalid_input whose message
+/// contains `word`.
+template <class F>
+void expect_invalid(F f, const std::string& word)
+{
+  try {
+    f();
+    ADD_FAILURE() << "no exception; expected one mentioning '" << word << "'";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.kind(), Error_kind::invalid_input) << e.what();
+    EXPECT_NE(std::string(e.what()).find(word), std::string::npos)
+      << "message '" << e.what() << "' does not contain '" << word << "'";
+  }
+}
+
+// ------------------------------------------------------------------ CGAL text
+
+TEST(PolygonInput, PgnHolesReadOrientedAndMeshed)
+{
+  const Polygon_domain d = read_polygon_domain(test_data + "/pgn_holes.dat");
+  ASSERT_EQ(d.outer.size(), 6u);
+  ASSERT_EQ(d.holes.size(), 3u);
+  EXPECT_FALSE(d.projection);
+  EXPECT_GT(shoelace(d.outer), 0);
+  for (const auto& h : d.holes) {
+    EXPECT_EQ(h.size(), 3u);
+    EXPECT_LT(shoelace(h), 0);
+  }
+  const auto rings = read_rings_independently(slurp(test_data + "/pgn_holes.dat"));
+  ASSERT_EQ(rings.size(), 4u);
+  double holes = 0;
+  for (std::size_t k = 1; k < rings.size(); ++k) holes += std::abs(shoelace(rings[k]));
+  EXPECT_GT(holes, 0.0);
+  const double expected = 49.0 - holes;
+  EXPECT_NEAR(shoelace(d.outer), 49.0, 1e-12);
+  EXPECT_NEAR(d.area(), expected, 1e-12);
+
+  Polygon_meshing_options opt;
+  opt.max_edge = 0.4;
+  const Surface_mesh m = mesh_polygon_domain(d, opt);
+  EXPECT_TRUE(CGAL::is_triangle_mesh(m));
+  EXPECT_EQ(count_boundary_loops(m), 4u);
+  EXPECT_NEAR(mesh_area(m), expected, 1e-9 * expected);
+  EXPECT_TRUE(all_faces_ccw(m));
+  EXPECT_EQ(count_boundary_only_faces(m), 0u);
+  for (auto v : m.vertices()) EXPECT_EQ(m.point(v).z(), 0.0);
+}
+
+TEST(PolygonInput, OrientationIsFixedSilently)
+{
+  // pgn_holes.dat with every ring reversed (outer clockwise, holes counterclockwise).
+  const std::string text =
+    "6  6 9 8 6 7 1 3 0 0 4 1 7\n3\n3 4 4 4 5 1 5\n3 5 3 6 2 5 4\n3 4 2 3 3 3 2\n";
+  const Polygon_domain d = parse_cgal_polygon_with_holes(text);
+  EXPECT_GT(shoelace(d.outer), 0);
+  for (const auto& h : d.holes) EXPECT_LT(shoelace(h), 0);
+  const auto rings = read_rings_independently(text);
+  EXPECT_NEAR(d.area(), std::abs(shoelace(rings[0])) - std::abs(shoelace(rings[1])) - std::abs(shoelace(rings[2])) -
+                          std::abs(shoelace(rings[3])),
+              1e-12);
+  EXPECT_LT(shoelace(rings[0]), 0); // the input really was reversed
+}
+
+TEST(PolygonInput, CgalDemoSample2)
+{
+  const std::string text = slurp(test_data + "/sample_2.dat");
+  // Independent count of the holes: the token after the outer ring.
+  const std::size_t n_holes = read_rings_independently(text).size() - 1;
+  ASSERT_GT(n_holes, 0u);
+
+  const Polygon_domain d = read_polygon_domain(test_data + "/sample_2.dat");
+  EXPECT_EQ(d.holes.size(), n_holes);
+  Polygon_meshing_options opt;
+  opt.target_faces = 6000;
+  const Surface_mesh m = mesh_polygon_domain(d, opt);
+  EXPECT_EQ(count_boundary_loops(m), n_holes + 1);
+  EXPECT_NEAR(mesh_area(m), d.area(), 1e-9 * d.area());
+  EXPECT_EQ(count_boundary_only_faces(m), 0u);
+}
+
+TEST(PolygonInput, CgalTextWithoutHoleCountIsAPolygon)
+{
+  const Polygon_domain d = parse_cgal_polygon_with_holes("4 0 0 20 0 20 10 0 10");
+  EXPECT_TRUE(d.holes.empty());
+  EXPECT_NEAR(d.area(), 200.0, 1e-12);
+  expect_invalid([] { parse_cgal_polygon_with_holes("4 0 0 20 0 20"); }, "ends after");
+}
+
+// ------------------------------------------------------------------ meshing
+
+TEST(PolygonMeshing, MaxEdgeRespected)
+{
+  for (double L : {0.8, 0.25}) {
+    Polygon_meshing_options opt;
+    opt.max_edge = L;
+    const Surface_mesh m = mesh_polygon_domain(three_hole_donut(), opt);
+    EXPECT_LE(max_edge_length(m), L * (1 + 1e-9));
+    EXPECT_EQ(count_boundary_loops(m), 4u);
+    EXPECT_EQ(count_boundary_only_faces(m), 0u);
+  }
+  Polygon_meshing_options opt;
+  opt.max_edge = 0.5;
+  const Surface_mesh m = mesh_polygon_domain(four_hole_domain(), opt);
+  EXPECT_LE(max_edge_length(m), 0.5 * (1 + 1e-9));
+}
+
+TEST(PolygonMeshing, TargetFaceCount)
+{
+  for (std::size_t target : {2000u, 20000u}) {
+    for (const Polygon_domain& d : {three_hole_donut(), five_hole_domain(), rectangle(3, 1)}) {
+      Polygon_meshing_options opt;
+      opt.target_faces = target;
+      const Surface_mesh m = mesh_polygon_domain(d, opt);
+      const double ratio = double(m.number_of_faces()) / double(target);
+      EXPECT_GT(ratio, 1 / 1.5) << m.number_of_faces() << " faces for target " << target;
+      EXPECT_LT(ratio, 1.5) << m.number_of_faces() << " faces for target " << target;
+    }
+  }
+}
+
+TEST(PolygonMeshing, NoBoundaryOnlyFaceOnRectangleCorners)
+{
+  // Coarse and fine: at every corner the mesher leaves a triangle made of the
+  // corner and its two neighbours unless it is split.
+  for (double L : {2.0, 1.0, 0.5, 0.13}) {
+    Polygon_meshing_options opt;
+    opt.max_edge = L;
+    const Surface_mesh m = mesh_polygon_domain(rectangle(4, 2), opt);
+    EXPECT_EQ(count_boundary_only_faces(m), 0u) << "max_edge " << L;
+    EXPECT_LE(max_edge_length(m), L * (1 + 1e-9));
+    EXPECT_NEAR(mesh_area(m), 8.0, 1e-12);
+    // A corner vertex must have an interior neighbour.
+    for (auto v : m.vertices()) {
+      const Point_3& p = m.point(v);
+      const bool corner = (p.x() == 0 || p.x() == 4) && (p.y() == 0 || p.y() == 2);
+      if (!corner) continue;
+      bool interior_neighbour = false;
+      for (auto h : CGAL::halfedges_around_target(v, m))
+        interior_neighbour = interior_neighbour || !m.is_border(m.source(h));
+      EXPECT_TRUE(interior_neighbour) << "corner (" << p.x() << ", " << p.y() << ")";
+    }
+  }
+  for (const Polygon_domain& d : {disk(1, 12), annulus(1, 2, 16), four_hole_domain(), five_hole_domain()}) {
+    Polygon_meshing_options opt;
+    opt.target_faces = 1500;
+    EXPECT_EQ(count_boundary_only_faces(mesh_polygon_domain(d, opt)), 0u);
+  }
+}
+
+TEST(PolygonMeshing, GenericMeshAndBadOptions)
+{
+  CGAL::Polyhedron_3<Kernel> poly;
+  Polygon_meshing_options opt;
+  opt.max_edge = 1.0;
+  mesh_polygon_domain(rectangle(5, 3), poly, opt);
+  EXPECT_TRUE(poly.is_valid());
+  EXPECT_TRUE(CGAL::is_triangle_mesh(poly));
+  EXPECT_GT(poly.size_of_facets(), 15u);
+
+  auto bad_option = [](Polygon_meshing_options o) {
+    try {
+      mesh_polygon_domain(rectangle(1, 1), o);
+      return false;
+    } catch (const Error& e) {
+      return e.kind() == Error_kind::invalid_argument;
+    }
+  };
+  Polygon_meshing_options o;
+  o.max_edge = -1;
+  EXPECT_TRUE(bad_option(o));
+  o.max_edge = 1e-7; // 1e14 triangles: refused, not attempted
+  EXPECT_TRUE(bad_option(o));
+  o = Polygon_meshing_options();
+  o.angle_bound = 0.3;
+  EXPECT_TRUE(bad_option(o));
+}
+
+// ------------------------------------------------------------------ WKT / GeoJSON
+
+TEST(PolygonInput, WktParsesHolesAndMultipolygon)
+{
+  const Polygon_domain d =
+    parse_wkt("polygon Z ((0 0 1, 20 0 1, 20 10 1, 0 10 1, 0 0 1), (2 2 0, 2 4 0, 4 4 0, 4 2 0, 2 2 0))");
+  EXPECT_EQ(d.outer.size(), 4u); // closing vertex dropped
+  ASSERT_EQ(d.holes.size(), 1u);
+  EXPECT_NEAR(d.area(), 200.0 - 4.0, 1e-12);
+  EXPECT_LT(shoelace(d.holes[0]), 0);
+
+  const Polygon_domain m = parse_wkt("MULTIPOLYGON (((0 0, 20 0, 20 10, 0 10, 0 0)))");
+  EXPECT_NEAR(m.area(), 200.0, 1e-12);
+  expect_invalid([] { parse_wkt("MULTIPOLYGON (((0 0, 20 0, 20 10, 0 0)), ((30 0, 40 0, 40 10, 30 0)))"); },
+                 "exactly one polygon");
+  expect_invalid([] { parse_wkt("LINESTRING (0 0, 1 1)"); }, "not a polygon");
+  expect_invalid([] { parse_wkt("POLYGON ((0 0, 20 0, 20 10, 0 0)"); }, "WKT");
+  expect_invalid([] { parse_wkt("POLYGON ((0 0, 20 0, 20 10, 0 0)) trailing"); }, "after the polygon");
+  expect_invalid([] { parse_wkt("POLYGON ((0 0, 20 0, 0 0))"); }, "at least 3");
+  expect_invalid([] { parse_wkt("POLYGON ((0 0, 10 0, 20 0, 0 0))"); }, "zero area");
+}
+
+TEST(PolygonInput, WktRoundTripIsExact)
+{
+  for (const Polygon_domain& d : {three_hole_donut(), four_hole_domain(), five_hole_domain()}) {
+    const Polygon_domain back = parse_wkt(to_wkt(d));
+    EXPECT_EQ(back.outer, d.outer);
+    EXPECT_EQ(back.holes, d.holes);
+  }
+}
+
+TEST(PolygonInput, GeojsonRoundTripPlanar)
+{
+  // Small planar domain inside lon/lat range: the "crs" member written by
+  // to_geojson keeps it planar on reading.
+  Polygon_domain d = three_hole_donut(24);
+  const std::string text = to_geojson(d);
+  const Polygon_domain back = parse_geojson(text);
+  EXPECT_FALSE(back.projection);
+  EXPECT_EQ(back.outer, d.outer);
+  EXPECT_EQ(back.holes, d.holes);
+  // The same rings without the crs member are lon/lat by RFC 7946.
+  nlohmann::json j = nlohmann::json::parse(text);
+  j.erase("crs");
+  const Polygon_domain geo = parse_geojson(j.dump());
+  EXPECT_TRUE(geo.projection);
+  EXPECT_GT(geo.area(), 1e10); // 10 degrees squared is ~1e11 m^2
+  // ... unless the caller says no.
+  Polygon_read_options planar;
+  planar.geographic = Polygon_read_options::Geographic::no;
+  EXPECT_FALSE(parse_geojson(j.dump(), planar).projection);
+}
+
+TEST(PolygonInput, GeojsonGeometryKinds)
+{
+  const std::string ring = "[[[0,0],[100,0],[100,50],[0,50],[0,0]]]";
+  const std::string crs = R"("crs":{"type":"name","properties":{"name":"urn:ogc:def:crs:EPSG::2056"}})";
+  for (const std::string& text : {
+         "{\"type\":\"Polygon\",\"coordinates\":" + ring + "," + crs + "}",
+         "{\"type\":\"MultiPolygon\",\"coordinates\":[" + ring + "]," + crs + "}",
+         "{\"type\":\"Feature\",\"properties\":{},\"geometry\":{\"type\":\"Polygon\",\"coordinates\":" + ring + "}," + crs + "}",
+         "{\"type\":\"FeatureCollection\"," + crs + ",\"features\":[{\"type\":\"Feature\",\"geometry\":{\"type\":\"Point\",\"coordinates\":[1,2]}},"
+         "{\"type\":\"Feature\",\"geometry\":{\"type\":\"Polygon\",\"coordinates\":" + ring + "}}]}"}) {
+    const Polygon_domain d = parse_geojson(text);
+    EXPECT_FALSE(d.projection) << text;
+    EXPECT_NEAR(d.area(), 5000.0, 1e-9) << text;
+  }
+  // Out of lon/lat range without crs: planar.
+  EXPECT_FALSE(parse_geojson("{\"type\":\"Polygon\",\"coordinates\":[[[0,0],[500,0],[500,200],[0,0]]]}").projection);
+  expect_invalid([] { parse_geojson("{\"type\":\"Point\",\"coordinates\":[1,2]}"); }, "polygon");
+  expect_invalid([] { parse_geojson("{\"type\":\"Polygon\",\"coordinates\":[[[0,0],[1,0],[\"x\",1]]]}"); }, "position");
+  expect_invalid([] { parse_geojson("{\"type\": \"Polygon\", "); }, "GeoJSON");
+}
+
+// ------------------------------------------------------------------ lon/lat
+
+TEST(GeographicInput, FieldIsProjectedWithTrueArea)
+{
+  const std::string path = examples_data + "/field_lonlat.geojson";
+  const Polygon_domain d = read_polygon_domain(path);
+  ASSERT_TRUE(d.projection);
+  EXPECT_EQ(d.holes.size(), 2u);
+
+  // Independent estimate: local equirectangular projection on the mean sphere
+  // (R = 6371008.8 m) around the first vertex, shoelace in metres.
+  const nlohmann::json j = nlohmann::json::parse(slurp(path));
+  const nlohmann::json* poly = nullptr;
+  for (const auto& f : j["features"])
+    if (f["geometry"]["type"] == "Polygon") poly = &f["geometry"]["coordinates"];
+  ASSERT_NE(poly, nullptr);
+  const double R = 6371008.8, deg = std::acos(-1.0) / 180;
+  const double lon0 = (*poly)[0][0][0].get<double>(), lat0 = (*poly)[0][0][1].get<double>();
+  double expected = 0;
+  std::vector<Point_2> lonlat_vertices;
+  for (std::size_t r = 0; r < poly->size(); ++r) {
+    std::vector<Point_2> ring;
+    for (const auto& p : (*poly)[r]) {
+      const double lon = p[0].get<double>(), lat = p[1].get<double>();
+      lonlat_vertices.emplace_back(lon, lat);
+      ring.emplace_back(R * std::cos(lat0 * deg) * (lon - lon0) * deg, R * (lat - lat0) * deg);
+    }
+    expected += (r == 0 ? 1 : -1) * std::abs(shoelace(ring));
+  }
+  EXPECT_GT(expected, 5e4); // a field of some hectares, not of square degrees
+  EXPECT_NEAR(d.area(), expected, 0.01 * expected);
+
+  // Round trip through the projection.
+  for (const Point_2& p : lonlat_vertices) {
+    const Point_2 back = d.projection->inverse(d.projection->forward(p));
+    EXPECT_NEAR(back.x(), p.x(), 1e-9);
+    EXPECT_NEAR(back.y(), p.y(), 1e-9);
+  }
+  // Writers give back lon/lat, and reading that gives the same metres.
+  const Polygon_domain again = parse_geojson(to_geojson(d));
+  ASSERT_TRUE(again.projection);
+  ASSERT_EQ(again.outer.size(), d.outer.size());
+  for (std::size_t i = 0; i < d.outer.size(); ++i) {
+    EXPECT_NEAR(again.outer[i].x(), d.outer[i].x(), 1e-6);
+    EXPECT_NEAR(again.outer[i].y(), d.outer[i].y(), 1e-6);
+  }
+  const Polygon_domain from_wkt = parse_wkt(to_wkt(d)); // WKT: detected by looks_geographic
+  ASSERT_TRUE(from_wkt.projection);
+  EXPECT_NEAR(from_wkt.area(), d.area(), 1e-6 * d.area());
+
+  // The field meshes like any planar domain, in metres.
+  Polygon_meshing_options opt;
+  opt.max_edge = 15;
+  const Surface_mesh m = mesh_polygon_domain(d, opt);
+  EXPECT_EQ(count_boundary_loops(m), 3u);
+  EXPECT_LE(max_edge_length(m), 15 * (1 + 1e-9));
+}
+
+TEST(GeographicInput, ProjectionCopyMoveAndErrors)
+{
+  Geographic_projection a(8.5, 47.4);
+  const Point_2 p = a.forward(8.51, 47.41);
+  // 0.01 degree of longitude at 47.4 N is about 754 m, of latitude about 1112 m.
+  EXPECT_NEAR(p.x(), 754, 3);
+  EXPECT_NEAR(p.y(), 1112, 3);
+  Geographic_projection b(a);
+  Geographic_projection c(std::move(a));
+  Geographic_projection d(0, 0);
+  d = b;
+  for (const Geographic_projection* g : {&b, &c, &d}) {
+    const Point_2 q = g->forward(8.51, 47.41);
+    EXPECT_EQ(q, p);
+  }
+  EXPECT_NE(b.description().find("transverse Mercator"), std::string::npos);
+  EXPECT_THROW(Geographic_projection(200, 10), Error);
+  EXPECT_THROW(Geographic_projection(0, 90), Error);
+
+  EXPECT_TRUE(looks_geographic({Point_2(8.5, 47.4), Point_2(8.51, 47.41)}));
+  EXPECT_FALSE(looks_geographic({Point_2(0, 0), Point_2(4, 3)}));     // a room in metres
+  EXPECT_FALSE(looks_geographic({Point_2(8.5, 47.4), Point_2(18.5, 47.4)})); // 10 degrees wide
+  EXPECT_FALSE(looks_geographic({Point_2(8.5, 147.4), Point_2(8.6, 147.5)})); // latitude > 90
+  EXPECT_FALSE(looks_geographic({Point_2(0, 0), Point_2(0, 0), Point_2(std::nan(""), 1)}));
+
+  Polygon_read_options yes;
+  yes.geographic = Polygon_read_options::Geographic::yes;
+  expect_invalid([&] { parse_wkt("POLYGON ((0 0, 500 0, 500 100, 0 0))", yes); }, "longitude/latitude");
+  EXPECT_TRUE(parse_wkt("POLYGON ((1 1, 1.01 1, 1.01 1.01, 1 1))", yes).projection);
+  EXPECT_TRUE(parse_wkt("SRID=4326;POLYGON ((1 1, 1.01 1, 1.01 1.01, 1 1))").projection);
+  EXPECT_FALSE(parse_wkt("SRID=2056;POLYGON ((8.5 47.4, 8.51 47.4, 8.51 47.41, 8.5 47.4))").projection);
+}
+
+// ------------------------------------------------------------------ bad input
+
+TEST(PolygonInput, BadFilesGiveClearErrors)
+{
+  const std::string bad = test_data + "/bad/";
+  expect_invalid([&] { read_polygon_domain(bad + "empty.wkt"); }, "empty");
+  expect_invalid([&] { read_polygon_domain(bad + "garbage.wkt"); }, "WKT");
+  expect_invalid([&] { read_polygon_domain(bad + "nan.wkt"); }, "NaN");
+  expect_invalid([&] { read_polygon_domain(bad + "self_intersecting.wkt"); }, "self-intersects");
+  expect_invalid([&] { read_polygon_domain(bad + "hole_crosses_outer.wkt"); }, "crosses the outer ring");
+  expect_invalid([&] { read_polygon_domain(bad + "holes_touch.wkt"); }, "hole 1 touches hole 2");
+  expect_invalid([&] { read_polygon_domain(bad + "hole_outside.wkt"); }, "outside the outer ring");
+  expect_invalid([&] { read_polygon_domain(bad + "two_polygons.geojson"); }, "exactly one polygon");
+  expect_invalid([&] { read_polygon_domain(bad + "does_not_exist.wkt"); }, "cannot open");
+  // Messages start with the path, so the CLI can print them as they are.
+  try {
+    read_polygon_domain(bad + "nan.wkt");
+  } catch (const Error& e) {
+    EXPECT_EQ(std::string(e.what()).rfind(bad + "nan.wkt: ", 0), 0u) << e.what();
+    EXPECT_NE(std::string(e.what()).find("outer ring, vertex 4"), std::string::npos) << e.what();
+  }
+}
+
+TEST(PolygonInput, ValidationCases)
+{
+  const std::string sq = "(0 0, 10 0, 10 10, 0 10, 0 0)";
+  expect_invalid([&] { parse_wkt("POLYGON (" + sq + ", (2 2, 4 2, 4 4, 2 4, 2 2), (4 4, 6 4, 6 6, 4 6, 4 4))"); },
+                 "touches");                                                   // holes share a corner
+  expect_invalid([&] { parse_wkt("POLYGON (" + sq + ", (0 2, 3 2, 3 4, 0 2))"); }, "touches the outer ring");
+  expect_invalid([&] { parse_wkt("POLYGON (" + sq + ", (1 1, 9 1, 9 9, 1 9, 1 1), (3 3, 5 3, 5 5, 3 3))"); },
+                 "inside hole 1");                                             // nested
+  expect_invalid([&] { parse_wkt("POLYGON ((0 0, 10 0, 10 10, 5 0, 0 10, 0 0))"); }, "self-intersects"); // pinch
+  expect_invalid([&] { parse_wkt("POLYGON ((0 0, 10 0, 10 10, 10 5, 10 12, 0 10, 0 0))"); }, "folds back");
+  expect_invalid([&] { parse_wkt("POLYGON (" + sq + ", (2 2, 4 4, 4 2, 2 4, 2 2))"); }, "hole 1 self-intersects");
+  expect_invalid([&] { parse_wkt("POLYGON ((0 0, 10 0, inf 10, 0 0))"); }, "finite");
+  // Duplicates and a missing closing vertex are fine.
+  const Polygon_domain d = parse_wkt("POLYGON ((0 0, 10 0, 10 0, 10 10, 0 10))");
+  EXPECT_EQ(d.outer.size(), 4u);
+  // validate_and_orient on a hand-made domain.
+  Polygon_domain h;
+  h.outer = {Point_2(0, 0), Point_2(0, 10), Point_2(10, 10), Point_2(10, 0)};
+  validate_and_orient(h);
+  EXPECT_GT(shoelace(h.outer), 0);
+  Polygon_domain crossing = h;
+  crossing.holes.push_back({Point_2(5, 5), Point_2(15, 5), Point_2(15, 6)});
+  expect_invalid([&] { mesh_polygon_domain(crossing); }, "hole 1 crosses the outer ring");
+}
+
+// ------------------------------------------------------------------ synthetic domains and files
+
+TEST(SyntheticDomains, GeometryAsDocumented)
+{
+  const double pi = std::acos(-1.0);
+  auto ngon_area = [pi](double r, std::size_t n) { return 0.5 * double(n) * r * r * std::sin(2 * pi / double(n)); };
+  const Polygon_domain donut = three_hole_donut();
+  ASSERT_EQ(donut.holes.size(), 3u);
+  EXPECT_EQ(donut.holes[0].size(), 96u);
+  EXPECT_NEAR(donut.area(), 100 - ngon_area(1.2, 96) - ngon_area(1.0, 96) - ngon_area(1.3, 96), 1e-9);
+  EXPECT_EQ(four_hole_domain().holes.size(), 4u);
+  EXPECT_EQ(five_hole_domain().holes.size(), 5u);
+  EXPECT_NEAR(annulus(1, 2, 64).area(), ngon_area(2, 64) - ngon_area(1, 64), 1e-9);
+  EXPECT_NEAR(disk(3, 40).area(), ngon_area(3, 40), 1e-9);
+  EXPECT_NEAR(rectangle(3, 2).area(), 6, 1e-12);
+  EXPECT_THROW(annulus(2, 1, 10), Error);
+
+  const Surface_mesh t = terrain_with_three_lakes(3000);
+  EXPECT_EQ(count_boundary_loops(t), 4u);
+  double zmin = 1e9, zmax = -1e9;
+  for (auto v : t.vertices()) {
+    zmin = std::min(zmin, t.point(v).z());
+    zmax = std::max(zmax, t.point(v).z());
+  }
+  EXPECT_GT(zmax - zmin, 15.0); // tens of percent of the 100 m extent
+  EXPECT_LT(zmax - zmin, 40.0);
+}
+
+TEST(SyntheticDomains, ExampleFilesMatchTheirGenerators)
+{
+  const Polygon_domain donut = read_polygon_domain(examples_data + "/three_hole_donut.wkt");
+  EXPECT_EQ(donut.outer, three_hole_donut().outer);
+  EXPECT_EQ(donut.holes, three_hole_donut().holes);
+  EXPECT_EQ(read_polygon_domain(examples_data + "/four_hole_domain.wkt").holes, four_hole_domain().holes);
+  EXPECT_EQ(read_polygon_domain(examples_data + "/five_hole_domain.wkt").holes, five_hole_domain().holes);
+  Surface_mesh terrain;
+  ASSERT_TRUE(CGAL::IO::read_OFF(examples_data + "/terrain_three_lakes.off", terrain));
+  EXPECT_GT(terrain.number_of_faces(), 6000u);
+  EXPECT_LT(terrain.number_of_faces(), 10000u);
+  EXPECT_EQ(count_boundary_loops(terrain), 4u);
+}
+
+} // namespace
