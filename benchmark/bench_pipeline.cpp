@@ -23,6 +23,7 @@
 //
 // Usage: bench_pipeline [--max-faces N] [--quick] [--sizes a,b,c]
 //                       [--domain donut|terrain|all] [--segments K] [--no-fork]
+//                       [--repeat R]
 
 #include <CGAL_QD/cotangent_laplacian.h>
 #include <CGAL_QD/decompose_surface.h>
@@ -36,6 +37,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -259,6 +261,35 @@ Result run_case_forked(const std::string& domain, std::size_t target, std::size_
   return r;
 }
 
+// The fastest of repeated runs, time by time (each stage separately); the peak
+// memory is the largest; counts and errors are those of the first run, and a
+// differing count in a later run is reported as an error.
+Result best_of(const std::vector<Result>& runs) {
+  Result b = runs.front();
+  auto lower = [](double& x, double y) {
+    if (y >= 0 && (x < 0 || y < x)) x = y;
+  };
+  for (std::size_t k = 1; k < runs.size(); ++k) {
+    const Result& r = runs[k];
+    lower(b.t_mesh, r.t_mesh);
+    lower(b.t_index, r.t_index);
+    lower(b.t_weights, r.t_weights);
+    lower(b.t_factor, r.t_factor);
+    lower(b.t_solve, r.t_solve);
+    lower(b.t_decompose, r.t_decompose);
+    b.peak_mb = std::max(b.peak_mb, r.peak_mb);
+    for (auto& st : b.stages)
+      for (const auto& rs : r.stages)
+        if (rs.first == st.first) lower(st.second, rs.second);
+    if (b.error.empty() && !r.error.empty()) b.error = "run " + std::to_string(k + 1) + ": " + r.error;
+    if (b.error.empty() && (r.zeros != b.zeros || r.cells != b.cells || r.faces != b.faces))
+      b.error = "runs differ: run 1 gave " + std::to_string(b.zeros) + " zeros / " + std::to_string(b.cells) +
+                " cells, run " + std::to_string(k + 1) + " gave " + std::to_string(r.zeros) + " / " +
+                std::to_string(r.cells);
+  }
+  return b;
+}
+
 // ------------------------------------------------------------------ tables
 
 // Three significant digits without exponent notation (0.000412, 0.0412, 4.12, 41.2, 412).
@@ -341,13 +372,14 @@ void print_tables(const std::vector<Result>& results) {
 [[noreturn]] void usage(const char* argv0, int code) {
   (code == 0 ? std::cout : std::cerr)
       << "usage: " << argv0
-      << " [--max-faces N] [--quick] [--sizes a,b,...] [--domain donut|terrain|all] [--segments K] [--no-fork]\n"
+      << " [--max-faces N] [--quick] [--sizes a,b,...] [--domain donut|terrain|all] [--segments K] [--no-fork] [--repeat R]\n"
          "  --max-faces N  only sizes with at most N target faces (default 1000000)\n"
          "  --quick        only the 10k size\n"
          "  --sizes LIST   explicit comma-separated target face counts (default 10000,100000,1000000)\n"
          "  --domain D     donut, terrain or all (default all)\n"
          "  --segments K   sides of each hole polygon of the donut (default 96, the paper's)\n"
-         "  --no-fork      run every case in this process (peak RSS is then cumulative)\n";
+         "  --no-fork      run every case in this process (peak RSS is then cumulative)\n"
+         "  --repeat R     run every case R times and report the fastest time of each stage (default 1)\n";
   std::exit(code);
 }
 
@@ -359,6 +391,7 @@ int main(int argc, char** argv) {
   std::vector<std::size_t> sizes = {10000, 100000, 1000000};
   std::string domain = "all";
   bool use_fork = true;
+  int repeat = 1;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     auto next = [&]() -> std::string {
@@ -371,6 +404,7 @@ int main(int argc, char** argv) {
       else if (a == "--segments") segments = std::stoull(next());
       else if (a == "--domain") domain = next();
       else if (a == "--no-fork") use_fork = false;
+      else if (a == "--repeat") repeat = std::max(1, std::stoi(next()));
       else if (a == "--sizes") {
         sizes.clear();
         std::istringstream s(next());
@@ -393,7 +427,10 @@ int main(int argc, char** argv) {
   for (const std::string& d : domains)
     for (std::size_t n : sizes) {
       if (n > max_faces) continue;
-      results.push_back(use_fork ? run_case_forked(d, n, segments) : run_case(d, n, segments));
+      std::vector<Result> runs;
+      for (int k = 0; k < repeat; ++k)
+        runs.push_back(use_fork ? run_case_forked(d, n, segments) : run_case(d, n, segments));
+      results.push_back(best_of(runs));
     }
   print_tables(results);
 

@@ -3,6 +3,7 @@
 // Exit codes: 0 success; 1 unexpected internal error; 2 invalid input; 3 unsupported
 // topology (e.g. a sphere); 4 numerical failure; 5 invalid argument; 105-109 command
 // line syntax errors (CLI11).
+#include "analysis_report.h"
 #include "domain_input.h"
 #include "report_json.h"
 
@@ -13,7 +14,10 @@
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
+#include <cmath>
 #include <cstdio>
+#include <fstream>
+#include <sstream>
 #include <iostream>
 
 namespace {
@@ -56,6 +60,47 @@ int run_mesh(const std::string& input, const Input_options& opt, const std::stri
   return 0;
 }
 
+int run_analyze(const std::string& input, const Input_options& opt, bool json, const std::string& svg,
+                const std::string& report, const std::string& phi_coefficients) {
+  Loaded_domain d = load_domain(input, opt);
+  CGAL_QD::Decomposition_options o;
+  o.progress = [](const std::string& stage) { std::cerr << "cgal_qd: " << stage << "\n"; };
+  if (!phi_coefficients.empty()) {
+    std::vector<double> v;
+    std::stringstream ss(phi_coefficients);
+    std::string item;
+    while (std::getline(ss, item, ',')) {
+      try { v.push_back(std::stod(item)); } catch (...) {
+        throw CGAL_QD::invalid_argument("--phi-coefficients: '" + item + "' is not a number");
+      }
+    }
+    const int n = int(std::lround(std::sqrt(double(v.size()))));
+    if (n * n != int(v.size()) || n == 0)
+      throw CGAL_QD::invalid_argument("--phi-coefficients needs n*n comma-separated numbers (row-major C)");
+    o.phi.coefficients = Eigen::Map<Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(v.data(), n, n);
+  }
+  auto S = CGAL_QD::decompose_surface(d.mesh, o);
+  nlohmann::json j = analysis_json(d.mesh, S);
+  j["input"] = input;
+  if (!svg.empty()) write_analysis_svg(svg, S);
+  if (!report.empty()) {
+    std::ofstream os(report);
+    if (!os) throw CGAL_QD::invalid_argument("cannot write '" + report + "'");
+    os << j.dump(2) << "\n";
+  }
+  if (json) {
+    std::cout << j.dump(2) << "\n";
+  } else {
+    std::cout << "class " << j["topology"]["class"].get<std::string>() << ", " << S.zeros.zeros.size() << " zeros, "
+              << S.critical.trajectories.size() << " critical trajectories, " << S.cells.cells.size() << " cells\n";
+    for (const auto& c : j["cells"])
+      std::cout << "  " << c["kind"].get<std::string>() << " area " << c["area"].get<double>() << "\n";
+    if (j.contains("warnings"))
+      for (const auto& w : j["warnings"]) std::cout << "warning: " << w.get<std::string>() << "\n";
+  }
+  return 0;
+}
+
 } // namespace
 
 int main(int argc, char** argv) {
@@ -73,10 +118,20 @@ int main(int argc, char** argv) {
   add_input_options(mesh, input, in_opt);
   mesh->add_option("-o,--output", output, "output mesh (.off .obj .ply .stl)")->required();
 
+  std::string svg, report, phi_coefficients;
+  CLI::App* analyze = app.add_subcommand("analyze", "zeros, critical trajectories and cells of the quadratic differential");
+  add_input_options(analyze, input, in_opt);
+  analyze->add_flag("--json", json, "print the report as JSON");
+  analyze->add_option("--svg", svg, "write a picture: domain, cells, critical graph, zeros");
+  analyze->add_option("--report", report, "write the JSON report to a file");
+  analyze->add_option("--phi-coefficients", phi_coefficients,
+                      "multiply-connected: symmetric matrix C of Phi = sum C_ij zeta_i zeta_j, row-major, comma-separated");
+
   CLI11_PARSE(app, argc, argv);
   try {
     if (info->parsed()) return run_info(input, in_opt, json);
     if (mesh->parsed()) return run_mesh(input, in_opt, output);
+    if (analyze->parsed()) return run_analyze(input, in_opt, json, svg, report, phi_coefficients);
   } catch (const CGAL_QD::Error& e) {
     std::cerr << "cgal_qd: error: " << e.what() << "\n";
     return e.exit_code();

@@ -24,7 +24,9 @@ function(cgal_qd_add_test name)
 endfunction()
 
 cgal_qd_add_test(test_input test_input.cpp test_polygon_input.cpp)
+cgal_qd_add_test(test_decomposition test_forms.cpp test_decomposition.cpp)
 cgal_qd_add_test(test_measures test_measures.cpp)
+cgal_qd_add_test(test_boustrophedon test_boustrophedon.cpp)
 
 # The command-line program's behaviour on good and bad input (exit codes, messages).
 add_test(NAME cli_bad_input COMMAND ${CMAKE_COMMAND}

@@ -21,11 +21,14 @@
 ///
 /// Lanes. Lanes are parallel to the sweep line, on one lattice x = x_min + c + 2δk
 /// for the whole domain (so that lanes of neighbouring cells continue each other's
-/// spacing), plus one lane at each end of a cell where the clearance, not the sweep
-/// line, limits the cell (so the tool reaches the boundary there). Each lane is the
-/// part of the line inside the cell at distance ≥ c (the clearance) from the whole
-/// boundary, computed exactly as the complement of the stadiums of radius c around
-/// the boundary edges, so the path never comes closer than c to the boundary.
+/// spacing). Each lane is the part of the line inside the cell at distance ≥ c_l
+/// from the whole boundary, computed exactly as the complement of the stadiums of
+/// radius c_l around the boundary edges, so the path never comes closer than the
+/// clearance c to the boundary. With the headland pass (default) c_l = c + δ: the
+/// headland sweeps everything within c + δ of the boundary, and lanes ending on
+/// that line leave no cusp outside it. Without it c_l = c, and a lane is added at
+/// each end of a cell that the clearance (not the sweep line) limits, so that the
+/// tool reaches the boundary there.
 ///
 /// Headland. With `perimeter_pass` the path first follows the inward offset of
 /// every ring at distance c (CGAL's straight-skeleton offset: mitred, so it lies
@@ -112,6 +115,9 @@ public:
   Boustrophedon_planner(std::vector<std::vector<P2>> rings, double radius, const Boustrophedon_options& opt)
     : rings_(std::move(rings)), delta_(radius), perimeter_(opt.perimeter_pass) {
     clearance_ = opt.clearance < 0 ? radius : opt.clearance;
+    // the headland pass sweeps everything within c + δ of the boundary, so the
+    // lanes need to come only that close (less overlap, same coverage)
+    lane_clearance_ = perimeter_ ? clearance_ + radius : clearance_;
     spacing_ = opt.lane_spacing > 0 ? opt.lane_spacing : 2 * radius;
     for (const auto& r : rings_)
       for (std::size_t i = 0; i < r.size(); ++i) {
@@ -127,8 +133,8 @@ public:
       }
     box_ = box;
     ext_ = std::max(box[3] - box[0], box[4] - box[1]);
-    const double cell = std::max({2 * clearance_, 2 * radius, ext_ / 512});
-    grid_ = Segment_grid(edges_, cell, clearance_ + 1e-9 * ext_, box);
+    const double cell = std::max({2 * lane_clearance_, 2 * radius, ext_ / 512});
+    grid_ = Segment_grid(edges_, cell, lane_clearance_ + 1e-9 * ext_, box);
   }
 
   Boustrophedon_result run() {
@@ -335,7 +341,7 @@ private:
     grid_.candidates(line, 0.0, cand_);
     for (std::uint32_t id : cand_) {
       double t0, t1;
-      if (near_interval(line, edges_[id], clearance_ - 0.5 * tol(), t0, t1)) blocked.emplace_back(t0, t1);
+      if (near_interval(line, edges_[id], lane_clearance_ - 0.5 * tol(), t0, t1)) blocked.emplace_back(t0, t1);
     }
     std::sort(blocked.begin(), blocked.end());
     double t = 0;
@@ -382,7 +388,10 @@ private:
     const double x0 = box_[0] + clearance_;
     for (const auto& [a, b] : iv) {
       std::vector<double> here;
-      const bool clear_left = a > c.x_open + 1e3 * eps, clear_right = b < c.x_close - 1e3 * eps;
+      // where the clearance (not the sweep line) ends the cell, a lane at the very
+      // end lets the tool reach the boundary; the headland pass does that instead
+      const bool clear_left = !perimeter_ && a > c.x_open + 1e3 * eps;
+      const bool clear_right = !perimeter_ && b < c.x_close - 1e3 * eps;
       if (clear_left) here.push_back(a);
       for (double k0 = std::ceil((a - x0) / spacing_); x0 + k0 * spacing_ <= b; k0 += 1) {
         const double X = x0 + k0 * spacing_;
@@ -616,7 +625,7 @@ private:
   std::vector<std::vector<P2>> rings_;
   double delta_;
   bool perimeter_;
-  double clearance_ = 0, spacing_ = 0, ext_ = 1;
+  double clearance_ = 0, lane_clearance_ = 0, spacing_ = 0, ext_ = 1;
   std::array<double, 6> box_{};
   std::vector<Seg3d> edges_;
   Segment_grid grid_;

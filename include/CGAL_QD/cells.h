@@ -129,7 +129,11 @@ inline Cell_decomposition decompose_into_cells(const internal::Mesh_arrays& A, c
   for (int f = 0; f < nf; ++f) {
     auto& c = chords[f];
     std::sort(c.begin(), c.end());
-    c.erase(std::unique(c.begin(), c.end()), c.end());
+    // a critical leaf traced from both of its ends gives the same chord twice, up to
+    // rounding: merge levels closer than a tiny fraction of the face's range of h
+    const auto hf = N.h_face(f);
+    const double tol = 1e-9 * (std::max({hf[0], hf[1], hf[2]}) - std::min({hf[0], hf[1], hf[2]}));
+    c.erase(std::unique(c.begin(), c.end(), [tol](double a, double b) { return b - a <= tol; }), c.end());
     first_piece[f] = int(D.pieces.size());
     std::vector<double> cuts{-1e300};
     cuts.insert(cuts.end(), c.begin(), c.end());

@@ -81,9 +81,20 @@ Surface_decomposition<TriangleMesh> decompose_surface(const TriangleMesh& tm, co
   stage("quadratic_differential");
   S.phi = make_quadratic_differential(A, S.harmonic, S.holomorphic, opt.phi);
   stage("zeros");
-  S.zeros = find_zeros(A, S.phi.phi, opt.zeros);
+  if (S.phi.root_form.empty()) {
+    S.zeros = find_zeros(A, S.phi.phi, opt.zeros);
+  } else {
+    // Phi = +-zeta^2: the zeros of zeta, with doubled order (no branch points)
+    Zero_options one = opt.zeros;
+    one.power = 1;
+    S.zeros = find_zeros(A, S.phi.root_form, one);
+    for (auto* list : {&S.zeros.zeros, &S.zeros.corner_artefacts, &S.zeros.dipole_artefacts})
+      for (Zero& z : *list) { z.order *= 2; z.monodromy_odd = false; }
+  }
   stage("natural_coordinates");
-  S.coordinates = compute_natural_coordinates(A, S.harmonic, S.phi.phi, S.zeros);
+  S.coordinates = compute_natural_coordinates(
+      A, S.harmonic, S.phi.phi, S.zeros,
+      S.phi.leaf_potential_form >= 0 ? &S.harmonic.edge_value[S.phi.leaf_potential_form] : nullptr);
   stage("critical_graph");
   S.critical = trace_critical_graph(A, S.coordinates, S.zeros, opt.critical);
   stage("cells");

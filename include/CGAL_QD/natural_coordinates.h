@@ -110,7 +110,8 @@ struct Union_find {
 /// \brief Computes the cut, the aligned square root and the natural coordinates.
 inline Natural_coordinates compute_natural_coordinates(const internal::Mesh_arrays& A, const Harmonic_one_forms& H,
                                                        const std::vector<std::complex<double>>& phi,
-                                                       const Zeros& zeros) {
+                                                       const Zeros& zeros,
+                                                       const std::vector<double>* leaf_potential = nullptr) {
   using namespace internal;
   Natural_coordinates N;
   const int nf = A.num_faces(), ne = A.num_edges();
@@ -234,12 +235,39 @@ inline Natural_coordinates compute_natural_coordinates(const internal::Mesh_arra
   if (solver.info() != Eigen::Success || !x.allFinite())
     throw numerical_failure("the natural-coordinate solve failed");
   N.h.assign(x.col(0).data(), x.col(0).data() + W);
+  if (leaf_potential) {
+    // Phi = -zeta^2 with Re zeta = omega: Im xi is the integral of the closed form
+    // omega, exact on the cut mesh (path independent since omega sums to 0 on faces).
+    std::vector<char> known(W, 0), done(nf, 0);
+    for (int f0 = 0; f0 < nf; ++f0) {
+      if (done[f0]) continue;
+      if (!known[N.wedge[f0][0]]) { N.h[N.wedge[f0][0]] = 0; known[N.wedge[f0][0]] = 1; }
+      std::deque<int> q{f0};
+      done[f0] = 1;
+      while (!q.empty()) {
+        int f = q.front(); q.pop_front();
+        for (int pass = 0; pass < 2; ++pass)
+          for (int j = 0; j < 3; ++j) {
+            int a = N.wedge[f][j], b = N.wedge[f][(j + 1) % 3];
+            double w = oriented_edge_value(A, *leaf_potential, f, j);
+            if (known[a] && !known[b]) { N.h[b] = N.h[a] + w; known[b] = 1; }
+            else if (known[b] && !known[a]) { N.h[a] = N.h[b] - w; known[a] = 1; }
+          }
+        for (int j = 0; j < 3; ++j) {
+          int g = A.neighbor[f][j];
+          if (g < 0 || done[g] || N.cut_edge[A.edge_id[f][j]]) continue;
+          done[g] = 1;
+          q.push_back(g);
+        }
+      }
+    }
+  }
   N.r.assign(x.col(1).data(), x.col(1).data() + W);
 
   // A branch point is a fixed point of the transition h' = -h + c of the cut that
   // ends there, so its value is c / 2. Imposing it makes the level through the zero
   // symmetric across the cut; otherwise a prong leaving along the cut is lost.
-  for (int z : odd) {
+  for (int z : leaf_potential ? std::vector<int>{} : odd) {
     const auto& inc = A.vertex_faces[z];
     int wz = -1;
     bool single = true;
@@ -268,6 +296,17 @@ inline Natural_coordinates compute_natural_coordinates(const internal::Mesh_arra
     }
   }
 
+  if (leaf_potential) {
+    // the integral of omega is Im xi up to the sign and scale of the normalised root
+    double num = 0, den = 0;
+    for (int f = 0; f < nf; ++f) {
+      Vec3 g = A.gradient(f, N.h_face(f));
+      num += A.area[f] * g.dot(target_gradient_im(A, f, N.root[f]));
+      den += A.area[f] * g.squaredNorm();
+    }
+    if (den > 0 && num != 0)
+      for (double& v : N.h) v *= num / den;
+  }
   double res = 0, nrm = 0, hmin = 1e300, hmax = -1e300;
   for (int f = 0; f < nf; ++f) {
     Vec3 g = A.gradient(f, N.h_face(f));

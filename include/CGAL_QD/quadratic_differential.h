@@ -45,6 +45,10 @@ struct Quadratic_differential {
   Eigen::MatrixXd C;                     ///< the coefficient matrix used (multiply-connected)
   bool positive_definite = true;         ///< C symmetric positive definite (boundaries vertical)
   bool closed_leaves_expected = false;   ///< Strebel / annulus: every regular leaf closes
+  /// When Phi = +-zeta^2: zeta per face (its zeros, with doubled order, are Phi's).
+  std::vector<std::complex<double>> root_form;
+  /// When Phi = -zeta^2 with Re zeta = omega_k: k, so that Im xi = int omega_k exactly.
+  int leaf_potential_form = -1;
 };
 
 inline Quadratic_differential make_quadratic_differential(const internal::Mesh_arrays& A,
@@ -60,6 +64,8 @@ inline Quadratic_differential make_quadratic_differential(const internal::Mesh_a
       throw invalid_argument("strebel form index out of range");
     const auto& z = Z.of_real_form[opt.strebel_form];
     for (int f = 0; f < nf; ++f) Q.phi[f] = -z[f] * z[f];
+    Q.root_form = z;
+    Q.leaf_potential_form = opt.strebel_form;
     Q.construction = "Strebel: Phi = -zeta^2, Re zeta = harmonic form " + std::to_string(opt.strebel_form) +
                      " (integer periods)";
     Q.closed_leaves_expected = true;
@@ -68,11 +74,14 @@ inline Quadratic_differential make_quadratic_differential(const internal::Mesh_a
   const int m = int(Z.size());
   if (H.kind == One_form_kind::disk_rectangle) {
     for (int f = 0; f < nf; ++f) Q.phi[f] = Z.coefficient[0][f] * Z.coefficient[0][f];
+    Q.root_form = Z.coefficient[0];
     Q.construction = "disk: Phi = zeta^2 of the rectangle map (leaves run between two opposite boundary arcs)";
     return Q;
   }
   if (m == 1) {
     for (int f = 0; f < nf; ++f) Q.phi[f] = -Z.coefficient[0][f] * Z.coefficient[0][f];
+    Q.root_form = Z.coefficient[0];
+    Q.leaf_potential_form = 0;
     Q.construction = "annulus: Phi = -zeta^2 (leaves are the closed level sets of the harmonic function)";
     Q.closed_leaves_expected = true;
     return Q;

@@ -25,6 +25,7 @@
 
 #include <CGAL_QD/internal/mesh_arrays.h>
 
+#include <algorithm>
 #include <cmath>
 #include <complex>
 #include <deque>
@@ -43,11 +44,16 @@ struct Zero_options {
   int power = 2;
   double corner_angle_deg = 30;
   int corner_rings = 2;
+  int dipole_rings = 3;
 };
 
 struct Zeros {
   std::vector<Zero> zeros;
   std::vector<Zero> corner_artefacts; ///< discarded, next to sharp boundary corners
+  /// Discarded: vertices of negative index (a holomorphic field has no poles) together
+  /// with the nearby zeros whose orders they cancel, a discretization dipole of total
+  /// index 0 seen on poor meshes (many obtuse triangles).
+  std::vector<Zero> dipole_artefacts;
   std::size_t parity_mismatches = 0;  ///< vertices where monodromy and winding disagree
   int total_order() const {
     int s = 0;
@@ -93,6 +99,31 @@ inline std::vector<char> ring_neighbourhood(const Mesh_arrays& A, const std::vec
   std::vector<char> in(A.num_vertices(), 0);
   for (int v = 0; v < A.num_vertices(); ++v) in[v] = depth[v] >= 0;
   return in;
+}
+
+/// Removes each negative-index vertex with the nearest positive zeros (within
+/// `rings` edges) that cancel its index.
+inline void cancel_dipoles(const Mesh_arrays& A, Zeros& Z, int rings) {
+  for (;;) {
+    auto neg = std::find_if(Z.zeros.begin(), Z.zeros.end(), [](const Zero& z) { return z.order < 0; });
+    if (neg == Z.zeros.end()) return;
+    Zero n = *neg;
+    Z.zeros.erase(neg);
+    Z.dipole_artefacts.push_back(n);
+    std::vector<char> seed(A.num_vertices(), 0);
+    seed[n.vertex] = 1;
+    std::vector<char> near = ring_neighbourhood(A, seed, rings);
+    int remaining = -n.order;
+    for (auto it = Z.zeros.begin(); it != Z.zeros.end() && remaining > 0;) {
+      if (near[it->vertex] && it->order > 0) {
+        remaining -= it->order;
+        Z.dipole_artefacts.push_back(*it);
+        it = Z.zeros.erase(it);
+      } else {
+        ++it;
+      }
+    }
+  }
 }
 
 } // namespace internal
@@ -149,6 +180,7 @@ inline Zeros find_zeros(const internal::Mesh_arrays& A, const std::vector<std::c
     z.monodromy_odd = odd;
     (near_corner[v] ? Z.corner_artefacts : Z.zeros).push_back(z);
   }
+  cancel_dipoles(A, Z, opt.dipole_rings);
   return Z;
 }
 

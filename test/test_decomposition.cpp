@@ -1,0 +1,221 @@
+// Stages 4-8: quadratic differential, zeros, natural coordinates, critical graph, cells.
+#include <CGAL_QD/decompose_surface.h>
+#include <CGAL_QD/default_types.h>
+#include <CGAL_QD/internal/level_set_tracer.h>
+#include <CGAL_QD/mesh_io.h>
+#include <CGAL_QD/mesh_polygon_domain.h>
+#include <CGAL_QD/polygon_domain.h>
+#include <CGAL_QD/synthetic_domains.h>
+
+#include <CGAL/Polyhedron_3.h>
+#include <CGAL/boost/graph/graph_traits_Polyhedron_3.h>
+#include <CGAL/Exact_predicates_exact_constructions_kernel.h>
+
+#include <gtest/gtest.h>
+
+#include <random>
+
+using namespace CGAL_QD;
+
+namespace {
+
+std::string data(const std::string& f) { return std::string(CGAL_QD_TEST_DATA_DIR) + "/" + f; }
+
+Surface_mesh donut(std::size_t faces) {
+  Polygon_meshing_options o;
+  o.target_faces = faces;
+  return mesh_polygon_domain(three_hole_donut(), o);
+}
+
+template <class Mesh>
+void expect_strip_decomposition(const Surface_decomposition<Mesh>& S, std::size_t zeros, std::size_t cells) {
+  EXPECT_EQ(S.zeros.zeros.size(), zeros);
+  for (const Zero& z : S.zeros.zeros) EXPECT_EQ(z.order, 1);
+  EXPECT_EQ(S.critical.trajectories.size(), 3 * zeros);
+  for (int p : S.critical.prongs_per_zero) EXPECT_EQ(p, 3);
+  for (const auto& T : S.critical.trajectories) EXPECT_EQ(T.leaf.end, Leaf_end::boundary);
+  EXPECT_EQ(S.cells.cells.size(), cells);
+  for (const Cell& c : S.cells.cells) EXPECT_EQ(c.kind, Cell_kind::strip);
+  EXPECT_NEAR(S.cells.total_area, S.topology.area, 1e-9 * S.topology.area);
+}
+
+} // namespace
+
+TEST(Decomposition, ThreeHoleDonutAtTwoResolutions) {
+  std::vector<double> areas[2];
+  int i = 0;
+  for (std::size_t faces : {20000, 40000}) {
+    Surface_mesh m = donut(faces);
+    auto S = decompose_surface(m);
+    expect_strip_decomposition(S, 4, 6);
+    // dual graph: 3-regular on 4 vertices
+    EXPECT_EQ(boost::num_vertices(S.cells.dual), 4u);
+    EXPECT_EQ(boost::num_edges(S.cells.dual), 6u);
+    for (std::size_t v = 0; v < 4; ++v) EXPECT_EQ(boost::degree(v, S.cells.dual), 3u);
+    for (const Cell& c : S.cells.cells) areas[i].push_back(c.area);
+    std::sort(areas[i].begin(), areas[i].end());
+    ++i;
+  }
+  for (std::size_t k = 0; k < 6; ++k) EXPECT_NEAR(areas[0][k], areas[1][k], 0.01 * areas[1][k]) << k;
+}
+
+TEST(Decomposition, FourAndFiveHoles) {
+  {
+    Surface_mesh m = mesh_polygon_domain(four_hole_domain());
+    expect_strip_decomposition(decompose_surface(m), 6, 9);
+  }
+  {
+    Surface_mesh m = mesh_polygon_domain(five_hole_domain());
+    expect_strip_decomposition(decompose_surface(m), 8, 12);
+  }
+}
+
+TEST(Decomposition, PolygonWithCornersHasExactlyFourZeros) {
+  Surface_mesh m = mesh_polygon_domain(read_polygon_domain(data("pgn_holes.dat")));
+  auto S = decompose_surface(m);
+  expect_strip_decomposition(S, 4, 6);
+}
+
+TEST(Decomposition, SharkOpenSurfaceIn3D) {
+  Surface_mesh m;
+  read_triangle_mesh(data("mech-holes-shark.off"), m);
+  auto S = decompose_surface(m);
+  EXPECT_EQ(S.zeros.zeros.size(), 4u);
+  EXPECT_EQ(S.cells.cells.size(), 6u);
+  EXPECT_NEAR(S.cells.total_area, S.topology.area, 1e-9 * S.topology.area);
+}
+
+TEST(Decomposition, SameOnPolyhedron) {
+  using Polyhedron = CGAL::Polyhedron_3<Kernel>;
+  Surface_mesh s = donut(20000);
+  Polyhedron p;
+  CGAL::copy_face_graph(s, p);
+  auto Sp = decompose_surface(p);
+  expect_strip_decomposition(Sp, 4, 6);
+}
+
+// Regular leaves of one cell, traced from many starts, pairwise never intersect.
+TEST(Decomposition, RegularLeavesNeverCross) {
+  Surface_mesh m = donut(20000);
+  auto S = decompose_surface(m);
+  const auto& A = S.arrays();
+  std::vector<char> is_zero(A.num_vertices(), 0);
+  internal::Level_set_tracer tracer(A, S.coordinates, is_zero);
+  tracer.snap_to_zeros = false;
+  using EK = CGAL::Exact_predicates_exact_constructions_kernel;
+  for (const Cell& c : S.cells.cells) {
+    // starts: points on the chords through 200 evenly spread pieces of the cell
+    std::vector<std::vector<EK::Segment_2>> leaves;
+    std::size_t stride = std::max<std::size_t>(1, c.pieces.size() / 200);
+    for (std::size_t i = 0; i < c.pieces.size() && leaves.size() < 200; i += stride) {
+      const Face_piece& p = S.cells.pieces[c.pieces[i]];
+      auto hf = S.coordinates.h_face(p.face);
+      double lo = std::max(p.lo, std::min({hf[0], hf[1], hf[2]})), hi = std::min(p.hi, std::max({hf[0], hf[1], hf[2]}));
+      double L = 0.5 * (lo + hi);
+      int j = tracer.exit_edge(p.face, L, -1);
+      if (j < 0) continue;
+      Leaf leaf;
+      double t = tracer.crossing(p.face, j, L);
+      leaf.points.push_back(tracer.point_on_edge(p.face, j, t));
+      tracer.continue_leaf(leaf, p.face, j, t, L);
+      std::vector<EK::Segment_2> segs;
+      for (std::size_t k = 0; k + 1 < leaf.points.size(); ++k)
+        segs.emplace_back(EK::Point_2(leaf.points[k].x(), leaf.points[k].y()),
+                          EK::Point_2(leaf.points[k + 1].x(), leaf.points[k + 1].y()));
+      leaves.push_back(std::move(segs));
+    }
+    ASSERT_GE(leaves.size(), 20u);
+    std::size_t crossings = 0;
+    for (std::size_t a = 0; a < leaves.size(); ++a)
+      for (std::size_t b = a + 1; b < leaves.size(); ++b) {
+        CGAL::Bbox_2 ba, bb;
+        for (auto& s : leaves[a]) ba += s.bbox();
+        for (auto& s : leaves[b]) bb += s.bbox();
+        if (!CGAL::do_overlap(ba, bb)) continue;
+        // Proper (transversal) crossings, decided exactly. Two starts may lie on one
+        // leaf, so traces may share points or pieces; distinct level sets never cross.
+        for (auto& sa : leaves[a])
+          for (auto& sb : leaves[b]) {
+            if (!CGAL::do_overlap(sa.bbox(), sb.bbox())) continue;
+            auto o1 = CGAL::orientation(sa.source(), sa.target(), sb.source());
+            auto o2 = CGAL::orientation(sa.source(), sa.target(), sb.target());
+            auto o3 = CGAL::orientation(sb.source(), sb.target(), sa.source());
+            auto o4 = CGAL::orientation(sb.source(), sb.target(), sa.target());
+            if (o1 * o2 < 0 && o3 * o4 < 0) ++crossings;
+          }
+      }
+    EXPECT_EQ(crossings, 0u);
+  }
+}
+
+TEST(Decomposition, OffDiagonalCoefficientsGiveHorizontalBoundaries) {
+  Surface_mesh m = donut(20000);
+  Decomposition_options o;
+  o.phi.coefficients = Eigen::MatrixXd::Zero(3, 3);
+  o.phi.coefficients(0, 1) = o.phi.coefficients(1, 0) = 1; // the paper's zeta_1 zeta_2
+  auto S = decompose_surface(m, o);
+  EXPECT_FALSE(S.phi.positive_definite);
+  EXPECT_NEAR(S.cells.total_area, S.topology.area, 1e-9 * S.topology.area);
+}
+
+TEST(Decomposition, GenusTwoStrebelCylinders) {
+  Surface_mesh m;
+  read_triangle_mesh(data("eight.off"), m);
+  auto S = decompose_surface(m);
+  EXPECT_TRUE(S.phi.closed_leaves_expected);
+  EXPECT_EQ(S.zeros.total_order(), 4); // 4g - 4
+  for (const auto& T : S.critical.trajectories) EXPECT_EQ(T.leaf.end, Leaf_end::zero);
+  EXPECT_EQ(S.cells.cells.size(), 3u); // 3g - 3 cylinders
+  for (const Cell& c : S.cells.cells) EXPECT_EQ(c.kind, Cell_kind::cylinder);
+  EXPECT_NEAR(S.cells.total_area, S.topology.area, 1e-9 * S.topology.area);
+  // every sampled regular leaf closes
+  const auto& A = S.arrays();
+  std::vector<char> none(A.num_vertices(), 0);
+  internal::Level_set_tracer tracer(A, S.coordinates, none);
+  tracer.snap_to_zeros = false;
+  int closed = 0, total = 0;
+  for (std::size_t i = 0; i < S.cells.pieces.size(); i += 7) {
+    const Face_piece& p = S.cells.pieces[i];
+    auto hf = S.coordinates.h_face(p.face);
+    double lo = std::max(p.lo, std::min({hf[0], hf[1], hf[2]})), hi = std::min(p.hi, std::max({hf[0], hf[1], hf[2]}));
+    double L = 0.5 * (lo + hi);
+    int j = tracer.exit_edge(p.face, L, -1);
+    if (j < 0) continue;
+    Leaf leaf;
+    double t = tracer.crossing(p.face, j, L);
+    leaf.points.push_back(tracer.point_on_edge(p.face, j, t));
+    tracer.continue_leaf(leaf, p.face, j, t, L);
+    ++total;
+    closed += leaf.end == Leaf_end::closed;
+  }
+  EXPECT_GT(total, 30);
+  EXPECT_EQ(closed, total);
+}
+
+TEST(Decomposition, TorusAndAnnulusHaveOneClosedLeafCell) {
+  Surface_mesh t;
+  read_triangle_mesh(data("torus.obj"), t);
+  auto St = decompose_surface(t);
+  EXPECT_EQ(St.zeros.zeros.size(), 0u);
+  ASSERT_EQ(St.cells.cells.size(), 1u);
+  EXPECT_EQ(St.cells.cells[0].kind, Cell_kind::cylinder);
+  Surface_mesh b;
+  read_triangle_mesh(data("blade.off"), b);
+  auto Sb = decompose_surface(b);
+  ASSERT_EQ(Sb.cells.cells.size(), 1u);
+  EXPECT_EQ(Sb.cells.cells[0].kind, Cell_kind::ring);
+}
+
+TEST(Decomposition, RandomCoefficientsTerminate) {
+  Surface_mesh m = donut(8000);
+  std::mt19937 rng(7);
+  std::normal_distribution<double> N(0, 1);
+  for (int trial = 0; trial < 3; ++trial) {
+    Decomposition_options o;
+    o.phi.coefficients = Eigen::MatrixXd(3, 3);
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) o.phi.coefficients(i, j) = N(rng);
+    auto S = decompose_surface(m, o); // must return (every trace is bounded)
+    EXPECT_NEAR(S.cells.total_area, S.topology.area, 1e-9 * S.topology.area);
+  }
+}

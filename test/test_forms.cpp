@@ -1,0 +1,224 @@
+// Stages 2-3: harmonic and holomorphic one-forms.
+#include <CGAL_QD/default_types.h>
+#include <CGAL_QD/harmonic_one_forms.h>
+#include <CGAL_QD/holomorphic_one_forms.h>
+#include <CGAL_QD/mesh_io.h>
+#include <CGAL_QD/mesh_polygon_domain.h>
+#include <CGAL_QD/synthetic_domains.h>
+#include <CGAL_QD/topology.h>
+#include <CGAL_QD/zeros.h>
+
+#include <CGAL/Polyhedron_3.h>
+#include <CGAL/boost/graph/graph_traits_Polyhedron_3.h>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+using namespace CGAL_QD;
+
+namespace {
+
+std::string data(const std::string& f) { return std::string(CGAL_QD_TEST_DATA_DIR) + "/" + f; }
+
+template <class Mesh>
+internal::Indexed_mesh<Mesh> indexed(const Mesh& m) {
+  return internal::index_mesh(m, get(CGAL::vertex_point, m));
+}
+
+// Max error of the discrete u against log(r/r1)/log(r2/r1) on an annulus r1 = 1 < r < r2 = 3,
+// with u = 1 on the inner circle (the hole) and 0 on the outer one: u = log(r2/r)/log(r2/r1).
+double annulus_error(std::size_t faces, double& h) {
+  Polygon_meshing_options o;
+  o.target_faces = faces;
+  Surface_mesh m = mesh_polygon_domain(annulus(1.0, 3.0, 16 * std::size_t(std::sqrt(double(faces)) / 4)), o);
+  auto M = indexed(m);
+  Harmonic_one_forms H = compute_harmonic_one_forms(M.A(), 0);
+  EXPECT_EQ(H.size(), 1u);
+  double err = 0;
+  for (int v = 0; v < M.A().num_vertices(); ++v) {
+    double r = std::hypot(M.A().position[v].x(), M.A().position[v].y());
+    double exact = std::log(3.0 / r) / std::log(3.0);
+    err = std::max(err, std::abs(H.potential[0][v] - exact));
+  }
+  h = M.A().mean_edge_length;
+  return err;
+}
+
+} // namespace
+
+TEST(HarmonicForms, AnnulusConvergesAtSecondOrder) {
+  double h1, h2, h3;
+  double e1 = annulus_error(2000, h1), e2 = annulus_error(8000, h2), e3 = annulus_error(32000, h3);
+  double rate12 = std::log(e1 / e2) / std::log(h1 / h2), rate23 = std::log(e2 / e3) / std::log(h2 / h3);
+  std::cout << "annulus max error " << e1 << " " << e2 << " " << e3 << " rates " << rate12 << " " << rate23 << "\n";
+  EXPECT_LT(e3, e2);
+  EXPECT_LT(e2, e1);
+  EXPECT_GT(rate23, 1.6);
+  EXPECT_LT(e3, 2e-3);
+}
+
+TEST(HarmonicForms, MultiplyConnectedInvariants) {
+  Surface_mesh m = mesh_polygon_domain(three_hole_donut());
+  auto M = indexed(m);
+  Harmonic_one_forms H = compute_harmonic_one_forms(M.A(), 0);
+  ASSERT_EQ(H.size(), 3u);
+  ASSERT_EQ(H.loops.size(), 4u);
+  for (std::size_t k = 0; k < 3; ++k) {
+    // maximum principle
+    for (int v = 0; v < M.A().num_vertices(); ++v) {
+      EXPECT_GE(H.potential[k][v], -1e-12);
+      EXPECT_LE(H.potential[k][v], 1 + 1e-12);
+    }
+    // flux over all loops sums to zero
+    double total = H.flux.row(k).sum(), scale = H.flux.row(k).cwiseAbs().maxCoeff();
+    EXPECT_LT(std::abs(total), 1e-10 * scale);
+  }
+  // period matrix (flux of u_k through hole m) is symmetric positive definite
+  Eigen::MatrixXd P(3, 3);
+  for (int k = 0; k < 3; ++k)
+    for (int m2 = 0; m2 < 3; ++m2) P(k, m2) = H.flux(k, H.form_loop[m2]);
+  EXPECT_LT((P - P.transpose()).cwiseAbs().maxCoeff(), 1e-10 * P.cwiseAbs().maxCoeff());
+  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(0.5 * (P + P.transpose()));
+  EXPECT_GT(es.eigenvalues().minCoeff(), 0);
+}
+
+TEST(HolomorphicForms, EachThreeHoleFormHasTwoSimpleZeros) {
+  Surface_mesh m = mesh_polygon_domain(three_hole_donut());
+  auto M = indexed(m);
+  Harmonic_one_forms H = compute_harmonic_one_forms(M.A(), 0);
+  Holomorphic_one_forms Z = compute_holomorphic_one_forms(M.A(), H);
+  ASSERT_EQ(Z.size(), 3u);
+  for (std::size_t k = 0; k < 3; ++k) {
+    Zero_options o;
+    o.power = 1;
+    Zeros z = find_zeros(M.A(), Z.coefficient[k], o);
+    ASSERT_EQ(z.zeros.size(), 2u) << "form " << k; // h - 1 = 2
+    for (const Zero& x : z.zeros) EXPECT_EQ(x.order, 1);
+  }
+}
+
+TEST(HolomorphicForms, GenusTwoHasFourFormsAndTwoZerosEach) {
+  Surface_mesh m;
+  read_triangle_mesh(data("eight.off"), m);
+  auto M = indexed(m);
+  Harmonic_one_forms H = compute_harmonic_one_forms(M.A(), 2);
+  ASSERT_EQ(H.size(), 4u);
+  Holomorphic_one_forms Z = compute_holomorphic_one_forms(M.A(), H);
+  EXPECT_LT(Z.wedge_condition, 1e6);
+  EXPECT_EQ(Z.size(), 2u);
+  // wedge matrix is antisymmetric and non-singular
+  EXPECT_LT((Z.wedge + Z.wedge.transpose()).cwiseAbs().maxCoeff(), 1e-9);
+  for (const auto& a : Z.coefficient) {
+    Zero_options o;
+    o.power = 1;
+    Zeros z = find_zeros(M.A(), a, o);
+    EXPECT_EQ(z.total_order(), 2); // 2g - 2
+  }
+}
+
+TEST(HolomorphicForms, TorusFormHasNoZeros) {
+  Surface_mesh m;
+  read_triangle_mesh(data("torus.obj"), m);
+  auto M = indexed(m);
+  Harmonic_one_forms H = compute_harmonic_one_forms(M.A(), 1);
+  ASSERT_EQ(H.size(), 2u);
+  Holomorphic_one_forms Z = compute_holomorphic_one_forms(M.A(), H);
+  ASSERT_EQ(Z.size(), 1u);
+  Zero_options o;
+  o.power = 1;
+  EXPECT_EQ(find_zeros(M.A(), Z.coefficient[0], o).zeros.size(), 0u);
+  for (double r : Z.cauchy_riemann_residual) EXPECT_LT(r, 0.1);
+}
+
+// A torus of revolution (radii R > r) is conformal to the flat torus of the rectangle
+// 1 x sqrt(R^2 - r^2)/r. For a flat a x b torus the harmonic forms dual to the two
+// generators have norms sqrt(b/a) and sqrt(a/b): their ratio is the period ratio a/b.
+TEST(HolomorphicForms, TorusPeriodRatioMatchesConformalModulus) {
+  const double R = 3.0, r = 1.0, expected = std::sqrt(R * R - r * r) / r;
+  double previous_error = 1e300;
+  for (int n : {12, 24, 48}) {
+    const int nx = 3 * n, ny = n;
+    Surface_mesh m;
+    std::vector<Surface_mesh::Vertex_index> V(nx * ny);
+    for (int j = 0; j < ny; ++j)
+      for (int i = 0; i < nx; ++i) {
+        double u = 2 * M_PI * i / nx, v = 2 * M_PI * j / ny, rr = R + r * std::cos(v);
+        V[j * nx + i] = m.add_vertex(Point_3(rr * std::cos(u), rr * std::sin(u), r * std::sin(v)));
+      }
+    for (int j = 0; j < ny; ++j)
+      for (int i = 0; i < nx; ++i) {
+        auto p = V[j * nx + i], q = V[j * nx + (i + 1) % nx], t = V[((j + 1) % ny) * nx + (i + 1) % nx],
+             s = V[((j + 1) % ny) * nx + i];
+        m.add_face(p, q, t);
+        m.add_face(p, t, s);
+      }
+    ASSERT_EQ(compute_topology(m).surface_class, Surface_class::closed_genus_one);
+    auto M = indexed(m);
+    Harmonic_one_forms H = compute_harmonic_one_forms(M.A(), 1);
+    Holomorphic_one_forms Z = compute_holomorphic_one_forms(M.A(), H);
+    // The generators may be any basis of H_1: Gauss-reduce the Gram matrix of the
+    // dual forms (normalised by the wedge, det = 1) to the rectangle's diag(b/a, a/b).
+    double w = std::abs(Z.wedge(0, 1));
+    double B11 = Z.inner(0, 0) / w, B12 = Z.inner(0, 1) / w, B22 = Z.inner(1, 1) / w;
+    for (int it = 0; it < 100; ++it) {
+      if (B11 > B22) std::swap(B11, B22);
+      double k = std::round(B12 / B11);
+      if (k == 0) break;
+      B22 = B22 - 2 * k * B12 + k * k * B11;
+      B12 = B12 - k * B11;
+    }
+    EXPECT_LT(std::abs(B12), 1e-2 * B11); // a rectangle: orthogonal reduced basis
+    double ratio = std::sqrt(B22 / B11);
+    double error = std::abs(ratio / expected - 1);
+    std::cout << "torus n=" << n << " period ratio " << ratio << " expected " << expected << " CR residual "
+              << Z.cauchy_riemann_residual[0] << "\n";
+    EXPECT_LT(error, 0.02);
+    EXPECT_LT(error, previous_error);
+    previous_error = error;
+  }
+}
+
+TEST(HarmonicForms, DiskGetsRectangleMapWithFourCorners) {
+  Surface_mesh m;
+  read_triangle_mesh(data("plane.off"), m);
+  auto M = indexed(m);
+  Harmonic_one_forms H = compute_harmonic_one_forms(M.A(), 0);
+  ASSERT_EQ(H.kind, One_form_kind::disk_rectangle);
+  ASSERT_EQ(H.size(), 1u);
+  ASSERT_EQ(H.disk_corners.size(), 1u);
+  for (int v = 0; v < M.A().num_vertices(); ++v) {
+    EXPECT_GE(H.potential[0][v], -1e-12);
+    EXPECT_LE(H.potential[0][v], 1 + 1e-12);
+  }
+  // the square keeps its corners: u is linear across it, so its gradient is constant
+  double gmin = 1e300, gmax = 0;
+  for (const auto& g : H.face_gradient[0]) { gmin = std::min(gmin, g.norm()); gmax = std::max(gmax, g.norm()); }
+  EXPECT_LT(gmax / gmin, 1.0 + 1e-6);
+}
+
+TEST(HarmonicForms, SameOnPolyhedron) {
+  using Polyhedron = CGAL::Polyhedron_3<Kernel>;
+  Polyhedron p;
+  read_triangle_mesh(data("mech-holes-shark.off"), p);
+  Surface_mesh s;
+  read_triangle_mesh(data("mech-holes-shark.off"), s);
+  auto Mp = indexed(p);
+  auto Ms = indexed(s);
+  Harmonic_one_forms Hp = compute_harmonic_one_forms(Mp.A(), 0), Hs = compute_harmonic_one_forms(Ms.A(), 0);
+  ASSERT_EQ(Hp.size(), 3u);
+  ASSERT_EQ(Hs.size(), 3u);
+  // fluxes are intrinsic: the same up to the order of loops
+  std::vector<double> fp(Hp.flux.data(), Hp.flux.data() + Hp.flux.size()),
+      fs(Hs.flux.data(), Hs.flux.data() + Hs.flux.size());
+  std::sort(fp.begin(), fp.end());
+  std::sort(fs.begin(), fs.end());
+  for (std::size_t i = 0; i < fp.size(); ++i) EXPECT_NEAR(fp[i], fs[i], 1e-8 * std::abs(fs.back()));
+}
+
+TEST(HarmonicForms, SphereIsRefused) {
+  Surface_mesh m;
+  read_triangle_mesh(data("sphere.off"), m);
+  auto M = indexed(m);
+  EXPECT_THROW(compute_harmonic_one_forms(M.A(), 0), Error);
+}
