@@ -86,7 +86,6 @@ struct Indexed_mesh {
 /// Builds the arrays of a triangle mesh, through its vertex point map.
 template <class TriangleMesh, class VertexPointMap>
 Indexed_mesh<TriangleMesh> index_mesh(const TriangleMesh& tm, VertexPointMap vpm) {
-  using GT = boost::graph_traits<TriangleMesh>;
   Indexed_mesh<TriangleMesh> M;
   Mesh_arrays& A = *M.arrays;
 
