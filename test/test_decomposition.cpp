@@ -39,6 +39,21 @@ void expect_strip_decomposition(const Surface_decomposition<Mesh>& S, std::size_
   EXPECT_NEAR(S.cells.total_area, S.topology.area, 1e-9 * S.topology.area);
 }
 
+// The regular leaf through the middle of a face piece, traced one way.
+template <class Decomposition>
+bool trace_leaf_through_piece(const Decomposition& S, const internal::Level_set_tracer& tracer, const Face_piece& p,
+                              Leaf& leaf) {
+  auto hf = S.coordinates.h_face(p.face);
+  double lo = std::max(p.lo, std::min({hf[0], hf[1], hf[2]})), hi = std::min(p.hi, std::max({hf[0], hf[1], hf[2]}));
+  double L = 0.5 * (lo + hi);
+  int j = tracer.exit_edge(p.face, L, -1);
+  if (j < 0) return false;
+  double t = tracer.crossing(p.face, j, L);
+  leaf.points.push_back(tracer.point_on_edge(p.face, j, t));
+  tracer.continue_leaf(leaf, p.face, j, t, L);
+  return true;
+}
+
 } // namespace
 
 TEST(Decomposition, ThreeHoleDonutAtTwoResolutions) {
@@ -108,16 +123,8 @@ TEST(Decomposition, RegularLeavesNeverCross) {
     std::vector<std::vector<EK::Segment_2>> leaves;
     std::size_t stride = std::max<std::size_t>(1, c.pieces.size() / 200);
     for (std::size_t i = 0; i < c.pieces.size() && leaves.size() < 200; i += stride) {
-      const Face_piece& p = S.cells.pieces[c.pieces[i]];
-      auto hf = S.coordinates.h_face(p.face);
-      double lo = std::max(p.lo, std::min({hf[0], hf[1], hf[2]})), hi = std::min(p.hi, std::max({hf[0], hf[1], hf[2]}));
-      double L = 0.5 * (lo + hi);
-      int j = tracer.exit_edge(p.face, L, -1);
-      if (j < 0) continue;
       Leaf leaf;
-      double t = tracer.crossing(p.face, j, L);
-      leaf.points.push_back(tracer.point_on_edge(p.face, j, t));
-      tracer.continue_leaf(leaf, p.face, j, t, L);
+      if (!trace_leaf_through_piece(S, tracer, S.cells.pieces[c.pieces[i]], leaf)) continue;
       std::vector<EK::Segment_2> segs;
       for (std::size_t k = 0; k + 1 < leaf.points.size(); ++k)
         segs.emplace_back(EK::Point_2(leaf.points[k].x(), leaf.points[k].y()),
@@ -175,16 +182,8 @@ TEST(Decomposition, GenusTwoStrebelCylinders) {
   tracer.snap_to_zeros = false;
   int closed = 0, total = 0;
   for (std::size_t i = 0; i < S.cells.pieces.size(); i += 7) {
-    const Face_piece& p = S.cells.pieces[i];
-    auto hf = S.coordinates.h_face(p.face);
-    double lo = std::max(p.lo, std::min({hf[0], hf[1], hf[2]})), hi = std::min(p.hi, std::max({hf[0], hf[1], hf[2]}));
-    double L = 0.5 * (lo + hi);
-    int j = tracer.exit_edge(p.face, L, -1);
-    if (j < 0) continue;
     Leaf leaf;
-    double t = tracer.crossing(p.face, j, L);
-    leaf.points.push_back(tracer.point_on_edge(p.face, j, t));
-    tracer.continue_leaf(leaf, p.face, j, t, L);
+    if (!trace_leaf_through_piece(S, tracer, S.cells.pieces[i], leaf)) continue;
     ++total;
     closed += leaf.end == Leaf_end::closed;
   }
