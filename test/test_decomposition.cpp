@@ -39,21 +39,6 @@ void expect_strip_decomposition(const Surface_decomposition<Mesh>& S, std::size_
   EXPECT_NEAR(S.cells.total_area, S.topology.area, 1e-9 * S.topology.area);
 }
 
-// The regular leaf through the middle of a face piece, traced one way.
-template <class Decomposition>
-bool trace_leaf_through_piece(const Decomposition& S, const internal::Level_set_tracer& tracer, const Face_piece& p,
-                              Leaf& leaf) {
-  auto hf = S.coordinates.h_face(p.face);
-  double lo = std::max(p.lo, std::min({hf[0], hf[1], hf[2]})), hi = std::min(p.hi, std::max({hf[0], hf[1], hf[2]}));
-  double L = 0.5 * (lo + hi);
-  int j = tracer.exit_edge(p.face, L, -1);
-  if (j < 0) return false;
-  double t = tracer.crossing(p.face, j, L);
-  leaf.points.push_back(tracer.point_on_edge(p.face, j, t));
-  tracer.continue_leaf(leaf, p.face, j, t, L);
-  return true;
-}
-
 } // namespace
 
 TEST(Decomposition, ThreeHoleDonutAtTwoResolutions) {
@@ -124,7 +109,7 @@ TEST(Decomposition, RegularLeavesNeverCross) {
     std::size_t stride = std::max<std::size_t>(1, c.pieces.size() / 200);
     for (std::size_t i = 0; i < c.pieces.size() && leaves.size() < 200; i += stride) {
       Leaf leaf;
-      if (!trace_leaf_through_piece(S, tracer, S.cells.pieces[c.pieces[i]], leaf)) continue;
+      if (!leaf_through_piece(tracer, S.coordinates, S.cells.pieces[c.pieces[i]], leaf)) continue;
       std::vector<EK::Segment_2> segs;
       for (std::size_t k = 0; k + 1 < leaf.points.size(); ++k)
         segs.emplace_back(EK::Point_2(leaf.points[k].x(), leaf.points[k].y()),
@@ -163,6 +148,21 @@ TEST(Decomposition, OffDiagonalCoefficientsGiveHorizontalBoundaries) {
   auto S = decompose_surface(m, o);
   EXPECT_FALSE(S.phi.positive_definite);
   EXPECT_NEAR(S.cells.total_area, S.topology.area, 1e-9 * S.topology.area);
+  // the loops where u_1 and u_2 sit at opposite extremes turn horizontal: closed
+  // leaves circle them, in ring cells
+  std::size_t rings = 0;
+  for (const Cell& c : S.cells.cells) rings += c.kind == Cell_kind::ring;
+  EXPECT_GE(rings, 1u);
+  // with the SPD default there are none
+  for (const Cell& c : decompose_surface(m).cells.cells) EXPECT_EQ(c.kind, Cell_kind::strip);
+}
+
+TEST(Decomposition, TerrainWithThreeLakesAndFineDonut) {
+  for (std::size_t faces : {20000, 30000}) {
+    Surface_mesh t = terrain_with_three_lakes(faces);
+    expect_strip_decomposition(decompose_surface(t), 4, 6);
+  }
+  expect_strip_decomposition(decompose_surface(donut(100000)), 4, 6);
 }
 
 TEST(Decomposition, GenusTwoStrebelCylinders) {
@@ -183,7 +183,7 @@ TEST(Decomposition, GenusTwoStrebelCylinders) {
   int closed = 0, total = 0;
   for (std::size_t i = 0; i < S.cells.pieces.size(); i += 7) {
     Leaf leaf;
-    if (!trace_leaf_through_piece(S, tracer, S.cells.pieces[i], leaf)) continue;
+    if (!leaf_through_piece(tracer, S.coordinates, S.cells.pieces[i], leaf)) continue;
     ++total;
     closed += leaf.end == Leaf_end::closed;
   }

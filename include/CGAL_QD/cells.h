@@ -117,6 +117,23 @@ inline bool edge_interval(const Natural_coordinates& N, int f, int j, double lo,
 
 } // namespace internal
 
+/// \brief The regular leaf through the middle of a face piece (at the mean of its
+/// level interval within the face), traced in one direction. False if the piece is
+/// too thin to hold one.
+inline bool leaf_through_piece(const internal::Level_set_tracer& tracer, const Natural_coordinates& N,
+                               const Face_piece& p, Leaf& leaf) {
+  const auto hf = N.h_face(p.face);
+  const double lo = std::max(p.lo, std::min({hf[0], hf[1], hf[2]}));
+  const double hi = std::min(p.hi, std::max({hf[0], hf[1], hf[2]}));
+  const double L = 0.5 * (lo + hi);
+  const int j = tracer.exit_edge(p.face, L, -1);
+  if (j < 0) return false;
+  const double t = tracer.crossing(p.face, j, L);
+  leaf.points.push_back(tracer.point_on_edge(p.face, j, t));
+  tracer.continue_leaf(leaf, p.face, j, t, L);
+  return true;
+}
+
 inline Cell_decomposition decompose_into_cells(const internal::Mesh_arrays& A, const Natural_coordinates& N,
                                                const Critical_graph& G, bool closed_leaves_expected) {
   using namespace internal;
@@ -159,6 +176,16 @@ inline Cell_decomposition decompose_into_cells(const internal::Mesh_arrays& A, c
       int g = A.neighbor[f][j];
       if (g < f) continue; // border (-1) or done from the other side
       int jj = A.neighbor_edge[f][j];
+      // Both sides place a chord's end where h equals its level; recomputing that
+      // parameter loses about eps * |h| / |dh| along the edge, large when h is nearly
+      // constant on the edge. Overlaps below that are the same point, not a passage.
+      auto rounding = [&](int face, int e) {
+        double a = N.h_at(face, e), b = N.h_at(face, (e + 1) % 3);
+        double d = std::abs(b - a);
+        return d > 0 ? 1e-10 * (std::max(std::abs(a), std::abs(b)) / d) : 0.0;
+      };
+      // (capped: an edge covered by one piece on each side overlaps fully whatever h does)
+      const double tol = std::min(0.25, eps + rounding(f, j) + rounding(g, jj));
       for (int p = first_piece[f]; p < first_piece[f + 1]; ++p) {
         double a0, a1;
         if (!edge_interval(N, f, j, D.pieces[p].lo, D.pieces[p].hi, a0, a1)) continue;
@@ -167,7 +194,7 @@ inline Cell_decomposition decompose_into_cells(const internal::Mesh_arrays& A, c
           if (!edge_interval(N, g, jj, D.pieces[q].lo, D.pieces[q].hi, b0, b1)) continue;
           // g's parameter runs the other way
           double c0 = 1 - b1, c1 = 1 - b0;
-          if (std::min(a1, c1) - std::max(a0, c0) > eps) uf.unite(p, q);
+          if (std::min(a1, c1) - std::max(a0, c0) > tol) uf.unite(p, q);
         }
       }
     }
@@ -210,10 +237,20 @@ inline Cell_decomposition decompose_into_cells(const internal::Mesh_arrays& A, c
       c.r_max = std::max(c.r_max, N.r_at(p.face, j));
     }
   }
+  // Kind: follow the regular leaf through the middle of the cell's largest piece. A
+  // leaf that closes makes a ring (touching a boundary loop) or a cylinder; one that
+  // runs into the boundary makes a strip.
+  std::vector<char> no_zero(A.num_vertices(), 0);
+  Level_set_tracer tracer(A, N, no_zero);
+  tracer.snap_to_zeros = false;
   for (std::size_t i = 0; i < D.cells.size(); ++i) {
     Cell& c = D.cells[i];
-    if (c.boundary_loops.empty()) c.kind = Cell_kind::cylinder;
-    else c.kind = closed_leaves_expected ? Cell_kind::ring : Cell_kind::strip;
+    int largest = *std::max_element(c.pieces.begin(), c.pieces.end(),
+                                    [&](int a, int b) { return D.pieces[a].area < D.pieces[b].area; });
+    Leaf leaf;
+    bool closes = closed_leaves_expected;
+    if (leaf_through_piece(tracer, N, D.pieces[largest], leaf)) closes = leaf.end == Leaf_end::closed;
+    c.kind = !closes ? Cell_kind::strip : c.boundary_loops.empty() ? Cell_kind::cylinder : Cell_kind::ring;
   }
   // Dual graph: a cell joins the zeros on its two sides.
   D.dual = Dual_graph(G.zeros.size());

@@ -31,6 +31,13 @@ struct Critical_graph {
 
 struct Critical_graph_options {
   double max_length = 0; ///< 0: unbounded (the step bound 4 F + 100 still applies)
+  /// A critical leaf ends at a zero it passes within this distance of (negative: a
+  /// quarter of the mean edge length). Connections between distinct zeros are generic
+  /// for Strebel differentials (every leaf closes) and exceptional otherwise, where a
+  /// prong passing near another zero must go on; a prong coming back to its own zero
+  /// (a loop around a horizontal boundary) ends there in both cases.
+  double snap_distance = -1;
+  bool closed_leaves_expected = false;
 };
 
 inline Critical_graph trace_critical_graph(const internal::Mesh_arrays& A, const Natural_coordinates& N,
@@ -42,8 +49,10 @@ inline Critical_graph trace_critical_graph(const internal::Mesh_arrays& A, const
   for (const Zero& z : Z.zeros) is_zero[z.vertex] = 1;
   Level_set_tracer tracer(A, N, is_zero);
   tracer.max_length = opt.max_length;
+  tracer.snap_distance = opt.snap_distance >= 0 ? opt.snap_distance : 0.25 * A.mean_edge_length;
   for (std::size_t zi = 0; zi < G.zeros.size(); ++zi) {
     const int v = G.zeros[zi].vertex;
+    if (!opt.closed_leaves_expected) tracer.only_zero = v;
     int prongs = 0;
     for (int f : A.vertex_faces[v]) {
       int k = corner_of(A, f, v);
@@ -59,14 +68,11 @@ inline Critical_graph trace_critical_graph(const internal::Mesh_arrays& A, const
       T.leaf.points = {A.position[v], q};
       T.leaf.segments.push_back({f, L, -1, j, 0, t, k, -1});
       T.leaf.length = (q - A.position[v]).norm();
-      tracer.continue_leaf(T.leaf, f, j, t, L, /*exclude_zero=*/-1);
-      // a prong may come back to its own zero (figure-eight leaves of Strebel
-      // differentials); it must not end in the zero's own first ring
-      if (T.leaf.end == Leaf_end::zero && T.leaf.end_zero == v && T.leaf.segments.size() <= 2) {
-        T.leaf.points = {A.position[v], q};
-        T.leaf.segments.resize(1);
-        T.leaf.length = (q - A.position[v]).norm();
-        tracer.continue_leaf(T.leaf, f, j, t, L, /*exclude_zero=*/v);
+      tracer.continue_leaf(T.leaf, f, j, t, L);
+      if (T.leaf.end == Leaf_end::closed) { // one turn round a horizontal loop, back to its zero
+        T.leaf.end = Leaf_end::zero;
+        T.leaf.end_zero = v;
+        T.leaf.points.push_back(A.position[v]);
       }
       if (T.leaf.end == Leaf_end::bound_reached || T.leaf.end == Leaf_end::stuck) ++G.unfinished;
       G.trajectories.push_back(std::move(T));

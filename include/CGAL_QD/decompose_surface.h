@@ -96,7 +96,9 @@ Surface_decomposition<TriangleMesh> decompose_surface(const TriangleMesh& tm, co
       A, S.harmonic, S.phi.phi, S.zeros,
       S.phi.leaf_potential_form >= 0 ? &S.harmonic.edge_value[S.phi.leaf_potential_form] : nullptr);
   stage("critical_graph");
-  S.critical = trace_critical_graph(A, S.coordinates, S.zeros, opt.critical);
+  Critical_graph_options critical = opt.critical;
+  critical.closed_leaves_expected = S.phi.closed_leaves_expected;
+  S.critical = trace_critical_graph(A, S.coordinates, S.zeros, critical);
   stage("cells");
   S.cells = decompose_into_cells(A, S.coordinates, S.critical, S.phi.closed_leaves_expected);
   stage("done");

@@ -65,8 +65,8 @@ inline Vec3 target_gradient_re(const Mesh_arrays& A, int f, std::complex<double>
 }
 
 /// Marks the edges of shortest paths (Dijkstra, multi-source) from `starts` to `targets`.
-inline void cut_paths(const Mesh_arrays& A, const std::vector<int>& targets, const std::vector<int>& starts,
-                      std::vector<char>& cut) {
+inline void cut_paths(const Mesh_arrays& A, const std::vector<double>& edge_cost, const std::vector<int>& targets,
+                      const std::vector<int>& starts, std::vector<char>& cut) {
   const int n = A.num_vertices();
   std::vector<std::vector<std::pair<int, int>>> adj(n);
   for (int e = 0; e < A.num_edges(); ++e) {
@@ -84,7 +84,7 @@ inline void cut_paths(const Mesh_arrays& A, const std::vector<int>& targets, con
     for (auto [w, e] : adj[v]) {
       bool border = A.edge_faces[e][0] < 0 || A.edge_faces[e][1] < 0;
       // travelling along a boundary costs (almost) nothing: it is already a cut
-      double len = border ? 1e-9 * A.mean_edge_length : (A.position[v] - A.position[w]).norm();
+      double len = border ? 1e-9 * A.mean_edge_length : edge_cost[e];
       if (d + len < dist[w]) { dist[w] = d + len; pred_edge[w] = e; pq.push({dist[w], w}); }
     }
   }
@@ -117,6 +117,10 @@ inline Natural_coordinates compute_natural_coordinates(const internal::Mesh_arra
   const int nf = A.num_faces(), ne = A.num_edges();
   N.cut_edge.assign(ne, 0);
 
+  std::vector<double> edge_cost(ne, 0.0);
+  for (int e = 0; e < ne; ++e)
+    edge_cost[e] = (A.position[A.edge_vertices[e][1]] - A.position[A.edge_vertices[e][0]]).norm();
+
   std::vector<int> odd;
   for (const Zero& z : zeros.zeros)
     if (z.order % 2 != 0) odd.push_back(z.vertex);
@@ -135,14 +139,14 @@ inline Natural_coordinates compute_natural_coordinates(const internal::Mesh_arra
               N.cut_edge[A.edge_id[f][j]] = 1;
       }
     }
-    if (!odd.empty()) cut_paths(A, loop_vertices, odd, N.cut_edge);
+    if (!odd.empty()) cut_paths(A, edge_cost, loop_vertices, odd, N.cut_edge);
   } else {
     std::vector<int> outer, starts = odd;
     for (const auto& L : H.loops) {
       if (L.is_outer) outer = L.vertices;
       else starts.push_back(L.vertices[0]);
     }
-    cut_paths(A, outer, starts, N.cut_edge);
+    cut_paths(A, edge_cost, outer, starts, N.cut_edge);
   }
 
   // Wedges: corners glued across non-cut interior edges.

@@ -10,6 +10,7 @@
 #include <CGAL_QD/internal/mesh_arrays.h>
 #include <CGAL_QD/natural_coordinates.h>
 
+#include <algorithm>
 #include <vector>
 
 namespace CGAL_QD {
@@ -46,9 +47,17 @@ struct Leaf {
   int end_edge = -1;   ///< boundary: the border edge hit
   int end_zero = -1;   ///< zero: the vertex reached
   double length = 0;
+  double closure_gap = 0; ///< closed: distance between the start and the end of the turn
 };
 
 namespace internal {
+
+inline double distance_to_segment(const Vec3& p, const Vec3& a, const Vec3& b) {
+  const Vec3 d = b - a;
+  const double l2 = d.squaredNorm();
+  const double t = l2 > 0 ? std::clamp((p - a).dot(d) / l2, 0.0, 1.0) : 0.0;
+  return (p - (a + t * d)).norm();
+}
 
 class Level_set_tracer {
 public:
@@ -58,6 +67,7 @@ public:
   std::size_t max_steps = 0;       ///< 0: 4 * faces + 100
   double max_length = 0;           ///< 0: unbounded (the step bound still holds)
   bool snap_to_zeros = true;       ///< end when the level passes within `snap_distance` of a zero
+  int only_zero = -1;              ///< if >= 0, the only zero vertex that ends a leaf
   double snap_distance = 0;        ///< 0: a quarter of the mean edge length
 
   static bool above(double v, double L) { return v >= L; }
@@ -81,7 +91,7 @@ public:
   /// Continues a leaf that has just reached local edge j of face f at parameter t,
   /// level L (in f's values), moving into the neighbour. `start` marks the first
   /// crossing, for closing detection.
-  void continue_leaf(Leaf& leaf, int f, int j, double t, double L, int exclude_zero = -1) const {
+  void continue_leaf(Leaf& leaf, int f, int j, double t, double L) const {
     const std::size_t bound = max_steps ? max_steps : 4 * std::size_t(A_.num_faces()) + 100;
     const double snap = snap_distance > 0 ? snap_distance : 0.25 * A_.mean_edge_length;
     const int f0 = f, j0 = j;
@@ -98,17 +108,19 @@ public:
       double Lg = L;
       if (N_.cut_edge[A_.edge_id[f][j]])
         Lg = (1 - tg) * N_.h_at(g, jj) + tg * N_.h_at(g, (jj + 1) % 3);
-      // a zero among g's corners on (or very near) this level ends a critical leaf
-      if (snap_to_zeros) {
-        Vec3 grad = A_.gradient(g, N_.h_face(g));
-        double gn = grad.norm();
+      const int out = exit_edge(g, Lg, jj);
+      const Vec3 q_in = point_on_edge(g, jj, tg);
+      // A zero among g's corners that the chord passes within `snap` of ends a critical
+      // leaf there (not in the first rings of the start, or a prong would end at its
+      // own zero).
+      if (snap_to_zeros && leaf.length > 2 * A_.mean_edge_length) {
+        const Vec3 q_out = out >= 0 ? point_on_edge(g, out, crossing(g, out, Lg)) : q_in;
         for (int k = 0; k < 3; ++k) {
           int v = A_.corner[g][k];
-          if (!zero_[v] || v == exclude_zero) continue;
-          if (gn > 0 && std::abs(N_.h_at(g, k) - Lg) / gn < snap) {
-            Vec3 q = point_on_edge(g, jj, tg);
+          if (!zero_[v] || (only_zero >= 0 && v != only_zero)) continue;
+          if (distance_to_segment(A_.position[v], q_in, q_out) < snap) {
             leaf.segments.push_back({g, N_.h_at(g, k), jj, -1, tg, 0, -1, k});
-            leaf.length += (A_.position[v] - q).norm();
+            leaf.length += (A_.position[v] - q_in).norm();
             leaf.points.push_back(A_.position[v]);
             leaf.end = Leaf_end::zero;
             leaf.end_zero = v;
@@ -116,7 +128,6 @@ public:
           }
         }
       }
-      int out = exit_edge(g, Lg, jj);
       if (out < 0) {
         leaf.end = Leaf_end::stuck;
         return;
@@ -127,8 +138,11 @@ public:
       leaf.length += (q - leaf.points.back()).norm();
       leaf.points.push_back(q);
       f = g; j = out; t = to; L = Lg;
-      if (f == f0 && j == j0 && std::abs(t - t0) < 1e-6) {
+      // Back at the first crossed edge: the leaf has made one turn. On an exact closed
+      // leaf t == t0; a discrete one misses by a little and would spiral, so one turn ends it.
+      if (f == f0 && j == j0) {
         leaf.end = Leaf_end::closed;
+        leaf.closure_gap = std::abs(t - t0) * (A_.position[A_.corner[f][j]] - A_.position[A_.corner[f][(j + 1) % 3]]).norm();
         return;
       }
       if (max_length > 0 && leaf.length > max_length) break;
