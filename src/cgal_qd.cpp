@@ -4,6 +4,7 @@
 // topology (e.g. a sphere); 4 numerical failure; 5 invalid argument; 105-109 command
 // line syntax errors (CLI11).
 #include "analysis_report.h"
+#include "commands.h"
 #include "domain_input.h"
 #include "report_json.h"
 
@@ -118,7 +119,7 @@ int main(int argc, char** argv) {
   add_input_options(mesh, input, in_opt);
   mesh->add_option("-o,--output", output, "output mesh (.off .obj .ply .stl)")->required();
 
-  std::string svg, report, phi_coefficients;
+  std::string svg, report, phi_coefficients; // shared by analyze and plan
   CLI::App* analyze = app.add_subcommand("analyze", "zeros, critical trajectories and cells of the quadratic differential");
   add_input_options(analyze, input, in_opt);
   analyze->add_flag("--json", json, "print the report as JSON");
@@ -127,11 +128,45 @@ int main(int argc, char** argv) {
   analyze->add_option("--phi-coefficients", phi_coefficients,
                       "multiply-connected: symmetric matrix C of Phi = sum C_ij zeta_i zeta_j, row-major, comma-separated");
 
+  std::string path_file;
+  double radius = 0;
+  CLI::App* evaluate = app.add_subcommand("evaluate", "measure a coverage path (any CSV/GeoJSON/OBJ) on a domain: "
+                                                      "coverage, overlap, length ratio, turns");
+  add_input_options(evaluate, input, in_opt);
+  evaluate->add_option("PATH", path_file, "path file: .csv waypoints, .geojson LineString(s), .obj polyline(s)")
+      ->required();
+  evaluate->add_option("-r,--radius", radius, "tool radius delta (domain units; metres for lon/lat domains)")
+      ->required(); // checked by the command itself (exit 5, message names --radius)
+  evaluate->add_flag("--json", json, "print the measures as JSON");
+  evaluate->add_option("--report", report, "write the JSON report to a file");
+
+  CGAL_QD::Coverage_options copt;
+  std::string method = "qd";
+  CLI::App* plan = app.add_subcommand("plan", "plan a continuous coverage path for a tool of radius R");
+  add_input_options(plan, input, in_opt);
+  plan->add_option("-r,--radius", copt.radius, "tool radius delta")->required();
+  plan->add_option("--clearance", copt.clearance, "distance kept from the boundary (default: the radius)");
+  plan->add_option("--step", copt.step, "lanes every STEP along each cell's transversal (paper's density step) "
+                                        "instead of the guaranteed-coverage spacing");
+  plan->add_option("--robots", copt.robots, "split the path into K contiguous parts of nearly equal length")
+      ->check(CLI::PositiveNumber);
+  plan->add_option("--method", method, "qd (quadratic differential) or boustrophedon (baseline, polygons only)")
+      ->check(CLI::IsMember({"qd", "boustrophedon"}));
+  plan->add_option("-o,--output", output, "path file: .csv, .geojson (input coordinates), .obj");
+  plan->add_option("--svg", svg, "picture of the domain, path and swept area");
+  plan->add_option("--report", report, "JSON report: topology, zeros, cells, tour, path, measures, timings");
+
   CLI11_PARSE(app, argc, argv);
   try {
     if (info->parsed()) return run_info(input, in_opt, json);
     if (mesh->parsed()) return run_mesh(input, in_opt, output);
     if (analyze->parsed()) return run_analyze(input, in_opt, json, svg, report, phi_coefficients);
+    if (evaluate->parsed()) return run_evaluate(input, path_file, radius, json, in_opt, report);
+    if (plan->parsed()) {
+      if (method == "boustrophedon")
+        return run_plan_boustrophedon(input, in_opt, copt.radius, copt.clearance, output, svg, report);
+      return run_plan_qd(input, in_opt, copt, output, svg, report);
+    }
   } catch (const CGAL_QD::Error& e) {
     std::cerr << "cgal_qd: error: " << e.what() << "\n";
     return e.exit_code();

@@ -26,12 +26,20 @@ endfunction()
 cgal_qd_add_test(test_input test_input.cpp test_polygon_input.cpp)
 cgal_qd_add_test(test_decomposition test_forms.cpp test_decomposition.cpp)
 cgal_qd_add_test(test_measures test_measures.cpp)
+cgal_qd_add_test(test_path test_path.cpp)
 cgal_qd_add_test(test_boustrophedon test_boustrophedon.cpp)
 
 # The command-line program's behaviour on good and bad input (exit codes, messages).
 add_test(NAME cli_bad_input COMMAND ${CMAKE_COMMAND}
   -DCGAL_QD=$<TARGET_FILE:cgal_qd> -DDATA=${CGAL_QD_TEST_DATA_DIR} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli
   -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_bad_input.cmake)
+
+# `cgal_qd evaluate` on a hand-written path with analytic coverage and overlap;
+# a bad radius exits 5.
+add_test(NAME cli_evaluate COMMAND ${CMAKE_COMMAND}
+  -DCGAL_QD=$<TARGET_FILE:cgal_qd> -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli_evaluate
+  -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_evaluate.cmake)
+set_tests_properties(cli_evaluate PROPERTIES TIMEOUT 300)
 
 # A downstream project finds the installed package with find_package(CGAL_QD).
 add_test(NAME install_and_consume COMMAND ${CMAKE_COMMAND}

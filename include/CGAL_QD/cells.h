@@ -60,6 +60,16 @@ struct Cell_decomposition {
   Dual_graph dual;
   std::vector<int> cells_with_irregular_sides; ///< cells touching other than 1 or 2 zeros
   double total_area = 0;
+  std::vector<int> first_piece;  ///< pieces of face f are first_piece[f] .. first_piece[f+1]-1
+  /// per face: (level, trajectory index) of each chord of a critical trajectory
+  std::vector<std::vector<std::pair<double, int>>> chord_owner;
+
+  /// The piece of face f holding level L (the first one, at a chord), or -1.
+  int piece_at(int f, double L) const {
+    for (int p = first_piece[f]; p < first_piece[f + 1]; ++p)
+      if (L >= pieces[p].lo && L <= pieces[p].hi) return p;
+    return -1;
+  }
 };
 
 namespace internal {
@@ -140,8 +150,12 @@ inline Cell_decomposition decompose_into_cells(const internal::Mesh_arrays& A, c
   Cell_decomposition D;
   const int nf = A.num_faces();
   std::vector<std::vector<double>> chords(nf);
-  for (const auto& T : G.trajectories)
-    for (const auto& s : T.leaf.segments) chords[s.face].push_back(s.level);
+  D.chord_owner.assign(nf, {});
+  for (std::size_t ti = 0; ti < G.trajectories.size(); ++ti)
+    for (const auto& s : G.trajectories[ti].leaf.segments) {
+      chords[s.face].push_back(s.level);
+      D.chord_owner[s.face].emplace_back(s.level, int(ti));
+    }
   std::vector<int> first_piece(nf + 1, 0);
   for (int f = 0; f < nf; ++f) {
     auto& c = chords[f];
@@ -167,6 +181,7 @@ inline Cell_decomposition decompose_into_cells(const internal::Mesh_arrays& A, c
     }
   }
   first_piece[nf] = int(D.pieces.size());
+  D.first_piece = first_piece;
 
   // Glue pieces across edges with overlapping parameter intervals.
   Union_find uf(int(D.pieces.size()));

@@ -1,0 +1,131 @@
+// Copyright (c) 2026 CGAL_QD contributors.
+// SPDX-License-Identifier: LGPL-3.0-or-later
+#ifndef CGAL_QD_INTERNAL_PATH_ROUTING_H
+#define CGAL_QD_INTERNAL_PATH_ROUTING_H
+
+// Distances to the boundary and shortest routes on the mesh that keep a clearance.
+
+#include <CGAL_QD/internal/mesh_arrays.h>
+#include <CGAL_QD/internal/segment_proximity.h>
+
+#include <algorithm>
+#include <limits>
+#include <queue>
+#include <vector>
+
+namespace CGAL_QD {
+namespace internal {
+
+/// Euclidean (3D) distance to the border edges, exact below `reach` and reported as
+/// `reach` beyond it. On a curved surface this is the chordal distance, a good
+/// stand-in for the geodesic one while the clearance is small against the curvature
+/// radius.
+class Boundary_distance {
+public:
+  Boundary_distance(const Mesh_arrays& A, double reach) : reach_(reach) {
+    std::array<double, 6> box = {1e300, 1e300, 1e300, -1e300, -1e300, -1e300};
+    for (const Vec3& p : A.position)
+      for (int k = 0; k < 3; ++k) { box[k] = std::min(box[k], p[k]); box[k + 3] = std::max(box[k + 3], p[k]); }
+    for (int e = 0; e < A.num_edges(); ++e)
+      if (A.edge_faces[e][0] < 0 || A.edge_faces[e][1] < 0) {
+        const Vec3& a = A.position[A.edge_vertices[e][0]];
+        const Vec3& b = A.position[A.edge_vertices[e][1]];
+        segs_.push_back({{a.x(), a.y(), a.z()}, {b.x(), b.y(), b.z()}});
+      }
+    grid_ = Segment_grid(segs_, std::max(reach, 1e-12), reach, box);
+  }
+  double operator()(const Vec3& p) const {
+    double best = reach_ * reach_;
+    const Vec3d q = {p.x(), p.y(), p.z()};
+    grid_.for_each_candidate(q, [&](std::uint32_t id) { best = std::min(best, sq_dist_point_segment(q, segs_[id])); });
+    return std::sqrt(best);
+  }
+  /// Distance (capped at `reach`) and, when below it, the nearest boundary point.
+  double nearest(const Vec3& p, Vec3& foot) const {
+    double best = reach_ * reach_;
+    const Vec3d q = {p.x(), p.y(), p.z()};
+    grid_.for_each_candidate(q, [&](std::uint32_t id) {
+      const double d2 = sq_dist_point_segment(q, segs_[id]);
+      if (d2 < best) {
+        best = d2;
+        const Seg3d& s = segs_[id];
+        const Vec3 a(s.a[0], s.a[1], s.a[2]), b(s.b[0], s.b[1], s.b[2]);
+        const double l2 = (b - a).squaredNorm();
+        const double t = l2 > 0 ? std::clamp((p - a).dot(b - a) / l2, 0.0, 1.0) : 0.0;
+        foot = a + t * (b - a);
+      }
+    });
+    return std::sqrt(best);
+  }
+  double reach() const { return reach_; }
+  bool empty() const { return segs_.empty(); }
+
+private:
+  double reach_;
+  std::vector<Seg3d> segs_;
+  Segment_grid grid_;
+};
+
+/// Shortest routes along mesh edges, through vertices at least `clearance` from the
+/// boundary (the two end vertices excepted).
+class Mesh_router {
+public:
+  Mesh_router(const Mesh_arrays& A, const Boundary_distance& dist, double clearance) : A_(A) {
+    allowed_.resize(A.num_vertices());
+    for (int v = 0; v < A.num_vertices(); ++v) allowed_[v] = dist(A.position[v]) >= clearance;
+    adj_.resize(A.num_vertices());
+    for (const auto& e : A.edge_vertices) { adj_[e[0]].push_back(e[1]); adj_[e[1]].push_back(e[0]); }
+    d_.assign(A.num_vertices(), std::numeric_limits<double>::infinity());
+    pred_.assign(A.num_vertices(), -1);
+  }
+
+  /// Nearest corner of face f to p.
+  int nearest_corner(int f, const Vec3& p) const {
+    int best = A_.corner[f][0];
+    for (int k = 1; k < 3; ++k)
+      if ((A_.position[A_.corner[f][k]] - p).squaredNorm() < (A_.position[best] - p).squaredNorm()) best = A_.corner[f][k];
+    return best;
+  }
+
+  /// Vertex path from a to b (inclusive); empty if none.
+  std::vector<int> route(int a, int b) {
+    using Item = std::pair<double, int>;
+    std::priority_queue<Item, std::vector<Item>, std::greater<Item>> pq;
+    for (int v : touched_) { d_[v] = std::numeric_limits<double>::infinity(); pred_[v] = -1; }
+    touched_.clear();
+    d_[a] = 0;
+    touched_.push_back(a);
+    pq.push({0, a});
+    while (!pq.empty()) {
+      auto [d, v] = pq.top();
+      pq.pop();
+      if (d > d_[v]) continue;
+      if (v == b) break;
+      for (int w : adj_[v]) {
+        if (!allowed_[w] && w != b) continue;
+        const double nd = d + (A_.position[v] - A_.position[w]).norm();
+        if (nd < d_[w]) {
+          if (std::isinf(d_[w])) touched_.push_back(w);
+          d_[w] = nd; pred_[w] = v; pq.push({nd, w});
+        }
+      }
+    }
+    std::vector<int> path;
+    if (std::isinf(d_[b])) return path;
+    for (int v = b; v >= 0; v = pred_[v]) { path.push_back(v); if (v == a) break; }
+    std::reverse(path.begin(), path.end());
+    return path;
+  }
+
+private:
+  const Mesh_arrays& A_;
+  std::vector<char> allowed_;
+  std::vector<std::vector<int>> adj_;
+  std::vector<double> d_;
+  std::vector<int> pred_, touched_;
+};
+
+} // namespace internal
+} // namespace CGAL_QD
+
+#endif

@@ -1,0 +1,60 @@
+// cgal_qd evaluate: the measures of any coverage path on a domain.
+#include "commands.h"
+
+#include <CGAL_QD/coverage_measures.h>
+#include <CGAL_QD/exceptions.h>
+#include <CGAL_QD/path_io.h>
+#include <CGAL_QD/report_json.h>
+
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+
+namespace cgal_qd_cli {
+
+void check_radius(double radius, const char* option) {
+  if (!std::isfinite(radius) || !(radius > 0)) {
+    std::ostringstream s;
+    s << option << ": the tool radius must be a positive finite number (got " << radius << ")";
+    throw CGAL_QD::invalid_argument(s.str());
+  }
+}
+
+int run_evaluate(const std::string& domain_path, const std::string& path_file, double radius, bool json,
+                 const Input_options& in_opt, const std::string& report_file) {
+  check_radius(radius);  // before the (possibly slow) meshing
+  Loaded_domain d = load_domain(domain_path, in_opt);
+  CGAL_QD::Path_read_options ro;
+  if (d.polygon_projection) {
+    auto proj = d.polygon_projection;
+    ro.from_file = [proj](const CGAL_QD::Point_2& p) { return proj->forward(p); };
+  }
+  const CGAL_QD::Coverage_path path = CGAL_QD::read_path(path_file, ro);
+  const CGAL_QD::Coverage_measures m = CGAL_QD::measure_coverage(d.mesh, path, radius);
+
+  nlohmann::json j = CGAL_QD::to_json(m);
+  j["input"] = domain_path;
+  j["path_file"] = path_file;
+  if (d.geographic) {
+    j["projection"] = d.projection;
+    j["units"] = "metres";
+  }
+  if (!report_file.empty()) {
+    std::ofstream os(report_file);
+    if (!os) throw CGAL_QD::invalid_argument("cannot write the report '" + report_file + "'");
+    os << j.dump(2) << "\n";
+    if (!os) throw CGAL_QD::invalid_argument("error while writing the report '" + report_file + "'");
+  }
+  if (json) {
+    std::cout << j.dump(2) << "\n";
+  } else {
+    if (d.geographic) std::cout << "projection:            " << d.projection << " (lengths and areas in metres)\n";
+    CGAL_QD::write_measures_text(std::cout, m);
+  }
+  return 0;
+}
+
+} // namespace cgal_qd_cli
