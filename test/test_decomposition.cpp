@@ -21,6 +21,12 @@ namespace {
 
 std::string data(const std::string& f) { return std::string(CGAL_QD_TEST_DATA_DIR) + "/" + f; }
 
+Surface_mesh mesh_file(const std::string& f) {
+  Surface_mesh m;
+  read_triangle_mesh(data(f), m);
+  return m;
+}
+
 Surface_mesh donut(std::size_t faces) {
   Polygon_meshing_options o;
   o.target_faces = faces;
@@ -77,8 +83,7 @@ TEST(Decomposition, PolygonWithCornersHasExactlyFourZeros) {
 }
 
 TEST(Decomposition, SharkOpenSurfaceIn3D) {
-  Surface_mesh m;
-  read_triangle_mesh(data("mech-holes-shark.off"), m);
+  Surface_mesh m = mesh_file("mech-holes-shark.off");
   auto S = decompose_surface(m);
   EXPECT_EQ(S.zeros.zeros.size(), 4u);
   EXPECT_EQ(S.cells.cells.size(), 6u);
@@ -166,8 +171,7 @@ TEST(Decomposition, TerrainWithThreeLakesAndFineDonut) {
 }
 
 TEST(Decomposition, GenusTwoStrebelCylinders) {
-  Surface_mesh m;
-  read_triangle_mesh(data("eight.off"), m);
+  Surface_mesh m = mesh_file("eight.off");
   auto S = decompose_surface(m);
   EXPECT_TRUE(S.phi.closed_leaves_expected);
   EXPECT_EQ(S.zeros.total_order(), 4); // 4g - 4
@@ -192,14 +196,12 @@ TEST(Decomposition, GenusTwoStrebelCylinders) {
 }
 
 TEST(Decomposition, TorusAndAnnulusHaveOneClosedLeafCell) {
-  Surface_mesh t;
-  read_triangle_mesh(data("torus.obj"), t);
+  Surface_mesh t = mesh_file("torus.obj");
   auto St = decompose_surface(t);
   EXPECT_EQ(St.zeros.zeros.size(), 0u);
   ASSERT_EQ(St.cells.cells.size(), 1u);
   EXPECT_EQ(St.cells.cells[0].kind, Cell_kind::cylinder);
-  Surface_mesh b;
-  read_triangle_mesh(data("blade.off"), b);
+  Surface_mesh b = mesh_file("blade.off");
   auto Sb = decompose_surface(b);
   ASSERT_EQ(Sb.cells.cells.size(), 1u);
   EXPECT_EQ(Sb.cells.cells[0].kind, Cell_kind::ring);

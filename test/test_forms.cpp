@@ -21,6 +21,19 @@ namespace {
 
 std::string data(const std::string& f) { return std::string(CGAL_QD_TEST_DATA_DIR) + "/" + f; }
 
+Surface_mesh mesh_file(const std::string& f) {
+  Surface_mesh m;
+  read_triangle_mesh(data(f), m);
+  return m;
+}
+
+// Zeros of a one-form (power 1): what the counts are about.
+Zeros one_form_zeros(const internal::Mesh_arrays& A, const std::vector<std::complex<double>>& a) {
+  Zero_options o;
+  o.power = 1;
+  return find_zeros(A, a, o);
+}
+
 template <class Mesh>
 internal::Indexed_mesh<Mesh> indexed(const Mesh& m) {
   return internal::index_mesh(m, get(CGAL::vertex_point, m));
@@ -90,17 +103,14 @@ TEST(HolomorphicForms, EachThreeHoleFormHasTwoSimpleZeros) {
   Holomorphic_one_forms Z = compute_holomorphic_one_forms(M.A(), H);
   ASSERT_EQ(Z.size(), 3u);
   for (std::size_t k = 0; k < 3; ++k) {
-    Zero_options o;
-    o.power = 1;
-    Zeros z = find_zeros(M.A(), Z.coefficient[k], o);
+    Zeros z = one_form_zeros(M.A(), Z.coefficient[k]);
     ASSERT_EQ(z.zeros.size(), 2u) << "form " << k; // h - 1 = 2
     for (const Zero& x : z.zeros) EXPECT_EQ(x.order, 1);
   }
 }
 
 TEST(HolomorphicForms, GenusTwoHasFourFormsAndTwoZerosEach) {
-  Surface_mesh m;
-  read_triangle_mesh(data("eight.off"), m);
+  Surface_mesh m = mesh_file("eight.off");
   auto M = indexed(m);
   Harmonic_one_forms H = compute_harmonic_one_forms(M.A(), 2);
   ASSERT_EQ(H.size(), 4u);
@@ -109,25 +119,17 @@ TEST(HolomorphicForms, GenusTwoHasFourFormsAndTwoZerosEach) {
   EXPECT_EQ(Z.size(), 2u);
   // wedge matrix is antisymmetric and non-singular
   EXPECT_LT((Z.wedge + Z.wedge.transpose()).cwiseAbs().maxCoeff(), 1e-9);
-  for (const auto& a : Z.coefficient) {
-    Zero_options o;
-    o.power = 1;
-    Zeros z = find_zeros(M.A(), a, o);
-    EXPECT_EQ(z.total_order(), 2); // 2g - 2
-  }
+  for (const auto& a : Z.coefficient) EXPECT_EQ(one_form_zeros(M.A(), a).total_order(), 2); // 2g - 2
 }
 
 TEST(HolomorphicForms, TorusFormHasNoZeros) {
-  Surface_mesh m;
-  read_triangle_mesh(data("torus.obj"), m);
+  Surface_mesh m = mesh_file("torus.obj");
   auto M = indexed(m);
   Harmonic_one_forms H = compute_harmonic_one_forms(M.A(), 1);
   ASSERT_EQ(H.size(), 2u);
   Holomorphic_one_forms Z = compute_holomorphic_one_forms(M.A(), H);
   ASSERT_EQ(Z.size(), 1u);
-  Zero_options o;
-  o.power = 1;
-  EXPECT_EQ(find_zeros(M.A(), Z.coefficient[0], o).zeros.size(), 0u);
+  EXPECT_EQ(one_form_zeros(M.A(), Z.coefficient[0]).zeros.size(), 0u);
   for (double r : Z.cauchy_riemann_residual) EXPECT_LT(r, 0.1);
 }
 
@@ -180,8 +182,7 @@ TEST(HolomorphicForms, TorusPeriodRatioMatchesConformalModulus) {
 }
 
 TEST(HarmonicForms, DiskGetsRectangleMapWithFourCorners) {
-  Surface_mesh m;
-  read_triangle_mesh(data("plane.off"), m);
+  Surface_mesh m = mesh_file("plane.off");
   auto M = indexed(m);
   Harmonic_one_forms H = compute_harmonic_one_forms(M.A(), 0);
   ASSERT_EQ(H.kind, One_form_kind::disk_rectangle);
@@ -217,8 +218,7 @@ TEST(HarmonicForms, SameOnPolyhedron) {
 }
 
 TEST(HarmonicForms, SphereIsRefused) {
-  Surface_mesh m;
-  read_triangle_mesh(data("sphere.off"), m);
+  Surface_mesh m = mesh_file("sphere.off");
   auto M = indexed(m);
   EXPECT_THROW(compute_harmonic_one_forms(M.A(), 0), Error);
 }

@@ -502,7 +502,7 @@ Coverage_plan plan_coverage_path(const Surface_decomposition<TriangleMesh>& S, c
     const int n = std::max(2, int((b - a).norm() / spacing));
     out.clear();
     for (int i = 1; i < n; ++i) {
-      Vec3 p = a + (double(i) / n) * (b - a), foot;
+      Vec3 p = a + (double(i) / n) * (b - a), foot = Vec3::Zero();
       const double d = dist.nearest(p, foot);
       if (d < c_safe) {
         if (!(d > 0)) return false;

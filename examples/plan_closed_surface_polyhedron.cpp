@@ -1,0 +1,46 @@
+// A closed surface of genus 2 (an inspection crawler on a part), on
+// CGAL::Polyhedron_3: the algorithms take any triangle FaceGraph. The quadratic
+// differential is a Strebel differential, so the cells are cylinders swept by spirals.
+//
+//   plan_closed_surface_polyhedron MESH.off [RADIUS] [OUT.obj]
+#include <CGAL_QD/coverage_measures.h>
+#include <CGAL_QD/coverage_path.h>
+#include <CGAL_QD/decompose_surface.h>
+#include <CGAL_QD/mesh_io.h>
+#include <CGAL_QD/path_io.h>
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Polyhedron_3.h>
+#include <CGAL/boost/graph/graph_traits_Polyhedron_3.h>
+
+#include <iostream>
+
+using Polyhedron = CGAL::Polyhedron_3<CGAL::Exact_predicates_inexact_constructions_kernel>;
+
+int main(int argc, char** argv) {
+  if (argc < 2) {
+    std::cerr << "usage: " << argv[0] << " MESH.off [RADIUS] [OUT.obj]\n";
+    return 2;
+  }
+  try {
+    Polyhedron surface;
+    CGAL_QD::read_triangle_mesh(argv[1], surface);
+    const double radius = argc > 2 ? std::stod(argv[2]) : 0.03;
+    auto decomposition = CGAL_QD::decompose_surface(surface);
+    std::cout << CGAL_QD::to_string(decomposition.topology.surface_class) << ", genus "
+              << decomposition.topology.genus << ": " << decomposition.phi.construction << "\n";
+    for (const CGAL_QD::Cell& c : decomposition.cells.cells)
+      std::cout << "  " << CGAL_QD::to_string(c.kind) << " of area " << c.area << "\n";
+    CGAL_QD::Coverage_options options;
+    options.radius = radius;
+    CGAL_QD::Coverage_plan plan = CGAL_QD::plan_coverage_path(decomposition, options);
+    CGAL_QD::Coverage_measures m = CGAL_QD::measure_coverage(surface, plan.path, radius);
+    std::cout << "coverage " << 100 * m.coverage_rate << " % (" << m.method << " distances), length "
+              << m.length << "\n";
+    CGAL_QD::write_path(argc > 3 ? argv[3] : "surface_path.obj", plan.path);
+    return m.coverage_rate > 0.9 ? 0 : 1;
+  } catch (const CGAL_QD::Error& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return e.exit_code();
+  }
+}

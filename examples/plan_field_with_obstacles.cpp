@@ -1,0 +1,42 @@
+// A field with obstacles: the paper's three-hole donut, planned with the default
+// guaranteed-coverage spacing for a tool of radius 0.15, on CGAL::Surface_mesh.
+//
+//   plan_field_with_obstacles [DOMAIN.wkt] [RADIUS] [OUT.csv]
+#include <CGAL_QD/coverage_measures.h>
+#include <CGAL_QD/coverage_path.h>
+#include <CGAL_QD/decompose_surface.h>
+#include <CGAL_QD/mesh_polygon_domain.h>
+#include <CGAL_QD/path_io.h>
+#include <CGAL_QD/polygon_domain.h>
+#include <CGAL_QD/synthetic_domains.h>
+
+#include <iostream>
+
+int main(int argc, char** argv) {
+  try {
+    // 1. the domain: a polygon with holes (WKT, GeoJSON or CGAL text), meshed
+    CGAL_QD::Polygon_domain domain =
+        argc > 1 ? CGAL_QD::read_polygon_domain(argv[1]) : CGAL_QD::three_hole_donut();
+    CGAL_QD::Surface_mesh mesh = CGAL_QD::mesh_polygon_domain(domain); // about 20 k triangles
+    const double radius = argc > 2 ? std::stod(argv[2]) : 0.15;
+
+    // 2. the quadratic differential and its cells
+    auto decomposition = CGAL_QD::decompose_surface(mesh);
+    std::cout << decomposition.zeros.zeros.size() << " zeros, " << decomposition.cells.cells.size() << " cells\n";
+
+    // 3. one continuous path
+    CGAL_QD::Coverage_options options;
+    options.radius = radius;
+    CGAL_QD::Coverage_plan plan = CGAL_QD::plan_coverage_path(decomposition, options);
+
+    // 4. what it achieves, measured on the path itself
+    CGAL_QD::Coverage_measures m = CGAL_QD::measure_coverage(mesh, plan.path, radius);
+    std::cout << plan.lanes << " lanes, length " << m.length << " (" << m.length_ratio << " x A/2r), coverage "
+              << 100 * m.coverage_rate << " %, overlap " << 100 * m.overlap_rate << " %\n";
+    CGAL_QD::write_path(argc > 3 ? argv[3] : "field_path.csv", plan.path);
+    return m.coverage_rate > 0.95 ? 0 : 1;
+  } catch (const CGAL_QD::Error& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return e.exit_code();
+  }
+}
