@@ -3,3 +3,6 @@
 
 add_executable(bench_pipeline bench_pipeline.cpp)
 target_link_libraries(bench_pipeline PRIVATE CGAL_QD::CGAL_QD cgal_qd_warnings)
+
+add_executable(bench_coverage bench_coverage.cpp)
+target_link_libraries(bench_coverage PRIVATE CGAL_QD::CGAL_QD cgal_qd_warnings)
