@@ -55,7 +55,7 @@ void write_plan_svg(const std::string& file, const CGAL_QD::Surface_decompositio
     for (std::size_t i = b; i < e; ++i) pts.push_back(view(P.points[i]));
     svg.swath(pts, r % 2 ? "#9ecae1" : "#a1d99b", 2 * radius, 0.35);
   }
-  static const char* colour[] = {"#1f4fd6", "#ff7f0e", "#2ca02c"}; // lane, turn, transfer
+  static const char* colour[] = {"#1f4fd6", "#ff7f0e", "#2ca02c", "#7b3294"}; // lane, turn, transfer, perimeter
   for (std::size_t i = 0; i + 1 < P.points.size(); ++i) {
     if (!P.has_segment(i)) continue;
     svg.line(view(P.points[i]), view(P.points[i + 1]), colour[int(P.tags[i])], 1.0);

@@ -67,6 +67,10 @@ struct Coverage_plan {
   std::vector<std::string> warnings;
   std::string lane_direction = "horizontal leaves (level sets of Im xi)";
   std::string spacing = "guaranteed";
+  /// Per path point: which traversal of its strip the segment starting there belongs
+  /// to (0 or 1, the two interlaced passes), or -1 for turns, transfers, perimeter
+  /// passes and cells swept once. Same length as `path.points`.
+  std::vector<int> segment_pass;
 };
 
 #ifndef DBGW
@@ -453,16 +457,16 @@ Coverage_plan plan_coverage_path(const Surface_decomposition<TriangleMesh>& S, c
   plan.lanes = total_lanes;
 
   // ---- visits: the Euler tour of the doubled dual graph, then the cells off the graph
-  struct Visit { int cell; std::vector<int> lanes; };
+  struct Visit { int cell; int pass; std::vector<int> lanes; };
   std::vector<Visit> visits;
   std::vector<char> on_graph(nc, 0);
   for (const auto& tour : euler_tours_of_doubled_dual(S.cells.dual))
     for (const Tour_step& st : tour) {
       plan.tour.push_back(st);
       on_graph[st.cell] = 1;
-      Visit v{st.cell, {}};
-      const int n = int(lanes[st.cell].size());
       const bool strip = S.cells.cells[st.cell].kind == Cell_kind::strip;
+      Visit v{st.cell, strip ? st.pass : -1, {}};
+      const int n = int(lanes[st.cell].size());
       for (int k = 0; k < n; ++k)
         if (strip ? (k % 2 == st.pass) : st.pass == 0) v.lanes.push_back(k);
       // order from the side of the zero we come from
@@ -474,7 +478,7 @@ Coverage_plan plan_coverage_path(const Surface_decomposition<TriangleMesh>& S, c
     }
   for (std::size_t ci = 0; ci < nc; ++ci) {
     if (on_graph[ci]) continue;
-    Visit v{int(ci), {}};
+    Visit v{int(ci), -1, {}};
     for (int k = 0; k < int(lanes[ci].size()); ++k) v.lanes.push_back(k);
     visits.push_back(std::move(v));
   }
@@ -484,6 +488,7 @@ Coverage_plan plan_coverage_path(const Surface_decomposition<TriangleMesh>& S, c
   Coverage_path& path = plan.path;
   Vec3 here = Vec3::Zero();
   int here_face = -1;
+  int pass_now = -1;
   auto emit = [&](const Vec3& p, Path_tag tag) {
     if (!path.points.empty()) {
       const Point_3& b = path.points.back();
@@ -491,6 +496,7 @@ Coverage_plan plan_coverage_path(const Surface_decomposition<TriangleMesh>& S, c
     }
     path.points.push_back(Point_3(p.x(), p.y(), p.z()));
     path.tags.push_back(tag);
+    plan.segment_pass.push_back(tag == Path_tag::lane ? pass_now : -1);
   };
   // Planar turns: the straight segment, with the points that come closer than the
   // clearance pushed straight away from the boundary onto the clearance curve (the
@@ -524,7 +530,7 @@ Coverage_plan plan_coverage_path(const Surface_decomposition<TriangleMesh>& S, c
   std::vector<Vec3> bend;
   auto connect = [&](const Vec3& to, int to_face, Path_tag tag) {
     if (here_face < 0) return;
-    if (!path.tags.empty()) path.tags.back() = tag;
+    if (!path.tags.empty()) { path.tags.back() = tag; plan.segment_pass.back() = -1; }
     if (planar && offset_connection(here, to, bend)) {
       for (const Vec3& q : bend) emit(q, tag);
       return;
@@ -534,6 +540,7 @@ Coverage_plan plan_coverage_path(const Surface_decomposition<TriangleMesh>& S, c
     for (int v : r) emit(A.position[v], tag);
   };
   for (const Visit& v : visits) {
+    pass_now = v.pass;
     for (int k : v.lanes) {
       Lane lane = lanes[v.cell][k];
       if (lane.closed) {
@@ -566,17 +573,21 @@ Coverage_plan plan_coverage_path(const Surface_decomposition<TriangleMesh>& S, c
       cum[i] = cum[i - 1] + std::sqrt(CGAL::to_double(CGAL::squared_distance(path.points[i - 1], path.points[i])));
     // robot r drives [cut_r, cut_{r+1}]; the shared point is repeated as its start
     Coverage_path split;
+    std::vector<int> split_pass;
     std::size_t i = 0;
     for (std::size_t r = 0; r < opt.robots; ++r) {
       const double end = cum.back() * double(r + 1) / double(opt.robots);
       split.start_robot();
       split.push_back(path.points[i], path.tags[i]);
+      split_pass.push_back(plan.segment_pass[i]);
       while (i + 1 < cum.size() && (cum[i + 1] <= end || r + 1 == opt.robots)) {
         ++i;
         split.push_back(path.points[i], path.tags[i]);
+        split_pass.push_back(plan.segment_pass[i]);
       }
     }
     path = std::move(split);
+    plan.segment_pass = std::move(split_pass);
   }
   return plan;
 }

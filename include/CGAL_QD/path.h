@@ -25,14 +25,15 @@ namespace CGAL_QD {
 /// \brief What a segment of the path is for. Only used for reporting (length per
 /// kind) and pictures; the measures treat every segment the same, because the tool
 /// sweeps whatever the robot drives over.
-enum class Path_tag { lane, turn, transfer };
+enum class Path_tag { lane, turn, transfer, perimeter };
 
-/// \brief The name written to files ("lane", "turn", "transfer").
+/// \brief The name written to files ("lane", "turn", "transfer", "perimeter").
 inline const char* to_string(Path_tag t) {
   switch (t) {
     case Path_tag::lane: return "lane";
     case Path_tag::turn: return "turn";
     case Path_tag::transfer: return "transfer";
+    case Path_tag::perimeter: return "perimeter";
   }
   return "lane";
 }
@@ -44,6 +45,7 @@ inline bool parse_path_tag(std::string s, Path_tag& out) {
   if (s.empty() || s == "lane" || s == "0") { out = Path_tag::lane; return true; }
   if (s == "turn" || s == "1") { out = Path_tag::turn; return true; }
   if (s == "transfer" || s == "2") { out = Path_tag::transfer; return true; }
+  if (s == "perimeter" || s == "3") { out = Path_tag::perimeter; return true; }
   return false;
 }
 
