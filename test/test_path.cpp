@@ -6,7 +6,16 @@
 #include <CGAL_QD/euler_tour.h>
 #include <CGAL_QD/mesh_io.h>
 #include <CGAL_QD/mesh_polygon_domain.h>
+#include <CGAL_QD/path_io.h>
+#include <CGAL_QD/point_coverage.h>
 #include <CGAL_QD/synthetic_domains.h>
+
+#include <CGAL/AABB_face_graph_triangle_primitive.h>
+#include <CGAL/AABB_segment_primitive.h>
+#include <CGAL/AABB_traits.h>
+#include <CGAL/AABB_tree.h>
+#include <CGAL/Polygon_mesh_processing/locate.h>
+#include <CGAL/box_intersection_d.h>
 
 #include <CGAL/Polyhedron_3.h>
 #include <CGAL/boost/graph/graph_traits_Polyhedron_3.h>
@@ -27,8 +36,97 @@ Surface_mesh mesh_file(const std::string& f) {
 
 struct Expectation {
   double min_coverage;     // measured on the output path (DESIGN.md §4)
-  double max_tool_outside; // fraction of the path length where the disk sticks out
+  bool flat_projection;    // the xy projection is injective (planar domain or height field)
 };
+
+// Smallest distance from the path to the boundary edges, relative to the clearance,
+// and the fraction of the length closer than clearance·(1 − tol). Independent of the
+// planner's distance code: a CGAL AABB tree of the border edges.
+template <class Mesh>
+void expect_clearance(const Mesh& m, const Coverage_path& path, double clearance, double tol, const char* name) {
+  using Segment = Kernel::Segment_3;
+  std::vector<Segment> border;
+  for (auto h : halfedges(m))
+    if (is_border(h, m)) border.emplace_back(get(CGAL::vertex_point, m, source(h, m)), get(CGAL::vertex_point, m, target(h, m)));
+  if (border.empty()) return;
+  using Tree = CGAL::AABB_tree<CGAL::AABB_traits<Kernel, CGAL::AABB_segment_primitive<Kernel, std::vector<Segment>::const_iterator>>>;
+  Tree tree(border.begin(), border.end());
+  tree.accelerate_distance_queries();
+  double worst = 1e300, short_length = 0, total = 0;
+  std::size_t worst_at = 0;
+  for (std::size_t i = 0; i + 1 < path.points.size(); ++i) {
+    if (!path.has_segment(i)) continue;
+    const auto& a = path.points[i];
+    const auto& b = path.points[i + 1];
+    const double len = std::sqrt(CGAL::squared_distance(a, b));
+    const int n = std::max(1, int(std::ceil(len / (0.05 * clearance))));
+    for (int k = 0; k <= n; ++k) {
+      const double d = std::sqrt(tree.squared_distance(a + (double(k) / n) * (b - a)));
+      if (d < worst) { worst = d; worst_at = i; }
+      if (k < n && d < clearance * (1 - tol)) short_length += len / n;
+    }
+    total += len;
+  }
+  std::cout << name << ": closest approach " << worst / clearance << " x clearance, "
+            << 100 * short_length / total << " % of the length closer than (1 - " << tol << ") x clearance; closest on a "
+            << to_string(path.tags[worst_at]) << " at point " << worst_at << "\n";
+  EXPECT_GE(worst, clearance * (1 - tol)) << name;
+}
+
+// No two lane segments cross (exact predicates on the xy projection); segments that
+// share an end point (consecutive ones, the closing point of a loop) do not count.
+void expect_lanes_do_not_cross(const Coverage_path& path, const char* name) {
+  using P2 = Kernel::Point_2;
+  using Box = CGAL::Box_intersection_d::Box_with_handle_d<double, 2, std::size_t, CGAL::Box_intersection_d::ID_EXPLICIT>;
+  std::vector<Box> boxes;
+  auto p2 = [&](std::size_t i) { return P2(path.points[i].x(), path.points[i].y()); };
+  for (std::size_t i = 0; i + 1 < path.points.size(); ++i)
+    if (path.has_segment(i) && path.tags[i] == Path_tag::lane && p2(i) != p2(i + 1))
+      boxes.emplace_back(p2(i).bbox() + p2(i + 1).bbox(), i);
+  std::size_t crossings = 0;
+  CGAL::box_self_intersection_d(boxes.begin(), boxes.end(), [&](const Box& a, const Box& b) {
+    const std::size_t i = a.handle(), j = b.handle();
+    const P2 a0 = p2(i), a1 = p2(i + 1), b0 = p2(j), b1 = p2(j + 1);
+    if (a0 == b0 || a0 == b1 || a1 == b0 || a1 == b1) return;
+    if (CGAL::do_intersect(Kernel::Segment_2(a0, a1), Kernel::Segment_2(b0, b1))) ++crossings;
+  });
+  EXPECT_EQ(crossings, 0u) << name << ": lane segments that cross";
+}
+
+// Consecutive points lie on one face or on two faces sharing a vertex.
+template <class Mesh>
+void expect_steps_on_adjacent_faces(const Mesh& m, const Coverage_path& path, const char* name) {
+  namespace PMP = CGAL::Polygon_mesh_processing;
+  using Tree = CGAL::AABB_tree<CGAL::AABB_traits<Kernel, CGAL::AABB_face_graph_triangle_primitive<Mesh>>>;
+  Tree tree;
+  PMP::build_AABB_tree(m, tree);
+  std::vector<typename boost::graph_traits<Mesh>::face_descriptor> face(path.points.size());
+  for (std::size_t i = 0; i < path.points.size(); ++i) face[i] = PMP::locate_with_AABB_tree(path.points[i], tree, m).first;
+  // p may sit on an edge or a vertex of its located face, so the next point must lie
+  // on a face sharing a vertex with it (within rounding)
+  double scale = 0;
+  for (auto v : vertices(m)) scale = std::max(scale, std::abs(get(CGAL::vertex_point, m, v).x()) + std::abs(get(CGAL::vertex_point, m, v).y()) + std::abs(get(CGAL::vertex_point, m, v).z()));
+  const double eps2 = 1e-16 * scale * scale;
+  auto triangle = [&](auto g) {
+    auto h = halfedge(g, m);
+    return Kernel::Triangle_3(get(CGAL::vertex_point, m, source(h, m)), get(CGAL::vertex_point, m, target(h, m)),
+                              get(CGAL::vertex_point, m, target(next(h, m), m)));
+  };
+  auto next_point_nearby = [&](std::size_t i) {
+    for (auto v : vertices_around_face(halfedge(face[i], m), m))
+      for (auto g : faces_around_target(halfedge(v, m), m))
+        if (g != boost::graph_traits<Mesh>::null_face() && CGAL::squared_distance(path.points[i + 1], triangle(g)) <= eps2)
+          return true;
+    return false;
+  };
+  std::size_t jumps = 0;
+  for (std::size_t i = 0; i + 1 < path.points.size(); ++i)
+    if (path.has_segment(i) && !next_point_nearby(i)) {
+      if (jumps < 3) std::cout << name << ": jump at point " << i << " (" << to_string(path.tags[i]) << ")\n";
+      ++jumps;
+    }
+  EXPECT_EQ(jumps, 0u) << name << ": steps between faces that share no vertex";
+}
 
 // Plans, measures and checks what must hold on every domain.
 template <class Mesh>
@@ -49,11 +147,27 @@ Coverage_measures plan_and_check(const Mesh& m, double radius, Expectation e, co
   // the tour is a walk on the dual graph: each step starts where the last one ended
   for (std::size_t i = 1; i < P.tour.size(); ++i) EXPECT_EQ(P.tour[i].from, P.tour[i - 1].to) << name;
   Coverage_measures M = measure_coverage(m, P.path, radius);
+  const Point_coverage pc = check_point_coverage(m, P.path, radius, 0.01);
   std::cout << name << ": coverage " << M.coverage_rate << " overlap " << M.overlap_rate << " length ratio "
-            << M.length_ratio << " turns " << M.turns << " tool outside " << M.length_tool_outside / M.length << "\n";
+            << M.length_ratio << " turns " << M.turns << " tool outside " << M.length_tool_outside / M.length
+            << "; points " << pc.points << " unreachable " << pc.unreachable << " missed " << pc.uncovered_reachable
+            << " worst gap " << pc.worst_reachable_gap / radius << " delta\n";
+  for (const auto& w : P.warnings) std::cout << name << ": warning: " << w << "\n";
+  for (std::size_t c = 0; c < P.cells.size(); ++c)
+    std::cout << name << ": cell " << c << " kind " << int(P.cells[c].kind) << " lanes " << P.cells[c].lanes << " transversal "
+              << P.cells[c].transversal_length << (P.cells[c].closed_transversal ? " closed" : "") << " visits " << P.cells[c].visits << "\n";
+  if (const char* dir = std::getenv("CGAL_QD_TEST_DUMP")) { // for looking at a failure
+    write_path(std::string(dir) + "/" + name + ".csv", P.path);
+    Coverage_path missed;
+    for (const auto& q : pc.missed) missed.push_back(q);
+    if (!missed.empty()) write_path(std::string(dir) + "/" + name + "_missed.csv", missed);
+  }
   EXPECT_GE(M.coverage_rate, e.min_coverage) << name;
+  EXPECT_EQ(pc.uncovered_reachable, 0u) << name;
   EXPECT_LT(M.length_outside_domain, 1e-3 * M.length) << name;
-  EXPECT_LE(M.length_tool_outside, e.max_tool_outside * M.length) << name;
+  expect_clearance(m, P.path, radius, 0.01, name);
+  expect_steps_on_adjacent_faces(m, P.path, name);
+  if (e.flat_projection) expect_lanes_do_not_cross(P.path, name);
   return M;
 }
 
@@ -75,29 +189,29 @@ TEST(EulerTour, DoubledDualGraphVisitsEveryEdgeTwice) {
 
 TEST(CoveragePath, ThreeHoleDonut) {
   Surface_mesh m = mesh_polygon_domain(three_hole_donut());
-  auto M = plan_and_check(m, 0.15, {0.99, 0.05}, "donut");
+  auto M = plan_and_check(m, 0.15, {0.995, true}, "donut");
   EXPECT_LT(M.length_ratio, 2.5);
 }
 
 TEST(CoveragePath, FourHoleDomain) {
   Surface_mesh m = mesh_polygon_domain(four_hole_domain());
-  plan_and_check(m, 0.15, {0.99, 0.05}, "four holes");
+  plan_and_check(m, 0.15, {0.995, true}, "four holes");
 }
 
 TEST(CoveragePath, TerrainWithThreeLakes) {
   Surface_mesh m = terrain_with_three_lakes(20000);
-  plan_and_check(m, 1.5, {0.75, 0.05}, "terrain");
+  plan_and_check(m, 1.5, {0.9, true}, "terrain");
 }
 
 TEST(CoveragePath, SharkOpenSurface) {
-  plan_and_check(mesh_file("mech-holes-shark.off"), 0.02, {0.93, 0.05}, "shark");
+  plan_and_check(mesh_file("mech-holes-shark.off"), 0.02, {0.93, false}, "shark");
 }
 
 TEST(CoveragePath, DiskAnnulusTorusGenusTwo) {
-  plan_and_check(mesh_file("plane.off"), 0.03, {0.9, 0.01}, "disk");
-  plan_and_check(mesh_file("blade.off"), 1.0, {0.95, 0.01}, "annulus");
-  plan_and_check(mesh_file("torus.obj"), 0.1, {0.99, 0.0}, "torus");
-  plan_and_check(mesh_file("eight.off"), 0.03, {0.95, 0.0}, "genus 2");
+  plan_and_check(mesh_file("plane.off"), 0.03, {0.99, false}, "disk");
+  plan_and_check(mesh_file("blade.off"), 1.0, {0.99, false}, "annulus");
+  plan_and_check(mesh_file("torus.obj"), 0.1, {0.99, false}, "torus");
+  plan_and_check(mesh_file("eight.off"), 0.03, {0.95, false}, "genus 2");
 }
 
 TEST(CoveragePath, PolyhedronGivesTheSamePath) {

@@ -39,6 +39,12 @@ struct Face_piece {
   int cell = -1;
   double area = 0;
   std::vector<internal::Vec3> polygon;
+  /// Mean of the polygon's corners: a point inside the (convex) piece.
+  internal::Vec3 centroid() const {
+    internal::Vec3 c = internal::Vec3::Zero();
+    for (const auto& q : polygon) c += q;
+    return polygon.empty() ? c : internal::Vec3(c / double(polygon.size()));
+  }
 };
 
 struct Cell {

@@ -16,26 +16,37 @@
 ///   the first and last lanes are within delta (1 - margin) of the cell's sides, which
 ///   the neighbouring cells cover from their side. Step mode (`step` > 0): lanes every
 ///   `step` of transversal length, for comparison with the paper's density step.
-/// * Clearance: lane parts closer than the clearance to the boundary are cut off, so
-///   the tool disk stays on the domain; distances are Euclidean (3D chordal on surfaces).
+/// * Clearance: lanes are cut where they come closer than the clearance c to the
+///   boundary and every part that keeps it is kept, so lanes end on the clearance
+///   curves {d = c} (internal/clearance_curves.h). Distances are Euclidean (3D
+///   chordal on surfaces).
 /// * Tour: an Euler circuit of the doubled dual graph (euler_tour.h). A strip is crossed
 ///   twice: the first crossing takes lanes 1, 3, 5, ..., the second 2, 4, 6, ... from the
 ///   other side, so the union has the full density. Rings and cylinders are swept once,
 ///   as a spiral of closed lanes joined by short steps.
-/// * Turns and transfers: straight on planar domains where that keeps the clearance;
-///   otherwise shortest routes along mesh edges through vertices that keep it.
+/// * Perimeter passes: the first time the path reaches a clearance curve it goes once
+///   round it. With c = delta the disk then sweeps every point of the band between the
+///   boundary and the curve that a disk inside the domain can reach, which the lanes'
+///   ends and the turns (taking every other gap) do not.
+/// * Turns and transfers: along the clearance curve when both ends are on the same one,
+///   otherwise (or when that is the long way round) shortest routes along mesh edges
+///   through vertices that keep the clearance. Every point of the path then shares a
+///   face with the next one.
 
 #include <CGAL_QD/cells.h>
 #include <CGAL_QD/decompose_surface.h>
 #include <CGAL_QD/default_types.h>
 #include <CGAL_QD/euler_tour.h>
 #include <CGAL_QD/exceptions.h>
+#include <CGAL_QD/internal/clearance_curves.h>
 #include <CGAL_QD/internal/level_set_tracer.h>
 #include <CGAL_QD/internal/path_routing.h>
 #include <CGAL_QD/internal/segment_proximity.h>
 #include <CGAL_QD/path.h>
+#include <CGAL_QD/point_coverage.h>
 
 #include <algorithm>
+#include <iostream>
 #include <cmath>
 #include <string>
 #include <vector>
@@ -56,6 +67,7 @@ struct Cell_plan {
   std::size_t lanes = 0;
   double transversal_length = 0;
   bool closed_transversal = false;
+  int extra_transversals = 0; ///< transversals added for parts of the cell the first one's lanes miss
   int visits = 0;
 };
 
@@ -207,18 +219,15 @@ public:
     const std::size_t tries = std::min<std::size_t>(order.size(), 6);
     for (std::size_t i = 0; i < tries; ++i) {
       const Face_piece& piece = D_.pieces[order[i * (order.size() / tries)]];
-      Vec3 start = Vec3::Zero();
-      for (const Vec3& q : piece.polygon) start += q;
-      start /= double(piece.polygon.size());
-      Transversal T = transversal_from(cell, piece.face, start);
+      Transversal T = transversal_through(cell, piece.face, piece.centroid());
       const int rank = (T.closed || T.zero_at_start != T.zero_at_end) ? 1 : 0;
       if (rank > best_rank || (rank == best_rank && T.length() > best.length())) { best = std::move(T); best_rank = rank; }
     }
     return best;
   }
 
-private:
-  Transversal transversal_from(int cell, int face, const Vec3& start) const {
+  /// The gradient line of h through `start` (in `face`), both ways, while in `cell`.
+  Transversal transversal_through(int cell, int face, const Vec3& start) const {
     Transversal up = walk(cell, face, start, +1);
     Transversal T;
     if (up.closed) {
@@ -239,6 +248,7 @@ private:
     return T;
   }
 
+private:
   /// Which zero owns the chord of face f nearest to level L.
   int chord_zero(int f, double L) const {
     int best = -1;
@@ -323,34 +333,45 @@ private:
   Level_set_tracer tracer_;
 };
 
-/// Cuts the parts of a lane closer than `c` to the boundary; an open lane keeps its
-/// longest run that keeps the clearance, a closed lane is kept whole or dropped.
-inline Lane trim_to_clearance(const Lane& lane, const Boundary_distance& dist, double c) {
-  if (dist.empty() || lane.points.empty()) return lane;
-  std::vector<double> d(lane.points.size());
-  for (std::size_t i = 0; i < d.size(); ++i) d[i] = dist(lane.points[i]);
-  if (lane.closed) return *std::min_element(d.begin(), d.end()) >= c ? lane : Lane{};
-  std::size_t best_a = 0, best_b = 0, a = 0;
-  double best_len = 0;
-  while (a < d.size()) {
+/// The runs of a lane that keep the clearance `c` from the boundary, in order along
+/// the lane, each cut where the lane crosses the clearance (so it ends on a clearance
+/// curve). A closed lane that keeps it everywhere stays one closed run; one that dips
+/// below it is opened at a dip and cut like an open lane.
+inline std::vector<Lane> trim_to_clearance(const Lane& lane, const Boundary_distance& dist, double c) {
+  if (dist.empty() || lane.points.empty()) return {lane};
+  Lane L = lane;
+  std::vector<double> d(L.points.size());
+  for (std::size_t i = 0; i < d.size(); ++i) d[i] = dist(L.points[i]);
+  const std::size_t lowest = std::min_element(d.begin(), d.end()) - d.begin();
+  if (L.closed) {
+    if (d[lowest] >= c) return {L};
+    std::rotate(L.points.begin(), L.points.begin() + lowest, L.points.end());
+    std::rotate(L.faces.begin(), L.faces.begin() + lowest, L.faces.end());
+    std::rotate(d.begin(), d.begin() + lowest, d.end());
+    L.points.push_back(L.points.front());
+    L.faces.push_back(L.faces.front());
+    d.push_back(d.front());
+    L.closed = false;
+  }
+  auto crossing = [&](std::size_t in, std::size_t outside) {
+    const double w = (c - d[outside]) / (d[in] - d[outside]);
+    return Vec3(L.points[outside] + std::clamp(w, 0.0, 1.0) * (L.points[in] - L.points[outside]));
+  };
+  std::vector<Lane> runs;
+  for (std::size_t a = 0; a < d.size();) {
     while (a < d.size() && d[a] < c) ++a;
     std::size_t b = a;
     while (b < d.size() && d[b] >= c) ++b;
-    double len = 0;
-    for (std::size_t i = a + 1; i < b; ++i) len += (lane.points[i] - lane.points[i - 1]).norm();
-    if (b > a && len >= best_len) { best_len = len; best_a = a; best_b = b; }
+    if (b > a) {
+      Lane run;
+      if (a > 0) { run.points.push_back(crossing(a, a - 1)); run.faces.push_back(L.faces[a - 1]); }
+      for (std::size_t i = a; i < b; ++i) { run.points.push_back(L.points[i]); run.faces.push_back(L.faces[i]); }
+      if (b < d.size()) { run.points.push_back(crossing(b - 1, b)); run.faces.push_back(L.faces[b - 1]); }
+      if (run.points.size() >= 2 && run.length() > 0) runs.push_back(std::move(run));
+    }
     a = b;
   }
-  Lane out;
-  if (best_b <= best_a) return out;
-  auto crossing = [&](std::size_t in, std::size_t outside) {
-    const double w = (c - d[outside]) / (d[in] - d[outside]);
-    return Vec3(lane.points[outside] + std::clamp(w, 0.0, 1.0) * (lane.points[in] - lane.points[outside]));
-  };
-  if (best_a > 0) { out.points.push_back(crossing(best_a, best_a - 1)); out.faces.push_back(lane.faces[best_a]); }
-  for (std::size_t i = best_a; i < best_b; ++i) { out.points.push_back(lane.points[i]); out.faces.push_back(lane.faces[i]); }
-  if (best_b < d.size()) { out.points.push_back(crossing(best_b - 1, best_b)); out.faces.push_back(lane.faces[best_b - 1]); }
-  return out;
+  return runs;
 }
 
 } // namespace internal
@@ -366,15 +387,16 @@ Coverage_plan plan_coverage_path(const Surface_decomposition<TriangleMesh>& S, c
   const Mesh_arrays& A = S.arrays();
   const double delta = opt.radius, c = opt.clearance < 0 ? delta : opt.clearance;
   double diag = 0;
+  std::array<double, 6> box;
   {
     Vec3 lo = A.position[0], hi = A.position[0];
     for (const Vec3& p : A.position) { lo = lo.cwiseMin(p); hi = hi.cwiseMax(p); }
     diag = (hi - lo).norm();
+    box = {lo.x(), lo.y(), lo.z(), hi.x(), hi.y(), hi.z()};
   }
   if (delta > 0.5 * diag) throw invalid_argument("the tool radius is larger than the domain");
   Coverage_plan plan;
   plan.spacing = opt.step > 0 ? "step" : "guaranteed";
-  const bool planar = S.topology.planar;
   Boundary_distance dist(A, std::max(c, delta) * 2 + A.mean_edge_length);
   Mesh_router router(A, dist, c * (1 - 1e-9));
   Lane_builder builder(S);
@@ -382,18 +404,14 @@ Coverage_plan plan_coverage_path(const Surface_decomposition<TriangleMesh>& S, c
   // ---- lanes per cell, ordered along the cell's transversal
   const std::size_t nc = S.cells.cells.size();
   plan.cells.resize(nc);
-  std::vector<std::vector<Lane>> lanes(nc);
+  // lanes[cell][k]: the runs of the k-th lane of the cell that keep the clearance
+  std::vector<std::vector<std::vector<Lane>>> lanes(nc);
   std::vector<Transversal> transversals(nc);
   std::size_t total_lanes = 0;
   const double target = 2 * delta * (1 - opt.margin), side_target = delta * (1 - opt.margin);
-  for (std::size_t ci = 0; ci < nc; ++ci) {
-    Transversal T = builder.transversal(int(ci));
-    plan.cells[ci].kind = S.cells.cells[ci].kind;
-    plan.cells[ci].transversal_length = T.length();
-    plan.cells[ci].closed_transversal = T.closed;
+  // Lanes across one transversal of cell ci, spaced by the mode's rule, appended to raw.
+  auto space_lanes = [&](std::size_t ci, const Transversal& T, std::vector<Lane>& raw) {
     const double Lt = T.length();
-    std::vector<Lane> raw;
-    if (Lt <= 0) { plan.warnings.push_back("cell " + std::to_string(ci) + ": no transversal (too thin)"); continue; }
     auto lane_at = [&](double s) { return builder.leaf_through(T.at(std::clamp(s, 1e-9 * Lt, Lt * (1 - 1e-9)))); };
     if (opt.step > 0) {
       for (double s = 0.5 * opt.step; s < Lt && raw.size() < opt.max_lanes; s += opt.step) raw.push_back(lane_at(s));
@@ -445,9 +463,61 @@ Coverage_plan plan_coverage_path(const Surface_decomposition<TriangleMesh>& S, c
         }
       }
     }
+  };
+  // Points of the cell's pieces (centroids) farther than the side target from its lanes.
+  auto uncovered_points = [&](std::size_t ci, const std::vector<Lane>& raw) {
+    std::vector<std::pair<double, int>> far;
+    std::vector<Seg3d> segs;
+    for (const Lane& l : raw)
+      for (std::size_t i = 0; i + 1 < l.points.size(); ++i)
+        segs.push_back({{l.points[i].x(), l.points[i].y(), l.points[i].z()},
+                        {l.points[i + 1].x(), l.points[i + 1].y(), l.points[i + 1].z()}});
+    const Segment_distance to_lanes(std::move(segs), 2 * target, box);
+    for (int pi : S.cells.cells[ci].pieces) {
+      const Vec3 p = S.cells.pieces[pi].centroid();
+      const double d = to_lanes(p);
+      if (d > 1.05 * side_target && dist(p) > 0.5 * c) far.push_back({d, pi});
+    }
+    std::sort(far.rbegin(), far.rend());
+    return far;
+  };
+  for (std::size_t ci = 0; ci < nc; ++ci) {
+    Transversal T = builder.transversal(int(ci));
+    plan.cells[ci].kind = S.cells.cells[ci].kind;
+    plan.cells[ci].transversal_length = T.length();
+    plan.cells[ci].closed_transversal = T.closed;
+    std::vector<Lane> raw;
+    if (T.length() <= 0) { plan.warnings.push_back("cell " + std::to_string(ci) + ": no transversal (too thin)"); continue; }
+    space_lanes(ci, T, raw);
+    // One gradient line may not cross the whole cell (it can run into the boundary
+    // before reaching the far side); parts the lanes miss get lanes of their own from
+    // a transversal through their farthest point, keeping those lanes that reach them.
+    if (opt.step <= 0)
+      for (int round = 0; round < 8; ++round) {
+        const auto far = uncovered_points(ci, raw);
+        if (far.empty()) break;
+        const Face_piece& piece = S.cells.pieces[far.front().second];
+        const Transversal T2 = builder.transversal_through(int(ci), piece.face, piece.centroid());
+        std::vector<Lane> extra;
+        space_lanes(ci, T2, extra);
+        std::vector<Seg3d> near;
+        std::size_t kept = 0;
+        for (Lane& l : extra) {
+          bool reaches = false;
+          for (std::size_t k = 0; k < far.size() && !reaches; ++k)
+            for (const Vec3& q : l.points)
+              if ((q - S.cells.pieces[far[k].second].centroid()).norm() <= side_target) { reaches = true; break; }
+          if (reaches) { raw.push_back(std::move(l)); ++kept; }
+        }
+        ++plan.cells[ci].extra_transversals;
+        if (kept == 0) {
+          plan.warnings.push_back("cell " + std::to_string(ci) + ": part of the cell is farther than delta from its lanes");
+          break;
+        }
+      }
     for (const Lane& l : raw) {
-      Lane t = trim_to_clearance(l, dist, c * (1 + 1e-4)); // the interpolated cut point may sit a hair inside
-      if (t.points.size() >= 2) lanes[ci].push_back(std::move(t));
+      std::vector<Lane> runs = trim_to_clearance(l, dist, c * (1 + 1e-4)); // the interpolated cut point may sit a hair inside
+      if (!runs.empty()) lanes[ci].push_back(std::move(runs));
     }
     plan.cells[ci].lanes = lanes[ci].size();
     total_lanes += lanes[ci].size();
@@ -498,70 +568,110 @@ Coverage_plan plan_coverage_path(const Surface_decomposition<TriangleMesh>& S, c
     path.tags.push_back(tag);
     plan.segment_pass.push_back(tag == Path_tag::lane ? pass_now : -1);
   };
-  // Planar turns: the straight segment, with the points that come closer than the
-  // clearance pushed straight away from the boundary onto the clearance curve (the
-  // turn then follows the offset of the boundary arc). Accepted if the result keeps
-  // the clearance everywhere; otherwise the mesh router finds a way round.
-  const double c_safe = c * (1 + 5e-4); // chords between pushed points sag a little
-  auto offset_connection = [&](const Vec3& a, const Vec3& b, std::vector<Vec3>& out) {
-    const double spacing = 0.25 * std::min(A.mean_edge_length, delta);
-    const int n = std::max(2, int((b - a).norm() / spacing));
-    out.clear();
-    for (int i = 1; i < n; ++i) {
-      Vec3 p = a + (double(i) / n) * (b - a), foot = Vec3::Zero();
-      const double d = dist.nearest(p, foot);
-      if (d < c_safe) {
-        if (!(d > 0)) return false;
-        p = foot + (c_safe / d) * (p - foot);
-      }
-      out.push_back(p);
-    }
-    Vec3 prev = a;
-    out.push_back(b);
-    for (const Vec3& q : out) {
-      const int m = std::max(1, int((q - prev).norm() / spacing));
-      for (int k = 1; k <= m; ++k)
-        if (dist(prev + (double(k) / m) * (q - prev)) < c * (1 - 1e-6)) return false;
-      prev = q;
-    }
-    out.pop_back();
-    return true;
+  auto retag_last = [&](Path_tag tag) {
+    if (path.tags.empty()) return;
+    path.tags.back() = tag;
+    plan.segment_pass.back() = -1;
   };
-  std::vector<Vec3> bend;
+  // Lane ends lie on the clearance curves (up to the linear cut of trim_to_clearance);
+  // a point this close to one is on it.
+  const Clearance_curves curves(A, dist, c);
+  const double on_curve = std::min(0.05 * c, 0.25 * A.mean_edge_length);
+  std::vector<char> swept(curves.size(), 0);
+  std::vector<Vec3> way;
+  // Turns and transfers: along the clearance curve when both ends are on the same
+  // one and that is not a long way round; otherwise the shortest route along mesh
+  // edges through vertices that keep the clearance, entered and left through a corner
+  // of the end faces on the free side.
   auto connect = [&](const Vec3& to, int to_face, Path_tag tag) {
     if (here_face < 0) return;
-    if (!path.tags.empty()) { path.tags.back() = tag; plan.segment_pass.back() = -1; }
-    if (planar && offset_connection(here, to, bend)) {
-      for (const Vec3& q : bend) emit(q, tag);
+    retag_last(tag);
+    const Curve_location a = curves.locate(here_face, here), b = curves.locate(to_face, to);
+    double along = 1e300;
+    if (a.distance <= on_curve && b.distance <= on_curve && a.curve == b.curve) {
+      along = curves.arc_length(a, b);
+      if (along <= 2 * (to - here).norm() + 2 * c) {
+        emit(a.point, tag);
+        curves.arc(a, b, way);
+        for (const Vec3& q : way) emit(q, tag);
+        emit(b.point, tag);
+        return;
+      }
+    }
+    const std::vector<int> r = router.route(router.nearest_allowed_corner(here_face, here),
+                                            router.nearest_allowed_corner(to_face, to));
+    double routed = r.empty() ? 1e300 : (A.position[r.front()] - here).norm() + (A.position[r.back()] - to).norm();
+    for (std::size_t i = 1; i < r.size(); ++i) routed += (A.position[r[i]] - A.position[r[i - 1]]).norm();
+    if (along < routed) {
+      emit(a.point, tag);
+      curves.arc(a, b, way);
+      for (const Vec3& q : way) emit(q, tag);
+      emit(b.point, tag);
       return;
     }
-    std::vector<int> r = router.route(router.nearest_corner(here_face, here), router.nearest_corner(to_face, to));
     if (r.empty()) { plan.warnings.push_back("no route keeping the clearance; joined straight"); return; }
     for (int v : r) emit(A.position[v], tag);
+  };
+  // Perimeter pass: the first time the path reaches a clearance curve it goes once
+  // round it, so the disk sweeps the band along the boundary that the lanes' ends and
+  // the turns (which take every other gap) leave.
+  auto sweep_perimeter = [&](const Curve_location& a) {
+    swept[a.curve] = 1;
+    retag_last(Path_tag::perimeter);
+    emit(a.point, Path_tag::perimeter);
+    curves.loop(a, way);
+    for (const Vec3& q : way) emit(q, Path_tag::perimeter);
+    emit(a.point, Path_tag::perimeter);
+    here = a.point;
+    here_face = a.face;
+  };
+  auto sweep_if_new = [&]() {
+    if (curves.empty() || here_face < 0) return;
+    const Curve_location a = curves.locate(here_face, here);
+    if (a.distance <= on_curve && !swept[a.curve]) sweep_perimeter(a);
   };
   for (const Visit& v : visits) {
     pass_now = v.pass;
     for (int k : v.lanes) {
-      Lane lane = lanes[v.cell][k];
-      if (lane.closed) {
+      std::vector<Lane> runs = lanes[v.cell][k];
+      Lane& first = runs.front();
+      if (first.closed) {
         // start the loop at its point nearest to where we are
         std::size_t best = 0;
-        for (std::size_t i = 0; i < lane.points.size(); ++i)
-          if ((lane.points[i] - here).squaredNorm() < (lane.points[best] - here).squaredNorm()) best = i;
-        std::rotate(lane.points.begin(), lane.points.begin() + best, lane.points.end());
-        std::rotate(lane.faces.begin(), lane.faces.begin() + best, lane.faces.end());
-        lane.points.push_back(lane.points.front());
-        lane.faces.push_back(lane.faces.front());
-      } else if (here_face >= 0 && (lane.points.back() - here).squaredNorm() < (lane.points.front() - here).squaredNorm()) {
-        std::reverse(lane.points.begin(), lane.points.end());
-        std::reverse(lane.faces.begin(), lane.faces.end());
+        for (std::size_t i = 0; i < first.points.size(); ++i)
+          if ((first.points[i] - here).squaredNorm() < (first.points[best] - here).squaredNorm()) best = i;
+        std::rotate(first.points.begin(), first.points.begin() + best, first.points.end());
+        std::rotate(first.faces.begin(), first.faces.begin() + best, first.faces.end());
+        first.points.push_back(first.points.front());
+        first.faces.push_back(first.faces.front());
+      } else if (here_face >= 0 &&
+                 (runs.back().points.back() - here).squaredNorm() < (runs.front().points.front() - here).squaredNorm()) {
+        std::reverse(runs.begin(), runs.end());
+        for (Lane& run : runs) {
+          std::reverse(run.points.begin(), run.points.end());
+          std::reverse(run.faces.begin(), run.faces.end());
+        }
       }
-      const bool first_of_visit = k == v.lanes.front();
-      connect(lane.points.front(), lane.faces.front(), first_of_visit ? Path_tag::transfer : Path_tag::turn);
-      for (std::size_t i = 0; i < lane.points.size(); ++i) emit(lane.points[i], Path_tag::lane);
-      here = lane.points.back();
-      here_face = lane.faces.back();
+      for (std::size_t r = 0; r < runs.size(); ++r) {
+        const bool first_of_visit = k == v.lanes.front() && r == 0;
+        connect(runs[r].points.front(), runs[r].faces.front(), first_of_visit ? Path_tag::transfer : Path_tag::turn);
+        if (here_face < 0) { here = runs[r].points.front(); here_face = runs[r].faces.front(); sweep_if_new(); }
+        for (const Vec3& q : runs[r].points) emit(q, Path_tag::lane);
+        here = runs[r].points.back();
+        here_face = runs[r].faces.back();
+        sweep_if_new();
+      }
     }
+  }
+  // clearance curves no lane ends on (around a boundary loop bordered by rings only)
+  for (std::size_t ci = 0; ci < curves.size(); ++ci) {
+    if (swept[ci]) continue;
+    const Curve_location a = here_face < 0 ? curves.start_of(int(ci)) : curves.nearest_on(int(ci), here);
+    connect(a.point, a.face, Path_tag::transfer);
+    if (here_face < 0) emit(a.point, Path_tag::perimeter);
+    here = a.point;
+    here_face = a.face;
+    sweep_perimeter(a);
   }
   if (path.points.size() < 2) throw invalid_argument("no lane fits in the domain with this radius and clearance");
   // the tag of the last point has no segment; keep it a lane

@@ -74,7 +74,18 @@ public:
     allowed_.resize(A.num_vertices());
     for (int v = 0; v < A.num_vertices(); ++v) allowed_[v] = dist(A.position[v]) >= clearance;
     adj_.resize(A.num_vertices());
-    for (const auto& e : A.edge_vertices) { adj_[e[0]].push_back(e[1]); adj_[e[1]].push_back(e[0]); }
+    for (const auto& e : A.edge_vertices) {
+      // an edge between two vertices that keep the clearance may still dip below it
+      // near a convex corner of the boundary; such edges are not used
+      const Vec3 &a = A.position[e[0]], &b = A.position[e[1]];
+      if (allowed_[e[0]] && allowed_[e[1]] && dist(a) < clearance + (b - a).norm()) {
+        bool dips = false;
+        for (double t : {0.25, 0.5, 0.75}) dips = dips || dist(a + t * (b - a)) < clearance;
+        if (dips) continue;
+      }
+      adj_[e[0]].push_back(e[1]);
+      adj_[e[1]].push_back(e[0]);
+    }
     d_.assign(A.num_vertices(), std::numeric_limits<double>::infinity());
     pred_.assign(A.num_vertices(), -1);
   }
@@ -85,6 +96,27 @@ public:
     for (int k = 1; k < 3; ++k)
       if ((A_.position[A_.corner[f][k]] - p).squaredNorm() < (A_.position[best] - p).squaredNorm()) best = A_.corner[f][k];
     return best;
+  }
+
+  /// Nearest corner of face f to p among those that keep the clearance, else the
+  /// nearest such corner of the faces around f, else the nearest corner. From a point
+  /// of f on the free side of the clearance curve the straight step to a corner of f
+  /// that keeps it stays on that side.
+  int nearest_allowed_corner(int f, const Vec3& p) const {
+    int best = -1;
+    for (int k = 0; k < 3; ++k) {
+      const int v = A_.corner[f][k];
+      if (allowed_[v] && (best < 0 || (A_.position[v] - p).squaredNorm() < (A_.position[best] - p).squaredNorm())) best = v;
+    }
+    if (best >= 0) return best;
+    // none in f: the nearest allowed corner of the faces around f
+    for (int k = 0; k < 3; ++k)
+      for (int g : A_.vertex_faces[A_.corner[f][k]])
+        for (int j = 0; j < 3; ++j) {
+          const int v = A_.corner[g][j];
+          if (allowed_[v] && (best < 0 || (A_.position[v] - p).squaredNorm() < (A_.position[best] - p).squaredNorm())) best = v;
+        }
+    return best >= 0 ? best : nearest_corner(f, p);
   }
 
   /// Vertex path from a to b (inclusive); empty if none.
