@@ -40,7 +40,8 @@ target_compile_options(cgal_qd_warnings INTERFACE -Wall -Wextra -Wno-unused-para
 find_package(CLI11 REQUIRED CONFIG)
 option(CGAL_QD_BUILD_PROGRAM "Build the cgal_qd command-line program" ON)
 if(CGAL_QD_BUILD_PROGRAM)
-add_executable(cgal_qd src/cgal_qd.cpp src/domain_input.cpp src/evaluate_command.cpp src/plan_boustrophedon_command.cpp src/plan_command.cpp)
+add_executable(cgal_qd src/cgal_qd.cpp src/domain_input.cpp src/evaluate_command.cpp src/output_files.cpp
+                       src/plan_boustrophedon_command.cpp src/plan_command.cpp)
 target_link_libraries(cgal_qd PRIVATE CGAL_QD::CGAL_QD CLI11::CLI11 nlohmann_json::nlohmann_json cgal_qd_warnings)
 install(TARGETS cgal_qd RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 endif()

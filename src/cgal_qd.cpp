@@ -6,20 +6,20 @@
 #include "analysis_report.h"
 #include "commands.h"
 #include "domain_input.h"
+#include "output_files.h"
 #include "report_json.h"
 
 #include <CGAL_QD/exceptions.h>
 #include <CGAL_QD/mesh_io.h>
+#include <CGAL_QD/plan_svg.h>
 #include <CGAL_QD/topology.h>
 
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
 #include <cmath>
-#include <cstdio>
-#include <fstream>
-#include <sstream>
 #include <iostream>
+#include <sstream>
 
 namespace {
 
@@ -53,9 +53,13 @@ int run_info(const std::string& input, const Input_options& opt, bool json) {
 }
 
 int run_mesh(const std::string& input, const Input_options& opt, const std::string& output) {
+  Output_files outputs;
+  outputs.add_input(input);
+  const std::string output_tmp = outputs.add(output, "-o");
   Loaded_domain d = load_domain(input, opt);
   auto T = CGAL_QD::compute_topology(d.mesh);
-  CGAL_QD::write_triangle_mesh(output, d.mesh);
+  CGAL_QD::write_triangle_mesh(output_tmp, d.mesh);
+  outputs.commit();
   std::cerr << "wrote " << output << ": " << T.vertices << " vertices, " << T.faces << " faces, "
             << T.boundary_loops.size() << " boundary loops\n";
   return 0;
@@ -63,6 +67,10 @@ int run_mesh(const std::string& input, const Input_options& opt, const std::stri
 
 int run_analyze(const std::string& input, const Input_options& opt, bool json, const std::string& svg,
                 const std::string& report, const std::string& phi_coefficients) {
+  Output_files outputs;
+  outputs.add_input(input);
+  const std::string svg_tmp = outputs.add(svg, "--svg");
+  const std::string report_tmp = outputs.add(report, "--report");
   Loaded_domain d = load_domain(input, opt);
   CGAL_QD::Decomposition_options o;
   o.progress = [](const std::string& stage) { std::cerr << "cgal_qd: " << stage << "\n"; };
@@ -83,12 +91,9 @@ int run_analyze(const std::string& input, const Input_options& opt, bool json, c
   auto S = CGAL_QD::decompose_surface(d.mesh, o);
   nlohmann::json j = analysis_json(d.mesh, S);
   j["input"] = input;
-  if (!svg.empty()) write_analysis_svg(svg, S);
-  if (!report.empty()) {
-    std::ofstream os(report);
-    if (!os) throw CGAL_QD::invalid_argument("cannot write '" + report + "'");
-    os << j.dump(2) << "\n";
-  }
+  if (!svg.empty()) CGAL_QD::write_decomposition_svg(svg_tmp, S);
+  if (!report.empty()) write_json_report(report_tmp, report, j);
+  outputs.commit();
   if (json) {
     std::cout << j.dump(2) << "\n";
   } else {
@@ -129,14 +134,14 @@ int main(int argc, char** argv) {
                       "multiply-connected: symmetric matrix C of Phi = sum C_ij zeta_i zeta_j, row-major, comma-separated");
 
   std::string path_file;
-  double radius = 0;
+  std::string radius_text, clearance_text = "-1", step_text = "0"; // numbers, checked by the commands (exit 5)
   CLI::App* evaluate = app.add_subcommand("evaluate", "measure a coverage path (any CSV/GeoJSON/OBJ) on a domain: "
                                                       "coverage, overlap, length ratio, turns");
   add_input_options(evaluate, input, in_opt);
   evaluate->add_option("PATH", path_file, "path file: .csv waypoints, .geojson LineString(s), .obj polyline(s)")
       ->required();
-  evaluate->add_option("-r,--radius", radius, "tool radius delta (domain units; metres for lon/lat domains)")
-      ->required(); // checked by the command itself (exit 5, message names --radius)
+  evaluate->add_option("-r,--radius", radius_text, "tool radius delta (domain units; metres for lon/lat domains)")
+      ->required();
   evaluate->add_flag("--json", json, "print the measures as JSON");
   evaluate->add_option("--report", report, "write the JSON report to a file");
 
@@ -144,9 +149,9 @@ int main(int argc, char** argv) {
   std::string method = "qd";
   CLI::App* plan = app.add_subcommand("plan", "plan a continuous coverage path for a tool of radius R");
   add_input_options(plan, input, in_opt);
-  plan->add_option("-r,--radius", copt.radius, "tool radius delta")->required();
-  plan->add_option("--clearance", copt.clearance, "distance kept from the boundary (default: the radius)");
-  plan->add_option("--step", copt.step, "lanes every STEP along each cell's transversal (paper's density step) "
+  plan->add_option("-r,--radius", radius_text, "tool radius delta")->required();
+  plan->add_option("--clearance", clearance_text, "distance kept from the boundary (default: the radius)");
+  plan->add_option("--step", step_text, "lanes every STEP along each cell's transversal (paper's density step) "
                                         "instead of the guaranteed-coverage spacing");
   plan->add_option("--robots", copt.robots, "split the path into K contiguous parts of nearly equal length")
       ->check(CLI::PositiveNumber);
@@ -161,8 +166,12 @@ int main(int argc, char** argv) {
     if (info->parsed()) return run_info(input, in_opt, json);
     if (mesh->parsed()) return run_mesh(input, in_opt, output);
     if (analyze->parsed()) return run_analyze(input, in_opt, json, svg, report, phi_coefficients);
-    if (evaluate->parsed()) return run_evaluate(input, path_file, radius, json, in_opt, report);
+    if (evaluate->parsed())
+      return run_evaluate(input, path_file, parse_number(radius_text, "--radius"), json, in_opt, report);
     if (plan->parsed()) {
+      copt.radius = parse_number(radius_text, "--radius");
+      copt.clearance = parse_number(clearance_text, "--clearance");
+      copt.step = parse_number(step_text, "--step");
       if (method == "boustrophedon")
         return run_plan_boustrophedon(input, in_opt, copt.radius, copt.clearance, output, svg, report);
       return run_plan_qd(input, in_opt, copt, output, svg, report);

@@ -6,6 +6,7 @@
 #define CGAL_QD_SRC_COMMANDS_H
 
 #include "domain_input.h"
+#include "output_files.h"
 
 #include <CGAL_QD/coverage_path.h>
 
@@ -33,11 +34,21 @@ int run_plan_boustrophedon(const std::string& domain_path, const Input_options& 
                            double clearance, const std::string& out_path, const std::string& svg,
                            const std::string& report_file);
 
-/// Throws CGAL_QD::invalid_argument unless `radius` is a positive finite number.
+/// The temporaries to write the outputs of `plan` to (empty: that output is not
+/// asked for), reserved in `outputs` after checking the `-o` format and the places.
+struct Plan_outputs {
+  std::string path, svg, report;
+};
+Plan_outputs reserve_plan_outputs(Output_files& outputs, const std::string& input, const std::string& out_path,
+                                  const std::string& svg, const std::string& report_file);
+
+/// `cgal_qd plan INPUT --radius R ...` with the quadratic-differential method on
+/// any input (mesh, surface or polygon domain): decomposition, lanes, tour, path.
+/// Outputs as for run_plan_boustrophedon. The arguments, the output places and the
+/// size of the tool are checked before the computation (CGAL_QD::invalid_argument,
+/// exit 5); the outputs are written all or none (see output_files.h).
 int run_plan_qd(const std::string& input, const Input_options& in_opt, const CGAL_QD::Coverage_options& opt,
                 const std::string& out_path, const std::string& svg, const std::string& report_file);
-
-void check_radius(double radius, const char* option = "--radius");
 
 } // namespace cgal_qd_cli
 

@@ -1,5 +1,6 @@
 // cgal_qd evaluate: the measures of any coverage path on a domain.
 #include "commands.h"
+#include "output_files.h"
 
 #include <CGAL_QD/coverage_measures.h>
 #include <CGAL_QD/exceptions.h>
@@ -8,24 +9,17 @@
 
 #include <nlohmann/json.hpp>
 
-#include <cmath>
-#include <fstream>
 #include <iostream>
-#include <sstream>
 
 namespace cgal_qd_cli {
-
-void check_radius(double radius, const char* option) {
-  if (!std::isfinite(radius) || !(radius > 0)) {
-    std::ostringstream s;
-    s << option << ": the tool radius must be a positive finite number (got " << radius << ")";
-    throw CGAL_QD::invalid_argument(s.str());
-  }
-}
 
 int run_evaluate(const std::string& domain_path, const std::string& path_file, double radius, bool json,
                  const Input_options& in_opt, const std::string& report_file) {
   check_radius(radius);  // before the (possibly slow) meshing
+  Output_files outputs;
+  outputs.add_input(domain_path);
+  outputs.add_input(path_file);
+  const std::string report_tmp = outputs.add(report_file, "--report");
   Loaded_domain d = load_domain(domain_path, in_opt);
   CGAL_QD::Path_read_options ro;
   if (d.polygon_projection) {
@@ -42,12 +36,8 @@ int run_evaluate(const std::string& domain_path, const std::string& path_file, d
     j["projection"] = d.projection;
     j["units"] = "metres";
   }
-  if (!report_file.empty()) {
-    std::ofstream os(report_file);
-    if (!os) throw CGAL_QD::invalid_argument("cannot write the report '" + report_file + "'");
-    os << j.dump(2) << "\n";
-    if (!os) throw CGAL_QD::invalid_argument("error while writing the report '" + report_file + "'");
-  }
+  if (!report_file.empty()) write_json_report(report_tmp, report_file, j);
+  outputs.commit();
   if (json) {
     std::cout << j.dump(2) << "\n";
   } else {

@@ -2,7 +2,6 @@
 // cellular decomposition), its path, picture and report with the same measures as
 // the QD planner.
 #include "commands.h"
-#include "svg_writer.h"
 
 #include <CGAL_QD/boustrophedon.h>
 #include <CGAL_QD/coverage_measures.h>
@@ -10,6 +9,7 @@
 #include <CGAL_QD/mesh_io.h>
 #include <CGAL_QD/mesh_polygon_domain.h>
 #include <CGAL_QD/path_io.h>
+#include <CGAL_QD/plan_svg.h>
 #include <CGAL_QD/polygon_domain.h>
 #include <CGAL_QD/report_json.h>
 
@@ -17,10 +17,7 @@
 
 #include <chrono>
 #include <cmath>
-#include <cstdio>
-#include <fstream>
 #include <iostream>
-#include <vector>
 
 namespace cgal_qd_cli {
 
@@ -28,46 +25,6 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
-
-/// Domain (grey holes), tool swath clipped to the domain (covered area), path
-/// coloured by segment tag, start (green) and end (red) of every robot.
-void write_plan_svg(const std::string& file, const CGAL_QD::Polygon_domain& poly, const CGAL_QD::Coverage_path& path,
-                    double radius) {
-  using CGAL_QD::Path_tag;
-  std::vector<std::vector<CGAL_QD::Point_2>> rings{poly.outer};
-  for (const auto& h : poly.holes) rings.push_back(h);
-  auto box = Svg_writer::empty_bbox();
-  Svg_writer::extend_bbox(box, poly.outer);
-  Svg_writer svg(file);
-  svg.begin(box);
-  svg.polygon_with_holes(rings, "#f4f4f4", "none");
-  svg.begin_clip(rings);
-  for (std::size_t r = 0; r < path.robot_count(); ++r) {
-    const auto [b, e] = path.robot_range(r);
-    std::vector<CGAL_QD::Point_3> pts(path.points.begin() + std::ptrdiff_t(b), path.points.begin() + std::ptrdiff_t(e));
-    svg.swath(pts, "#9ecae1", 2 * radius, 0.6);
-  }
-  svg.end_group();
-  for (const auto& h : poly.holes) svg.polygon(h, "#bdbdbd", "none");
-  svg.polygon_with_holes(rings, "none", "black", 1.5);
-  auto colour = [](Path_tag t) {
-    return t == Path_tag::lane ? "#08519c" : t == Path_tag::turn ? "#31a354" : "#e6550d";
-  };
-  for (std::size_t r = 0; r < path.robot_count(); ++r) {
-    const auto [b, e] = path.robot_range(r);
-    std::size_t i = b;
-    while (i + 1 < e) {  // one polyline per run of segments with the same tag
-      std::size_t k = i;
-      std::vector<CGAL_QD::Point_3> run{path.points[i]};
-      while (k + 1 < e && path.tags[k] == path.tags[i]) run.push_back(path.points[++k]);
-      svg.polyline(run, colour(path.tags[i]), path.tags[i] == Path_tag::transfer ? 1.2 : 0.9);
-      i = k;
-    }
-    svg.circle(path.points[b], 4, "#2ca02c");
-    svg.circle(path.points[e - 1], 4, "#d62728");
-  }
-  svg.end();
-}
 
 } // namespace
 
@@ -81,23 +38,22 @@ int run_plan_boustrophedon(const std::string& domain_path, const Input_options& 
     throw CGAL_QD::invalid_argument("--method boustrophedon plans on planar polygon domains only (WKT, GeoJSON, "
                                     "CGAL polygon-with-holes text); '" + domain_path +
                                     "' is a mesh: use the default method (qd) for meshes and surfaces");
-  // fail before the work: unknown path format, unwritable output files
-  if (!out_path.empty()) (void)CGAL_QD::path_format_from_filename(out_path);
-  for (const std::string* f : {&out_path, &svg, &report_file}) {
-    if (f->empty()) continue;
-    const bool existed = bool(std::ifstream(*f));
-    const bool writable = bool(std::ofstream(*f, std::ios::app));
-    if (!existed) std::remove(f->c_str());  // leave no empty file behind
-    if (!writable) throw CGAL_QD::invalid_argument("cannot write '" + *f + "'");
-  }
+  // fail before the work: unknown path format, unwritable output files, a tool that does not fit
+  Output_files outputs;
+  const Plan_outputs tmp = reserve_plan_outputs(outputs, domain_path, out_path, svg, report_file);
   nlohmann::json timings;
   auto t = Clock::now();
-  CGAL_QD::Polygon_read_options ro;
-  ro.geographic = in_opt.geographic == "yes"  ? CGAL_QD::Polygon_read_options::Geographic::yes
-                  : in_opt.geographic == "no" ? CGAL_QD::Polygon_read_options::Geographic::no
-                                              : CGAL_QD::Polygon_read_options::Geographic::automatic;
-  const CGAL_QD::Polygon_domain poly = CGAL_QD::read_polygon_domain(domain_path, ro);
+  const CGAL_QD::Polygon_domain poly = CGAL_QD::read_polygon_domain(domain_path, polygon_read_options(in_opt));
   timings["read"] = seconds_since(t);
+
+  t = Clock::now();  // the mesh of the measures also tells whether the tool fits
+  CGAL_QD::Polygon_meshing_options mo;
+  mo.max_edge = in_opt.max_edge;
+  mo.target_faces = in_opt.target_faces;
+  CGAL_QD::Surface_mesh mesh;
+  CGAL_QD::mesh_polygon_domain(poly, mesh, mo);
+  timings["mesh_for_measures"] = seconds_since(t);
+  check_tool_fits(mesh, radius, clearance);
 
   t = Clock::now();
   CGAL_QD::Boustrophedon_options bo;
@@ -111,23 +67,16 @@ int run_plan_boustrophedon(const std::string& domain_path, const Input_options& 
       const CGAL_QD::Geographic_projection proj = *poly.projection;
       wo.to_file = [proj](const CGAL_QD::Point_2& p) { return proj.inverse(p); };
     }
-    CGAL_QD::write_path(out_path, R.path, wo);
+    CGAL_QD::write_path(tmp.path, R.path, wo);
   }
 
-  t = Clock::now();
-  CGAL_QD::Polygon_meshing_options mo;
-  mo.max_edge = in_opt.max_edge;
-  mo.target_faces = in_opt.target_faces;
-  CGAL_QD::Surface_mesh mesh;
-  CGAL_QD::mesh_polygon_domain(poly, mesh, mo);
-  timings["mesh_for_measures"] = seconds_since(t);
   t = Clock::now();
   const CGAL_QD::Coverage_measures m = CGAL_QD::measure_coverage(mesh, R.path, radius);
   timings["measure"] = seconds_since(t);
 
   if (!svg.empty()) {
     t = Clock::now();
-    write_plan_svg(svg, poly, R.path, radius);
+    CGAL_QD::write_path_svg(tmp.svg, mesh, R.path, radius);
     timings["svg"] = seconds_since(t);
   }
 
@@ -149,12 +98,7 @@ int run_plan_boustrophedon(const std::string& domain_path, const Input_options& 
   if (!out_path.empty()) j["path"]["file"] = out_path;
   j["measures"] = CGAL_QD::to_json(m);
   j["timings"] = timings;
-  if (!report_file.empty()) {
-    std::ofstream os(report_file);
-    if (!os) throw CGAL_QD::invalid_argument("cannot write the report '" + report_file + "'");
-    os << j.dump(2) << "\n";
-    if (!os) throw CGAL_QD::invalid_argument("error while writing the report '" + report_file + "'");
-  }
+  if (!report_file.empty()) write_json_report(tmp.report, report_file, j);
 
   std::cout << "boustrophedon: " << R.bcd_cell_count << " cells (" << R.trapezoid_count << " trapezoids), "
             << R.lane_count << " lanes, " << R.path.size() << " path points\n";
@@ -162,8 +106,7 @@ int run_plan_boustrophedon(const std::string& domain_path, const Input_options& 
     std::cout << "warning: " << R.unreachable_lanes
               << " lane pieces cannot be reached while keeping the clearance; they are not on the path\n";
   CGAL_QD::write_measures_text(std::cout, m);
-  if (!out_path.empty()) std::cerr << "wrote " << out_path << "\n";
-  if (!svg.empty()) std::cerr << "wrote " << svg << "\n";
+  outputs.commit(&std::cerr);
   return 0;
 }
 

@@ -2,82 +2,44 @@
 // one continuous path; writes the path, a picture and a JSON report.
 #include "analysis_report.h"
 #include "commands.h"
-#include "svg_writer.h"
 
 #include <CGAL_QD/coverage_measures.h>
 #include <CGAL_QD/coverage_path.h>
 #include <CGAL_QD/decompose_surface.h>
 #include <CGAL_QD/path_io.h>
+#include <CGAL_QD/plan_svg.h>
 #include <CGAL_QD/report_json.h>
 
 #include <chrono>
-#include <fstream>
+#include <cmath>
 #include <iostream>
 
 namespace cgal_qd_cli {
 
-namespace {
-
-/// The two coordinates of the view: drop the axis of smallest extent.
-struct View {
-  int ax = 0, ay = 1;
-  template <class P>
-  CGAL_QD::Point_2 operator()(const P& p) const {
-    const double c[3] = {double(p.x()), double(p.y()), double(p.z())};
-    return CGAL_QD::Point_2(c[ax], c[ay]);
-  }
-};
-
-template <class Mesh>
-void write_plan_svg(const std::string& file, const CGAL_QD::Surface_decomposition<Mesh>& S,
-                    const CGAL_QD::Coverage_plan& plan, double radius) {
-  const auto& A = S.arrays();
-  double lo[3] = {1e300, 1e300, 1e300}, hi[3] = {-1e300, -1e300, -1e300};
-  for (const auto& p : A.position)
-    for (int k = 0; k < 3; ++k) { lo[k] = std::min(lo[k], p[k]); hi[k] = std::max(hi[k], p[k]); }
-  View view;
-  int drop = 0;
-  for (int k = 1; k < 3; ++k)
-    if (hi[k] - lo[k] < hi[drop] - lo[drop]) drop = k;
-  view.ax = drop == 0 ? 1 : 0;
-  view.ay = drop == 2 ? 1 : 2;
-  Svg_writer svg(file);
-  svg.begin({lo[view.ax], lo[view.ay], hi[view.ax], hi[view.ay]});
-  for (int f = 0; f < A.num_faces(); ++f) {
-    std::vector<CGAL_QD::Point_2> tri;
-    for (int k = 0; k < 3; ++k) tri.push_back(view(A.position[A.corner[f][k]]));
-    svg.polygon(tri, "#f2f2f2", "#f2f2f2");
-  }
-  const auto& P = plan.path;
-  for (std::size_t r = 0; r < P.robot_count(); ++r) {
-    const auto [b, e] = P.robot_range(r);
-    std::vector<CGAL_QD::Point_2> pts;
-    for (std::size_t i = b; i < e; ++i) pts.push_back(view(P.points[i]));
-    svg.swath(pts, r % 2 ? "#9ecae1" : "#a1d99b", 2 * radius, 0.35);
-  }
-  static const char* colour[] = {"#1f4fd6", "#ff7f0e", "#2ca02c", "#7b3294"}; // lane, turn, transfer, perimeter
-  for (std::size_t i = 0; i + 1 < P.points.size(); ++i) {
-    if (!P.has_segment(i)) continue;
-    svg.line(view(P.points[i]), view(P.points[i + 1]), colour[int(P.tags[i])], 1.0);
-  }
-  for (int f = 0; f < A.num_faces(); ++f)
-    for (int j = 0; j < 3; ++j)
-      if (A.neighbor[f][j] < 0)
-        svg.line(view(A.position[A.corner[f][j]]), view(A.position[A.corner[f][(j + 1) % 3]]), "black", 1.5);
-  for (const auto& z : S.zeros.zeros) svg.circle(view(A.position[z.vertex]), 4, "#d62728");
-  if (!P.points.empty()) {
-    svg.circle(view(P.points.front()), 5, "#2ca02c", "black");
-    svg.circle(view(P.points.back()), 5, "#d62728", "black");
-  }
+Plan_outputs reserve_plan_outputs(Output_files& outputs, const std::string& input, const std::string& out_path,
+                                  const std::string& svg, const std::string& report_file) {
+  check_path_output_format(out_path, "-o");
+  outputs.add_input(input);
+  Plan_outputs tmp;
+  tmp.path = outputs.add(out_path, "-o");
+  tmp.svg = outputs.add(svg, "--svg");
+  tmp.report = outputs.add(report_file, "--report");
+  return tmp;
 }
-
-} // namespace
 
 int run_plan_qd(const std::string& input, const Input_options& in_opt, const CGAL_QD::Coverage_options& opt,
                 const std::string& out_path, const std::string& svg, const std::string& report_file) {
+  // everything that can be checked before the (possibly long) computation
   check_radius(opt.radius);
+  if (!std::isfinite(opt.clearance))
+    throw CGAL_QD::invalid_argument("--clearance must be a finite number (negative: the tool radius)");
+  if (!std::isfinite(opt.step) || opt.step < 0)
+    throw CGAL_QD::invalid_argument("--step must be a positive finite number (0: guaranteed-coverage spacing)");
+  Output_files outputs;
+  const Plan_outputs tmp = reserve_plan_outputs(outputs, input, out_path, svg, report_file);
   auto t0 = std::chrono::steady_clock::now();
   Loaded_domain d = load_domain(input, in_opt);
+  check_tool_fits(d.mesh, opt.radius, opt.clearance);
   CGAL_QD::Decomposition_options dopt;
   dopt.progress = [](const std::string& stage) { std::cerr << "cgal_qd: " << stage << "\n"; };
   auto S = CGAL_QD::decompose_surface(d.mesh, dopt);
@@ -95,9 +57,9 @@ int run_plan_qd(const std::string& input, const Input_options& in_opt, const CGA
       auto proj = d.polygon_projection;
       w.to_file = [proj](const CGAL_QD::Point_2& p) { return proj->inverse(p); };
     }
-    CGAL_QD::write_path(out_path, plan.path, w);
+    CGAL_QD::write_path(tmp.path, plan.path, w);
   }
-  if (!svg.empty()) write_plan_svg(svg, S, plan, opt.radius);
+  if (!svg.empty()) CGAL_QD::write_plan_svg(tmp.svg, S, plan, opt.radius);
 
   nlohmann::json j = analysis_json(d.mesh, S);
   j["input"] = input;
@@ -122,14 +84,11 @@ int run_plan_qd(const std::string& input, const Input_options& in_opt, const CGA
   j["timings"]["plan"] = std::chrono::duration<double>(t2 - t1).count();
   j["timings"]["measure"] = std::chrono::duration<double>(t3 - t2).count();
   j["timings"]["total"] = std::chrono::duration<double>(t3 - t0).count();
-  if (!report_file.empty()) {
-    std::ofstream os(report_file);
-    if (!os) throw CGAL_QD::invalid_argument("cannot write '" + report_file + "'");
-    os << j.dump(2) << "\n";
-  }
+  if (!report_file.empty()) write_json_report(tmp.report, report_file, j);
   std::cout << S.zeros.zeros.size() << " zeros, " << S.cells.cells.size() << " cells, " << plan.lanes << " lanes; path "
             << M.length << " long (" << M.length_ratio << " x the lower bound A/2delta), " << M.turns << " turns; coverage "
             << 100 * M.coverage_rate << " %, overlap " << 100 * M.overlap_rate << " %\n";
+  outputs.commit(&std::cerr);
   return 0;
 }
 

@@ -1,6 +1,17 @@
-cmake_minimum_required(VERSION 3.16)
+cmake_minimum_required(VERSION 3.19)  # file(CHMOD)
 # Runs cgal_qd on bad inputs: each must exit with a non-zero code below 128 (no
 # crash, no signal), print "error" and a reason on stderr, within a time bound.
+#
+# A case is "SUBCOMMAND|FILE|REASON[|EXIT[|ARG|ARG...]]": REASON is a regular
+# expression stderr must match (empty: any), EXIT the exact exit code expected
+# (empty: any non-zero), ARGs further arguments. More cases can be passed as
+# -DEXTRA_CASES=<case;case...>.
+#
+# Outputs (-o, --svg, --report) of the failing runs are directed into ${WORK}/out:
+# after every case that directory must be empty, temporaries included (nothing
+# half-written is left behind). A run that fails with exit 5 (invalid argument)
+# must fail before the computation: no progress line ("cgal_qd: topology") on stderr.
+# Last, a good run must write all its outputs and no temporary.
 file(MAKE_DIRECTORY ${WORK})
 file(WRITE ${WORK}/empty.off "")
 file(WRITE ${WORK}/garbage.off "not a mesh at all\n")
@@ -19,6 +30,54 @@ set(cases
   "info|${DATA}/sphere.off|sphere"
   "info|${WORK}/does_not_exist.off|cannot open"
   "info|${WORK}/unknown.xyz|cannot open")
+
+# ---- plan / evaluate: bad numbers, a tool larger than the domain, bad output places
+set(OUT ${WORK}/out)
+file(REMOVE_RECURSE ${OUT})
+file(MAKE_DIRECTORY ${OUT})
+file(WRITE ${WORK}/square.wkt "POLYGON((0 0, 10 0, 10 10, 0 10, 0 0))\n")
+file(WRITE ${WORK}/path.csv "x,y\n1,1\n9,1\n9,9\n")
+set(sq ${WORK}/square.wkt)
+set(small "--target-faces|2000")
+set(outs "-o|${OUT}/p.csv|--svg|${OUT}/p.svg|--report|${OUT}/p.json")
+set(nodir ${WORK}/no_such_directory)
+list(APPEND cases
+  "plan|${sq}|radius.*positive|5|--radius|0|${outs}"
+  "plan|${sq}|radius.*positive|5|--radius|-1|${outs}"
+  "plan|${sq}|radius.*positive|5|--radius|nan|${outs}"
+  "plan|${sq}|radius: 'abc' is not a number|5|--radius|abc|${outs}"
+  "plan|${sq}|clearance: '1x' is not a number|5|--radius|0.5|--clearance|1x|${outs}"
+  "plan|${sq}|step|5|--radius|0.5|--step|-1|${outs}"
+  "plan|${sq}|too large for this domain|5|--radius|6|${small}|${outs}"
+  "plan|${sq}|larger than the domain|5|--radius|20|--clearance|0|${small}|${outs}"
+  "plan|${sq}|does not exist|5|--radius|0.5|${small}|-o|${nodir}/p.csv|--svg|${OUT}/p.svg"
+  "plan|${sq}|does not exist|5|--radius|0.5|${small}|-o|${OUT}/p.csv|--report|${nodir}/p.json"
+  "plan|${sq}|is not a directory|5|--radius|0.5|${small}|-o|${OUT}/p.csv|--svg|${WORK}/empty.off/p.svg"
+  "plan|${sq}|cannot write a path in this format|5|--radius|0.5|${small}|-o|${OUT}/p.png|--svg|${OUT}/p.svg"
+  "plan|${sq}|this is a directory|5|--radius|0.5|${small}|-o|${OUT}/p.csv|--report|${OUT}"
+  "plan|${sq}|same file|5|--radius|0.5|${small}|-o|${OUT}/p.json|--report|${OUT}/p.json"
+  "plan|${sq}|input of the command|5|--radius|0.5|${small}|-o|${OUT}/p.csv|--report|${sq}"
+  "plan|${DATA}/sphere.off|sphere|3|--radius|0.1|${outs}"
+  "plan|${sq}|radius.*positive|5|--method|boustrophedon|--radius|0|${outs}"
+  "plan|${sq}|too large for this domain|5|--method|boustrophedon|--radius|6|${small}|${outs}"
+  "plan|${sq}|does not exist|5|--method|boustrophedon|--radius|0.5|-o|${OUT}/p.csv|--svg|${nodir}/p.svg"
+  "plan|${sq}|cannot write a path in this format|5|--method|boustrophedon|--radius|0.5|-o|${OUT}/p.wkt"
+  "evaluate|${sq}|radius: 'abc' is not a number|5|${WORK}/path.csv|--radius|abc|--report|${OUT}/e.json"
+  "evaluate|${sq}|does not exist|5|${WORK}/path.csv|--radius|0.5|--json|--report|${nodir}/e.json"
+  "evaluate|${sq}|input of the command|5|${WORK}/path.csv|--radius|0.5|--report|${WORK}/path.csv"
+  "evaluate|${sq}|cannot open path file|2|${WORK}/no_path.csv|--radius|0.5|--report|${OUT}/e.json")
+# a directory the program may not write into (meaningless for root, who may)
+set(ro ${WORK}/read_only)
+file(MAKE_DIRECTORY ${ro})
+file(CHMOD ${ro} DIRECTORY_PERMISSIONS OWNER_READ OWNER_EXECUTE)
+execute_process(COMMAND ${CMAKE_COMMAND} -E touch ${ro}/probe RESULT_VARIABLE probe)
+if(probe EQUAL 0)
+  file(REMOVE ${ro}/probe)
+  message(STATUS "skip plan into a read-only directory: this user may write there anyway")
+else()
+  list(APPEND cases "plan|${sq}|cannot create a file in the directory|5|--radius|0.5|${small}|-o|${OUT}/p.csv|--svg|${ro}/p.svg")
+endif()
+
 file(GLOB bad_polygons ${DATA}/bad/*)
 foreach(p ${bad_polygons})
   list(APPEND cases "info|${p}|")
@@ -33,25 +92,69 @@ foreach(c ${cases})
   list(GET parts 0 sub)
   list(GET parts 1 file)
   list(GET parts 2 expect)
-  execute_process(COMMAND ${CGAL_QD} ${sub} ${file}
+  set(want_rc "")
+  set(args "")
+  list(LENGTH parts n)
+  if(n GREATER 3)
+    list(GET parts 3 want_rc)
+  endif()
+  if(n GREATER 4)
+    list(SUBLIST parts 4 -1 args)
+  endif()
+  execute_process(COMMAND ${CGAL_QD} ${sub} ${file} ${args}
     RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err TIMEOUT 60)
   set(ok TRUE)
+  set(why "")
   if(NOT rc MATCHES "^[0-9]+$" OR rc EQUAL 0 OR rc GREATER 127)
     set(ok FALSE)
+  endif()
+  if(want_rc AND NOT rc EQUAL want_rc)
+    set(ok FALSE)
+    set(why "${why} (exit ${want_rc} expected)")
   endif()
   if(NOT err MATCHES "error")
     set(ok FALSE)
   endif()
   if(expect AND NOT err MATCHES "${expect}")
     set(ok FALSE)
+    set(why "${why} (stderr should match '${expect}')")
   endif()
+  if(rc EQUAL 5 AND err MATCHES "cgal_qd: topology")
+    set(ok FALSE)
+    set(why "${why} (an invalid argument must be refused before the computation)")
+  endif()
+  file(GLOB left RELATIVE ${OUT} ${OUT}/*)  # also matches .hidden files
+  if(left)
+    set(ok FALSE)
+    set(why "${why} (left behind in ${OUT}: ${left})")
+    file(REMOVE_RECURSE ${OUT})
+    file(MAKE_DIRECTORY ${OUT})
+  endif()
+  string(REPLACE ";" " " shown "${sub} ${file} ${args}")
   if(ok)
-    message(STATUS "ok   ${sub} ${file}: exit ${rc}")
+    message(STATUS "ok   ${shown}: exit ${rc}")
   else()
-    message(STATUS "FAIL ${sub} ${file}: exit '${rc}', stderr: ${err}")
+    message(STATUS "FAIL ${shown}: exit '${rc}'${why}, stderr: ${err}")
     math(EXPR failures "${failures}+1")
   endif()
 endforeach()
+file(CHMOD ${ro} DIRECTORY_PERMISSIONS OWNER_READ OWNER_WRITE OWNER_EXECUTE)
+
+# ---- a good run writes every output, and nothing else
+set(GOOD ${WORK}/good)
+file(REMOVE_RECURSE ${GOOD})
+file(MAKE_DIRECTORY ${GOOD})
+execute_process(COMMAND ${CGAL_QD} plan ${sq} --radius 1 --target-faces 2000 -o ${GOOD}/p.csv --svg ${GOOD}/p.svg
+                        --report ${GOOD}/p.json
+  RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err TIMEOUT 120)
+file(GLOB written RELATIVE ${GOOD} ${GOOD}/*)
+list(SORT written)
+if(rc EQUAL 0 AND "${written}" STREQUAL "p.csv;p.json;p.svg")
+  message(STATUS "ok   a good plan writes p.csv, p.json, p.svg and no temporary")
+else()
+  message(STATUS "FAIL a good plan: exit '${rc}', files '${written}', stderr: ${err}")
+  math(EXPR failures "${failures}+1")
+endif()
 if(failures GREATER 0)
   message(FATAL_ERROR "${failures} bad-input cases misbehaved")
 endif()

@@ -1,38 +1,41 @@
-// A tiny SVG writer for the command-line program's pictures (boustrophedon plan,
-// QD plan): world coordinates in, y up; one uniform scale so that shapes are not
-// distorted. Point types only need x() and y() (CGAL Point_2 / Point_3; z is ignored).
+// Copyright (c) 2026 CGAL_QD contributors.
+// SPDX-License-Identifier: LGPL-3.0-or-later
+#ifndef CGAL_QD_INTERNAL_SVG_WRITER_H
+#define CGAL_QD_INTERNAL_SVG_WRITER_H
+
+// A tiny SVG writer for the pictures of plan_svg.h and of the cgal_qd program:
+// world coordinates in, y up; one uniform scale so that shapes are not distorted.
+// Point types only need x() and y() (CGAL Point_2 / Point_3; z is ignored).
 //
-//   Svg_writer svg("plan.svg");
-//   svg.begin({xmin, ymin, xmax, ymax});          // picture of that box, 900 px wide
+//   std::ofstream os("plan.svg");
+//   Svg_writer svg(os);
+//   svg.begin({xmin, ymin, xmax, ymax});          // picture of that box, longer side 900 px
 //   svg.polygon_with_holes(rings, "#eeeeee", "black", 1.5);
 //   svg.polyline(path.points, "#d62728", 1.2);
 //   svg.circle(p, 4, "#1f4fd6");
 //   svg.end();                                     // also done by the destructor
 //
 // Stroke widths and radii are in pixels, unless a function says "world": then they
-// are in the units of the domain (e.g. the tool swath, 2 delta wide).
-#ifndef CGAL_QD_SRC_SVG_WRITER_H
-#define CGAL_QD_SRC_SVG_WRITER_H
-
-#include <CGAL_QD/exceptions.h>
+// are in the units of the domain (e.g. the tool swath, 2 delta wide). The `*_px`
+// functions take pixel coordinates (origin top left), for legends.
 
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <fstream>
 #include <iomanip>
 #include <locale>
+#include <ostream>
 #include <sstream>
 #include <string>
 #include <vector>
 
-namespace cgal_qd_cli {
+namespace CGAL_QD {
+namespace internal {
 
 class Svg_writer {
 public:
-  /// Opens `filename` for writing; throws CGAL_QD::invalid_argument if it cannot.
-  explicit Svg_writer(const std::string& filename) : os_(filename), name_(filename) {
-    if (!os_) throw CGAL_QD::invalid_argument("cannot write the picture '" + filename + "'");
+  /// Writes to `os` (its locale and precision are changed until the writer ends).
+  explicit Svg_writer(std::ostream& os) : os_(os), old_locale_(os.getloc()), old_precision_(os.precision()) {
     os_.imbue(std::locale::classic());
     os_ << std::setprecision(7);
   }
@@ -42,23 +45,40 @@ public:
     try { end(); } catch (...) {}
   }
 
+  /// Pixels per world unit of the picture of `bbox` whose longer side is `size_px`.
+  static double scale_for(const std::array<double, 4>& bbox, double size_px, double margin_px) {
+    const double ext = std::max(bbox[2] - bbox[0], bbox[3] - bbox[1]);
+    return (ext > 0 && std::isfinite(ext)) ? (size_px - 2 * margin_px) / ext : 1;
+  }
+  /// {width, height} in pixels of that picture, margins included.
+  static std::array<double, 2> picture_size_px(const std::array<double, 4>& bbox, double size_px, double margin_px) {
+    const double s = scale_for(bbox, size_px, margin_px);
+    return {(bbox[2] - bbox[0]) * s + 2 * margin_px, (bbox[3] - bbox[1]) * s + 2 * margin_px};
+  }
+
   /// Starts the picture of the world box {xmin, ymin, xmax, ymax} (a margin of
-  /// `margin_px` pixels is added around it), `width_px` pixels wide.
-  void begin(const std::array<double, 4>& bbox, double width_px = 900, double margin_px = 10) {
+  /// `margin_px` pixels is added around it), its longer side `size_px` pixels, with
+  /// a band of `extra_bottom_px` pixels below it (for a legend).
+  void begin(const std::array<double, 4>& bbox, double size_px = 900, double margin_px = 10,
+             double extra_bottom_px = 0) {
     xmin_ = bbox[0];
     ymax_ = bbox[3];
-    const double w = bbox[2] - bbox[0], h = bbox[3] - bbox[1];
-    const double ext = std::max(w, h);
-    scale_ = (ext > 0 && std::isfinite(ext)) ? (width_px - 2 * margin_px) / ext : 1;
+    scale_ = scale_for(bbox, size_px, margin_px);
     margin_ = margin_px;
-    const double W = w * scale_ + 2 * margin_px, H = h * scale_ + 2 * margin_px;
-    os_ << "<svg xmlns='http://www.w3.org/2000/svg' width='" << W << "' height='" << H << "' viewBox='0 0 " << W
-        << ' ' << H << "'>\n<rect width='100%' height='100%' fill='white'/>\n";
+    const std::array<double, 2> wh = picture_size_px(bbox, size_px, margin_px);
+    width_ = wh[0];
+    picture_height_ = wh[1];
+    const double H = picture_height_ + extra_bottom_px;
+    os_ << "<svg xmlns='http://www.w3.org/2000/svg' width='" << width_ << "' height='" << H << "' viewBox='0 0 "
+        << width_ << ' ' << H << "'>\n<rect width='100%' height='100%' fill='white'/>\n";
     open_ = true;
   }
 
   /// Pixels per world unit.
   double scale() const { return scale_; }
+  /// Width of the picture, and height of its part above the bottom band, in pixels.
+  double width_px() const { return width_; }
+  double picture_height_px() const { return picture_height_; }
 
   /// A closed polygon.
   template <class Points>
@@ -78,10 +98,13 @@ public:
         << "'" << opacity_attr(opacity) << " d='" << path_data(rings) << "'/>\n";
   }
 
-  /// An open polyline, `stroke_px` pixels wide.
+  /// An open polyline, `stroke_px` pixels wide; `dash` is an SVG dash array ("4,3").
   template <class Points>
-  void polyline(const Points& pts, const std::string& stroke, double stroke_px = 1, double opacity = 1) {
-    polyline_raw(pts, stroke, stroke_px, opacity, "");
+  void polyline(const Points& pts, const std::string& stroke, double stroke_px = 1, double opacity = 1,
+                const std::string& dash = "") {
+    polyline_raw(pts, stroke, stroke_px, opacity,
+                 dash.empty() ? std::string(" stroke-linejoin='round'")
+                              : " stroke-linejoin='round' stroke-dasharray='" + dash + "'");
   }
 
   /// An open polyline `world_width` domain units wide with round caps and joins:
@@ -93,9 +116,8 @@ public:
 
   /// A segment.
   template <class P>
-  void line(const P& a, const P& b, const std::string& stroke, double stroke_px = 1) {
-    os_ << "<line x1='" << X(a) << "' y1='" << Y(a) << "' x2='" << X(b) << "' y2='" << Y(b) << "' stroke='"
-        << stroke << "' stroke-width='" << stroke_px << "'/>\n";
+  void line(const P& a, const P& b, const std::string& stroke, double stroke_px = 1, const std::string& dash = "") {
+    line_px(X(a), Y(a), X(b), Y(b), stroke, stroke_px, dash);
   }
 
   /// A disk of radius `r_px` pixels.
@@ -109,8 +131,7 @@ public:
   /// A label at `p`, `size_px` pixels high.
   template <class P>
   void text(const P& p, const std::string& s, double size_px = 12, const std::string& fill = "black") {
-    os_ << "<text x='" << X(p) << "' y='" << Y(p) << "' font-family='sans-serif' font-size='" << size_px
-        << "' fill='" << fill << "'>" << escape(s) << "</text>\n";
+    text_px(X(p), Y(p), s, size_px, fill);
   }
 
   /// Everything drawn until `end_group()` is clipped to the polygon with holes
@@ -123,13 +144,36 @@ public:
   }
   void end_group() { os_ << "</g>\n"; }
 
-  /// Closes the document and the file; throws if writing failed.
+  /// In pixel coordinates: a segment, a rectangle, a disk and a label (baseline at y).
+  void line_px(double x1, double y1, double x2, double y2, const std::string& stroke, double stroke_px = 1,
+               const std::string& dash = "") {
+    os_ << "<line x1='" << x1 << "' y1='" << y1 << "' x2='" << x2 << "' y2='" << y2 << "' stroke='" << stroke
+        << "' stroke-width='" << stroke_px << "'";
+    if (!dash.empty()) os_ << " stroke-dasharray='" << dash << "'";
+    os_ << "/>\n";
+  }
+  void rect_px(double x, double y, double w, double h, const std::string& fill, const std::string& stroke = "none",
+               double opacity = 1) {
+    os_ << "<rect x='" << x << "' y='" << y << "' width='" << w << "' height='" << h << "' fill='" << fill
+        << "' stroke='" << stroke << "'" << opacity_attr(opacity) << "/>\n";
+  }
+  void circle_px(double x, double y, double r_px, const std::string& fill, const std::string& stroke = "none") {
+    os_ << "<circle cx='" << x << "' cy='" << y << "' r='" << r_px << "' fill='" << fill << "' stroke='" << stroke
+        << "'/>\n";
+  }
+  void text_px(double x, double y, const std::string& s, double size_px = 12, const std::string& fill = "black") {
+    os_ << "<text x='" << x << "' y='" << y << "' font-family='sans-serif' font-size='" << size_px << "' fill='"
+        << fill << "'>" << escape(s) << "</text>\n";
+  }
+
+  /// Closes the document (not the stream) and restores the stream's locale and
+  /// precision.
   void end() {
     if (!open_) return;
     open_ = false;
     os_ << "</svg>\n";
-    os_.close();
-    if (!os_) throw CGAL_QD::invalid_argument("error while writing the picture '" + name_ + "'");
+    os_.imbue(old_locale_);
+    os_.precision(old_precision_);
   }
 
   /// The world box of a set of rings / point lists: {xmin, ymin, xmax, ymax}.
@@ -180,20 +224,22 @@ private:
   }
   template <class Points>
   void polyline_raw(const Points& pts, const std::string& stroke, double stroke_px, double opacity,
-                    const char* extra) {
+                    const std::string& extra) {
     os_ << "<polyline fill='none' stroke='" << stroke << "' stroke-width='" << stroke_px << "'"
         << opacity_attr(opacity) << extra << " points='";
     for (const auto& p : pts) os_ << X(p) << ',' << Y(p) << ' ';
     os_ << "'/>\n";
   }
 
-  std::ofstream os_;
-  std::string name_;
-  double xmin_ = 0, ymax_ = 0, scale_ = 1, margin_ = 10;
+  std::ostream& os_;
+  std::locale old_locale_;
+  std::streamsize old_precision_;
+  double xmin_ = 0, ymax_ = 0, scale_ = 1, margin_ = 10, width_ = 0, picture_height_ = 0;
   int clip_count_ = 0;
   bool open_ = false;
 };
 
-} // namespace cgal_qd_cli
+} // namespace internal
+} // namespace CGAL_QD
 
-#endif
+#endif // CGAL_QD_INTERNAL_SVG_WRITER_H
