@@ -209,8 +209,8 @@ TEST(Measures, RevisitedStripMeasuresOverlap) {
   // 2 beside the end of lane 10 that the exit covers
   EXPECT_NEAR(m.uncovered_area, 18 * quarter, 0.05 * 18 * quarter);
   EXPECT_NEAR(m.length_outside_domain, 16 * delta, 1e-9);
-  // (each of the 3 ends where the tool reaches the boundary moves by δ·1e-6)
-  EXPECT_NEAR(m.length_tool_outside, 19 * delta, 1e-5);
+  // (each of the 3 ends where the tool reaches the boundary moves by δ·tool_tolerance)
+  EXPECT_NEAR(m.length_tool_outside, 19 * delta, 3.5e-3 * delta);
   EXPECT_EQ(m.turns, std::size_t(2 * (n_lanes - 1) + 2));
   std::cout << "[revisit] overlap " << m.overlap_area << " exact " << overlap << "\n";
 }

@@ -94,6 +94,11 @@ struct Measure_options {
   /// radius above the surface is not on it, while the chords of a path sampled on
   /// a curved mesh stay well inside this).
   double surface_tolerance = 0;
+  /// The tool disk counts as leaving Ω where the path comes closer than
+  /// δ·(1 − tool_tolerance) to the boundary: a thousandth of the radius by default,
+  /// below any positioning accuracy, so that a path placed at the clearance up to
+  /// rounding and the sag of its chords does not count.
+  double tool_tolerance = 1e-3;
   Measure_method method = Measure_method::automatic;
   Proximity_index proximity_index = Proximity_index::grid;
   /// Sub-triangles where the pass count may change are split in four, up to this
@@ -552,9 +557,10 @@ Coverage_field coverage_field(const TriangleMesh& domain, const Coverage_path& p
 /// `length_outside_domain`: planar, the length of the path outside the union of the
 /// triangles (split at the boundary edges, exact); surface, the length of the path
 /// farther than `surface_tolerance` from the mesh. `length_tool_outside`: the length
-/// where the tool disk is not inside Ω — off Ω, or closer than δ·(1 − 10⁻⁶) to a
-/// boundary edge (the factor keeps a lane placed exactly at distance δ, as a
-/// clearance-respecting planner places it, from counting); 0 on closed surfaces
+/// where the tool disk is not inside Ω — off Ω, or closer than δ·(1 − tool_tolerance)
+/// to a boundary edge (the tolerance, 10⁻³ by default, keeps a path placed at
+/// distance δ up to rounding and chord sag, as a clearance-respecting planner places
+/// it, from counting); 0 on closed surfaces
 /// unless the path leaves the surface.
 ///
 /// \tparam TriangleMesh a model of `FaceListGraph` whose faces are triangles
@@ -569,6 +575,7 @@ Coverage_measures measure_coverage(const TriangleMesh& domain, const Coverage_pa
   if (!(opt.turn_angle_deg >= 0) || opt.turn_angle_deg > 180)
     throw invalid_argument("turn_angle_deg must be in [0, 180]");
   if (!(opt.turn_window >= 0) || !std::isfinite(opt.turn_window)) throw invalid_argument("turn_window must be >= 0");
+  if (!(opt.tool_tolerance >= 0) || opt.tool_tolerance >= 1) throw invalid_argument("tool_tolerance must be in [0, 1)");
   if (opt.surface_tolerance < 0 || !std::isfinite(opt.surface_tolerance))
     throw invalid_argument("surface_tolerance must be >= 0");
   Coverage_measures M;
@@ -639,7 +646,7 @@ Coverage_measures measure_coverage(const TriangleMesh& domain, const Coverage_pa
   auto off_domain = [&](const Vec3d& p) {
     return tri_tree.squared_distance(Kernel::Point_3(p[0], p[1], p[2])) > on_tol * on_tol;
   };
-  const double tool_r = radius * (1 - 1e-6);
+  const double tool_r = radius * (1 - opt.tool_tolerance);
   internal::Segment_grid bgrid;
   if (!D.boundary.empty()) bgrid = internal::Segment_grid(D.boundary, 2 * radius, 0.0, D.box);
   std::vector<std::uint32_t> cand;

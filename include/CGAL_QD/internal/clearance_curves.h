@@ -161,9 +161,9 @@ public:
 private:
   // The chord between two points at distance c sags below c where the level set
   // bends (around a convex corner of an obstacle it is a circle of radius c). Chords
-  // whose midpoint sags are split there, the midpoint pushed straight away from the
-  // boundary onto the level set and back into the plane of its face, until every
-  // chord keeps c (1 - 1e-4).
+  // whose midpoint sags are split there, the midpoint moved in the plane of its face
+  // away from the nearest boundary point onto the level set, until every chord keeps
+  // c (1 - 1e-4) or the level set leaves the face.
   static void refine(const Mesh_arrays& A, const Boundary_distance& dist, double c, Clearance_curve& C) {
     std::vector<Vec3> pts;
     std::vector<int> faces;
@@ -188,14 +188,45 @@ private:
           left = right;
           continue;
         }
-        mid = foot + (c / d) * (mid - foot);
-        mid -= A.normal[f] * A.normal[f].dot(mid - A.position[A.corner[f][0]]);
+        // move the midpoint in the face's plane, away from the boundary, onto d = c
+        const Vec3& n = A.normal[f];
+        Vec3 dir = mid - foot;
+        dir -= n * n.dot(dir);
+        double hi = (right - left).norm();
+        bool found = dir.norm() > 0;
+        if (found) {
+          dir.normalize();
+          while (hi > 1e-6 * (right - left).norm() && !inside_face(A, f, mid + hi * dir)) hi *= 0.5;
+          found = inside_face(A, f, mid + hi * dir) && dist(mid + hi * dir) >= c;
+        }
+        if (!found) { // the level set leaves the face here (a fold): keep the chord
+          stack.pop_back();
+          if (!stack.empty()) { pts.push_back(right); faces.push_back(f); }
+          left = right;
+          continue;
+        }
+        double lo = 0;
+        for (int it = 0; it < 30; ++it) {
+          const double t = 0.5 * (lo + hi);
+          (dist(mid + t * dir) >= c ? hi : lo) = t;
+        }
+        mid += hi * dir;
         stack.back().second = depth + 1;
         stack.push_back({mid, depth + 1});
       }
     }
     C.points = std::move(pts);
     C.faces = std::move(faces);
+  }
+
+  static bool inside_face(const Mesh_arrays& A, int f, const Vec3& p) {
+    const Vec3& o = A.position[A.corner[f][0]];
+    const Complex P = A.in_frame(f, p - o), B = A.in_frame(f, A.position[A.corner[f][1]] - o),
+                  C = A.in_frame(f, A.position[A.corner[f][2]] - o);
+    auto cross = [](Complex a, Complex b) { return a.real() * b.imag() - a.imag() * b.real(); };
+    const double area = cross(B, C), tol = -1e-9 * std::abs(area);
+    return cross(B, P) * area >= tol * std::abs(area) && cross(P, C) * area >= tol * std::abs(area) &&
+           cross(C - B, P - B) * area >= tol * std::abs(area);
   }
 
   void consider(int ci, int i, const Vec3& p, Curve_location& best) const {
