@@ -155,6 +155,10 @@ int main(int argc, char** argv) {
                                         "instead of the guaranteed-coverage spacing");
   plan->add_option("--robots", copt.robots, "split the path into K contiguous parts of nearly equal length")
       ->check(CLI::PositiveNumber);
+  std::string lanes = "auto";
+  plan->add_option("--lanes", lanes, "lane direction in strips: horizontal (Im xi = const, boundary to boundary), "
+                                     "vertical (Re xi = const, along the boundary arcs) or auto (fewer turns)")
+      ->check(CLI::IsMember({"auto", "horizontal", "vertical"}));
   plan->add_option("--method", method, "qd (quadratic differential) or boustrophedon (baseline, polygons only)")
       ->check(CLI::IsMember({"qd", "boustrophedon"}));
   plan->add_option("-o,--output", output, "path file: .csv, .geojson (input coordinates), .obj");
@@ -172,6 +176,9 @@ int main(int argc, char** argv) {
       copt.radius = parse_number(radius_text, "--radius");
       copt.clearance = parse_number(clearance_text, "--clearance");
       copt.step = parse_number(step_text, "--step");
+      copt.lane_direction = lanes == "horizontal" ? CGAL_QD::Lane_direction::horizontal
+                            : lanes == "vertical" ? CGAL_QD::Lane_direction::vertical
+                                                  : CGAL_QD::Lane_direction::automatic;
       if (method == "boustrophedon")
         return run_plan_boustrophedon(input, in_opt, copt.radius, copt.clearance, output, svg, report);
       return run_plan_qd(input, in_opt, copt, output, svg, report);

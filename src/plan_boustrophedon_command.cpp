@@ -97,6 +97,7 @@ int run_plan_boustrophedon(const std::string& domain_path, const Input_options& 
   j["path"] = {{"length", m.length}, {"points", R.path.size()}, {"turns", m.turns}, {"robots", R.path.robot_count()}};
   if (!out_path.empty()) j["path"]["file"] = out_path;
   j["measures"] = CGAL_QD::to_json(m);
+  j["point_check"] = CGAL_QD::to_json(CGAL_QD::check_point_coverage(mesh, R.path, radius));
   j["timings"] = timings;
   if (!report_file.empty()) write_json_report(tmp.report, report_file, j);
 

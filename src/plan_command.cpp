@@ -72,7 +72,9 @@ int run_plan_qd(const std::string& input, const Input_options& in_opt, const CGA
   nlohmann::json cells = nlohmann::json::array();
   for (std::size_t i = 0; i < plan.cells.size(); ++i)
     cells.push_back({{"lanes", plan.cells[i].lanes}, {"visits", plan.cells[i].visits},
-                     {"transversal_length", plan.cells[i].transversal_length}});
+                     {"transversal_length", plan.cells[i].transversal_length},
+                     {"lane_direction", plan.cells[i].vertical_lanes ? "vertical" : "horizontal"},
+                     {"extra_transversals", plan.cells[i].extra_transversals}});
   j["plan_cells"] = cells;
   j["tour"] = nlohmann::json::array();
   for (const auto& s : plan.tour) j["tour"].push_back({{"cell", s.cell}, {"from_zero", s.from}, {"to_zero", s.to}, {"pass", s.pass}});
@@ -80,6 +82,7 @@ int run_plan_qd(const std::string& input, const Input_options& in_opt, const CGA
                {"lanes", plan.lanes}, {"per_robot_lengths", M.robot_lengths}};
   if (!out_path.empty()) j["path"]["file"] = out_path;
   j["measures"] = CGAL_QD::to_json(M);
+  j["point_check"] = CGAL_QD::to_json(CGAL_QD::check_point_coverage(d.mesh, plan.path, opt.radius));
   for (const auto& w : plan.warnings) j["warnings"].push_back(w);
   j["timings"]["plan"] = std::chrono::duration<double>(t2 - t1).count();
   j["timings"]["measure"] = std::chrono::duration<double>(t3 - t2).count();

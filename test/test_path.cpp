@@ -100,7 +100,10 @@ void expect_lanes_do_not_cross(const Coverage_path& path, const char* name) {
     const std::size_t i = a.handle(), j = b.handle();
     const P2 a0 = p2(i), a1 = p2(i + 1), b0 = p2(j), b1 = p2(j + 1);
     if (a0 == b0 || a0 == b1 || a1 == b0 || a1 == b1) return;
-    if (CGAL::do_intersect(Kernel::Segment_2(a0, a1), Kernel::Segment_2(b0, b1))) ++crossings;
+    if (CGAL::do_intersect(Kernel::Segment_2(a0, a1), Kernel::Segment_2(b0, b1))) {
+      if (crossings < 5) std::cout << name << ": lanes cross at segments " << i << " and " << j << " near " << a0 << "\n";
+      ++crossings;
+    }
   });
   EXPECT_EQ(crossings, 0u) << name << ": lane segments that cross";
 }
@@ -142,10 +145,12 @@ void expect_steps_on_adjacent_faces(const Mesh& m, const Coverage_path& path, co
 
 // Plans, measures and checks what must hold on every domain.
 template <class Mesh>
-Coverage_measures plan_and_check(const Mesh& m, double radius, Expectation e, const char* name) {
+Coverage_measures plan_and_check(const Mesh& m, double radius, Expectation e, const char* name,
+                                 Lane_direction direction = Lane_direction::automatic) {
   auto S = decompose_surface(m);
   Coverage_options o;
   o.radius = radius;
+  o.lane_direction = direction;
   Coverage_plan P = plan_coverage_path(S, o);
   EXPECT_GT(P.path.points.size(), 10u) << name;
   EXPECT_EQ(P.path.robot_count(), 1u) << name;
@@ -160,7 +165,7 @@ Coverage_measures plan_and_check(const Mesh& m, double radius, Expectation e, co
   for (std::size_t i = 1; i < P.tour.size(); ++i) EXPECT_EQ(P.tour[i].from, P.tour[i - 1].to) << name;
   Coverage_measures M = measure_coverage(m, P.path, radius);
   const Point_coverage pc = check_point_coverage(m, P.path, radius, 0.01);
-  std::cout << name << ": coverage " << M.coverage_rate << " overlap " << M.overlap_rate << " length ratio "
+  std::cout << name << ": " << P.lanes << " lanes, " << P.lane_direction << "; coverage " << M.coverage_rate << " overlap " << M.overlap_rate << " length ratio "
             << M.length_ratio << " turns " << M.turns << " tool outside " << M.length_tool_outside / M.length
             << "; points " << pc.points << " unreachable " << pc.unreachable << " missed " << pc.uncovered_reachable
             << " worst gap " << pc.worst_reachable_gap / radius << " delta\n";
@@ -204,6 +209,27 @@ TEST(CoveragePath, ThreeHoleDonut) {
   Surface_mesh m = mesh_polygon_domain(three_hole_donut());
   auto M = plan_and_check(m, 0.15, {0.995, true}, "donut");
   EXPECT_LT(M.length_ratio, 2.5);
+}
+
+TEST(CoveragePath, LaneDirections) {
+  Surface_mesh m = mesh_polygon_domain(three_hole_donut());
+  const auto h = plan_and_check(m, 0.15, {0.995, true}, "donut horizontal", Lane_direction::horizontal);
+  const auto v = plan_and_check(m, 0.15, {0.995, true}, "donut vertical", Lane_direction::vertical);
+  const auto a = plan_and_check(m, 0.15, {0.995, true}, "donut automatic", Lane_direction::automatic);
+  std::cout << "turns: horizontal " << h.turns << ", vertical " << v.turns << ", automatic " << a.turns << "\n";
+  EXPECT_LE(a.turns, h.turns);
+  // on the four-hole domain vertical lanes pay off in some strips (measured: 311 turns
+  // against 479 with horizontal lanes everywhere)
+  Surface_mesh f = mesh_polygon_domain(four_hole_domain());
+  auto S = decompose_surface(f);
+  Coverage_options o;
+  o.radius = 0.15;
+  o.lane_direction = Lane_direction::horizontal;
+  const Coverage_plan H = plan_coverage_path(S, o);
+  o.lane_direction = Lane_direction::automatic;
+  const Coverage_plan A = plan_coverage_path(S, o);
+  EXPECT_EQ(A.lane_direction, "mixed");
+  EXPECT_LT(measure_coverage(f, A.path, 0.15).turns, 0.8 * measure_coverage(f, H.path, 0.15).turns);
 }
 
 TEST(CoveragePath, FourHoleDomain) {
@@ -260,9 +286,21 @@ TEST(CoveragePath, RobotsSplitTheTourIntoEqualParts) {
   for (std::size_t r = 0; r < 3; ++r) {
     const double l = P.path.robot_length(r);
     sum += l;
-    EXPECT_NEAR(l, whole / 3, 0.05 * whole / 3);
+    EXPECT_NEAR(l, whole / 3, 0.05 * whole / 3); // the issue allows 10 % between robots
   }
   EXPECT_NEAR(sum, whole, 1e-9 * whole);
+  // the union is the one-robot path: robot r + 1 starts where robot r stopped
+  o.robots = 1;
+  const Coverage_path one = plan_coverage_path(S, o).path;
+  std::vector<Point_3> joined;
+  for (std::size_t r = 0; r < 3; ++r) {
+    const auto [b, e] = P.path.robot_range(r);
+    if (r > 0) {
+      EXPECT_EQ(P.path.points[b], joined.back());
+    }
+    joined.insert(joined.end(), P.path.points.begin() + b + (r > 0 ? 1 : 0), P.path.points.begin() + e);
+  }
+  EXPECT_EQ(joined, one.points);
 }
 
 TEST(CoveragePath, StepModeFollowsTheStep) {

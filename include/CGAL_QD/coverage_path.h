@@ -34,6 +34,7 @@
 ///   face with the next one.
 
 #include <CGAL_QD/cells.h>
+#include <CGAL_QD/coverage_measures.h>
 #include <CGAL_QD/decompose_surface.h>
 #include <CGAL_QD/default_types.h>
 #include <CGAL_QD/euler_tour.h>
@@ -53,6 +54,13 @@
 
 namespace CGAL_QD {
 
+/// \brief Which trajectories the lanes of a strip follow.
+enum class Lane_direction {
+  automatic,  ///< per strip, whichever needs fewer lanes (so fewer turns) for the same spacing rule
+  horizontal, ///< level sets of Im xi: boundary to boundary (the paper's)
+  vertical    ///< level sets of Re xi: from one critical side to the other, along the boundary arcs
+};
+
 struct Coverage_options {
   double radius = 0;        ///< tool radius delta (required, > 0)
   double clearance = -1;    ///< distance kept from the boundary; negative: = radius
@@ -60,6 +68,7 @@ struct Coverage_options {
   double margin = 0.05;     ///< guaranteed mode: lane gaps are <= 2 delta (1 - margin)
   std::size_t robots = 1;   ///< split the path into this many contiguous parts of nearly equal length
   std::size_t max_lanes = 200000; ///< bound on the total number of lanes
+  Lane_direction lane_direction = Lane_direction::automatic; ///< strips only; rings and cylinders keep closed leaves
 };
 
 struct Cell_plan {
@@ -68,6 +77,7 @@ struct Cell_plan {
   double transversal_length = 0;
   bool closed_transversal = false;
   int extra_transversals = 0; ///< transversals added for parts of the cell the first one's lanes miss
+  bool vertical_lanes = false; ///< lanes along Re xi = const (else Im xi = const)
   int visits = 0;
 };
 
@@ -77,7 +87,7 @@ struct Coverage_plan {
   std::vector<Tour_step> tour;
   std::size_t lanes = 0;
   std::vector<std::string> warnings;
-  std::string lane_direction = "horizontal leaves (level sets of Im xi)";
+  std::string lane_direction; ///< "horizontal", "vertical" or "mixed" (per cell in `cells`)
   std::string spacing = "guaranteed";
   /// Per path point: which traversal of its strip the segment starting there belongs
   /// to (0 or 1, the two interlaced passes), or -1 for turns, transfers, perimeter
@@ -333,6 +343,49 @@ private:
   Level_set_tracer tracer_;
 };
 
+/// A gradient line of h used as a lane (vertical lanes, along Re xi = const). Where
+/// the line folds back on itself (at a cut of the natural coordinates, where the sign
+/// of grad h flips) it is split, and the longest fold-free part is kept, so that no
+/// lane runs over itself.
+inline Lane as_lane(const Transversal& T) {
+  Lane l;
+  if (T.points.size() < 2 || T.faces.empty()) return l;
+  std::size_t best_a = 0, best_b = 0, a = 0;
+  double best_len = -1, len = 0;
+  for (std::size_t i = 1; i < T.points.size(); ++i) {
+    len += (T.points[i] - T.points[i - 1]).norm();
+    const bool last = i + 1 == T.points.size();
+    const bool fold = !last && (T.points[i] - T.points[i - 1]).dot(T.points[i + 1] - T.points[i]) <
+                                   -0.5 * (T.points[i] - T.points[i - 1]).norm() * (T.points[i + 1] - T.points[i]).norm();
+    if (fold || last) {
+      if (len > best_len) { best_len = len; best_a = a; best_b = i; }
+      a = i;
+      len = 0;
+    }
+  }
+  for (std::size_t i = best_a; i <= best_b; ++i) {
+    l.points.push_back(T.points[i]);
+    l.faces.push_back(T.faces[std::min(i, T.faces.size() - 1)]);
+  }
+  l.closed = T.closed && best_a == 0 && best_b + 1 == T.points.size();
+  return l;
+}
+
+/// A leaf used as the guide of vertical lanes: the face of each of its segments (the
+/// one of the two end faces that holds the segment's midpoint).
+inline Transversal as_guide(const Mesh_arrays& A, const Lane& leaf) {
+  Transversal T;
+  T.points = leaf.points;
+  T.closed = leaf.closed;
+  T.s.assign(1, 0.0);
+  for (std::size_t i = 0; i + 1 < leaf.points.size(); ++i) {
+    const Vec3 mid = 0.5 * (leaf.points[i] + leaf.points[i + 1]);
+    T.faces.push_back(point_in_face(A, leaf.faces[i], mid) ? leaf.faces[i] : leaf.faces[i + 1]);
+    T.s.push_back(T.s.back() + (leaf.points[i + 1] - leaf.points[i]).norm());
+  }
+  return T;
+}
+
 /// The runs of a lane that keep the clearance `c` from the boundary, in order along
 /// the lane, each cut where the lane crosses the clearance (so it ends on a clearance
 /// curve). A closed lane that keeps it everywhere stays one closed run; one that dips
@@ -374,11 +427,44 @@ inline std::vector<Lane> trim_to_clearance(const Lane& lane, const Boundary_dist
   return runs;
 }
 
+/// Heading changes of more than 45 degrees along the whole path (all robots).
+inline std::size_t path_turns(const Coverage_path& path) {
+  std::size_t turns = 0;
+  for (std::size_t r = 0; r < path.robot_count(); ++r) {
+    const auto [b, e] = path.robot_range(r);
+    std::vector<Vec3d> pts;
+    for (std::size_t i = b; i < e; ++i) pts.push_back({path.points[i].x(), path.points[i].y(), path.points[i].z()});
+    turns += count_turns(pts, 45, 0, 1e-12);
+  }
+  return turns;
+}
+
+template <class TriangleMesh>
+Coverage_plan plan_coverage_path_with(const Surface_decomposition<TriangleMesh>& S, const Coverage_options& opt,
+                                      bool per_strip_choice);
 } // namespace internal
 
 /// \brief Plans one continuous coverage path (or `robots` paths) on a decomposed surface.
+///
+/// With `Lane_direction::automatic` each strip takes vertical lanes where they need
+/// clearly fewer lanes (below 0.8 times the horizontal count); the result is kept only
+/// if the whole path then has fewer turns than with horizontal lanes everywhere, so
+/// planning costs about twice as much. `Coverage_plan::lane_direction` says which won.
 template <class TriangleMesh>
 Coverage_plan plan_coverage_path(const Surface_decomposition<TriangleMesh>& S, const Coverage_options& opt) {
+  if (opt.lane_direction != Lane_direction::automatic) return internal::plan_coverage_path_with(S, opt, false);
+  Coverage_options horizontal = opt;
+  horizontal.lane_direction = Lane_direction::horizontal;
+  Coverage_plan H = internal::plan_coverage_path_with(S, horizontal, false);
+  Coverage_plan M = internal::plan_coverage_path_with(S, opt, true);
+  if (M.lane_direction == "horizontal" || internal::path_turns(M.path) >= internal::path_turns(H.path)) return H;
+  return M;
+}
+
+namespace internal {
+template <class TriangleMesh>
+Coverage_plan plan_coverage_path_with(const Surface_decomposition<TriangleMesh>& S, const Coverage_options& opt,
+                                      bool per_strip_choice) {
   using namespace internal;
   if (!(opt.radius > 0) || !std::isfinite(opt.radius))
     throw invalid_argument("the tool radius must be a positive number (got " + std::to_string(opt.radius) + ")");
@@ -399,6 +485,7 @@ Coverage_plan plan_coverage_path(const Surface_decomposition<TriangleMesh>& S, c
   plan.spacing = opt.step > 0 ? "step" : "guaranteed";
   Boundary_distance dist(A, std::max(c, delta) * 2 + A.mean_edge_length);
   Mesh_router router(A, dist, c * (1 - 1e-9));
+  const bool planar = S.topology.planar;
   Lane_builder builder(S);
 
   // ---- lanes per cell, ordered along the cell's transversal
@@ -410,9 +497,14 @@ Coverage_plan plan_coverage_path(const Surface_decomposition<TriangleMesh>& S, c
   std::size_t total_lanes = 0;
   const double target = 2 * delta * (1 - opt.margin), side_target = delta * (1 - opt.margin);
   // Lanes across one transversal of cell ci, spaced by the mode's rule, appended to raw.
-  auto space_lanes = [&](std::size_t ci, const Transversal& T, std::vector<Lane>& raw) {
+  // `T` is the guide the lanes start from; `vertical`: the lanes are gradient lines of
+  // h through the guide (a leaf) instead of leaves through it (a transversal).
+  auto space_lanes = [&](std::size_t ci, const Transversal& T, std::vector<Lane>& raw, bool vertical = false) {
     const double Lt = T.length();
-    auto lane_at = [&](double s) { return builder.leaf_through(T.at(std::clamp(s, 1e-9 * Lt, Lt * (1 - 1e-9)))); };
+    auto lane_at = [&](double s) {
+      const Surface_point sp = T.at(std::clamp(s, 1e-9 * Lt, Lt * (1 - 1e-9)));
+      return vertical ? as_lane(builder.transversal_through(int(ci), sp.face, sp.p)) : builder.leaf_through(sp);
+    };
     if (opt.step > 0) {
       for (double s = 0.5 * opt.step; s < Lt && raw.size() < opt.max_lanes; s += opt.step) raw.push_back(lane_at(s));
     } else {
@@ -488,7 +580,19 @@ Coverage_plan plan_coverage_path(const Surface_decomposition<TriangleMesh>& S, c
     plan.cells[ci].closed_transversal = T.closed;
     std::vector<Lane> raw;
     if (T.length() <= 0) { plan.warnings.push_back("cell " + std::to_string(ci) + ": no transversal (too thin)"); continue; }
-    space_lanes(ci, T, raw);
+    const bool strip = S.cells.cells[ci].kind == Cell_kind::strip;
+    if (opt.lane_direction != Lane_direction::vertical || !strip) space_lanes(ci, T, raw);
+    if (opt.lane_direction != Lane_direction::horizontal && strip) {
+      // vertical lanes start along the middle leaf of the strip, which runs from one
+      // boundary arc to the other
+      const Transversal guide = as_guide(A, builder.leaf_through(T.at(0.5 * T.length())));
+      std::vector<Lane> vertical;
+      if (guide.length() > 0) space_lanes(ci, guide, vertical, true);
+      // automatic: only when clearly fewer, since the horizontal lanes' turns follow the boundary
+      const bool take = !vertical.empty() && (opt.lane_direction == Lane_direction::vertical ||
+                                              (per_strip_choice && double(vertical.size()) < 0.8 * double(raw.size())));
+      if (take) { raw = std::move(vertical); plan.cells[ci].vertical_lanes = true; }
+    }
     // One gradient line may not cross the whole cell (it can run into the boundary
     // before reaching the far side); parts the lanes miss get lanes of their own from
     // a transversal through their farthest point, keeping those lanes that reach them.
@@ -497,9 +601,11 @@ Coverage_plan plan_coverage_path(const Surface_decomposition<TriangleMesh>& S, c
         const auto far = uncovered_points(ci, raw);
         if (far.empty()) break;
         const Face_piece& piece = S.cells.pieces[far.front().second];
-        const Transversal T2 = builder.transversal_through(int(ci), piece.face, piece.centroid());
+        const bool vertical = plan.cells[ci].vertical_lanes;
+        const Transversal T2 = vertical ? as_guide(A, builder.leaf_through({piece.face, piece.centroid()}))
+                                        : builder.transversal_through(int(ci), piece.face, piece.centroid());
         std::vector<Lane> extra;
-        space_lanes(ci, T2, extra);
+        space_lanes(ci, T2, extra, vertical);
         std::vector<Seg3d> near;
         std::size_t kept = 0;
         for (Lane& l : extra) {
@@ -525,6 +631,11 @@ Coverage_plan plan_coverage_path(const Surface_decomposition<TriangleMesh>& S, c
     if (total_lanes > opt.max_lanes) throw invalid_argument("more than max_lanes lanes: the radius is too small for this domain");
   }
   plan.lanes = total_lanes;
+  {
+    std::size_t vertical = 0, strips = 0;
+    for (const Cell_plan& cp : plan.cells) { vertical += cp.vertical_lanes; strips += cp.kind == Cell_kind::strip; }
+    plan.lane_direction = vertical == 0 ? "horizontal" : vertical == strips ? "vertical" : "mixed";
+  }
 
   // ---- visits: the Euler tour of the doubled dual graph, then the cells off the graph
   struct Visit { int cell; int pass; std::vector<int> lanes; };
@@ -610,7 +721,42 @@ Coverage_plan plan_coverage_path(const Surface_decomposition<TriangleMesh>& S, c
       return;
     }
     if (r.empty()) { plan.warnings.push_back("no route keeping the clearance; joined straight"); return; }
-    for (int v : r) emit(A.position[v], tag);
+    if (!planar) {
+      for (int v : r) emit(A.position[v], tag);
+      return;
+    }
+    // Planar: pull the route straight. From each point, the farthest later point of the
+    // route that a straight segment reaches while keeping the clearance, with the
+    // segment's edge crossings so that every point shares a face with the next.
+    std::vector<Vec3> pts{here};
+    std::vector<int> pf{here_face};
+    for (int v : r) { pts.push_back(A.position[v]); pf.push_back(A.vertex_faces[v].front()); }
+    pts.push_back(to);
+    pf.push_back(to_face);
+    std::vector<Vec3> crossings;
+    auto keeps_clearance = [&](const Vec3& p, const std::vector<Vec3>& mid, const Vec3& q) {
+      Vec3 prev = p;
+      auto segment_ok = [&](const Vec3& x, const Vec3& y) {
+        for (double t : {0.25, 0.5, 0.75, 1.0})
+          if (dist(x + t * (y - x)) < c * (1 - 1e-4)) return false;
+        return true;
+      };
+      for (const Vec3& m : mid) { if (!segment_ok(prev, m)) return false; prev = m; }
+      return segment_ok(prev, q);
+    };
+    for (std::size_t i = 0; i + 1 < pts.size();) {
+      std::size_t next = i + 1;
+      for (std::size_t j = std::min(pts.size() - 1, i + 64); j > i; --j) {
+        crossings.clear();
+        if (walk_segment(A, pf[i], pts[i], pts[j], crossings) && keeps_clearance(pts[i], crossings, pts[j])) {
+          next = j;
+          for (const Vec3& x : crossings) emit(x, tag);
+          break;
+        }
+      }
+      if (next < pts.size() - 1) emit(pts[next], tag);
+      i = next;
+    }
   };
   // Perimeter pass: the first time the path reaches a clearance curve it goes once
   // round it, so the disk sweeps the band along the boundary that the lanes' ends and
@@ -630,8 +776,19 @@ Coverage_plan plan_coverage_path(const Surface_decomposition<TriangleMesh>& S, c
     const Curve_location a = curves.locate(here_face, here);
     if (a.distance <= on_curve && !swept[a.curve]) sweep_perimeter(a);
   };
-  for (const Visit& v : visits) {
+  for (Visit& v : visits) {
     pass_now = v.pass;
+    if (plan.cells[v.cell].vertical_lanes && v.lanes.size() > 1) {
+      // vertical lanes are ordered along the boundary arcs, not from zero to zero:
+      // start from the end nearer to where the path is
+      auto end_distance = [&](int k) {
+        const Lane& a = lanes[v.cell][k].front();
+        const Lane& b = lanes[v.cell][k].back();
+        return std::min((a.points.front() - here).norm(), (b.points.back() - here).norm());
+      };
+      if (here_face >= 0 && end_distance(v.lanes.back()) < end_distance(v.lanes.front()))
+        std::reverse(v.lanes.begin(), v.lanes.end());
+    }
     for (int k : v.lanes) {
       std::vector<Lane> runs = lanes[v.cell][k];
       Lane& first = runs.front();
@@ -701,6 +858,7 @@ Coverage_plan plan_coverage_path(const Surface_decomposition<TriangleMesh>& S, c
   }
   return plan;
 }
+} // namespace internal
 
 } // namespace CGAL_QD
 

@@ -9,10 +9,20 @@
 /// nlohmann::json.
 
 #include <CGAL_QD/coverage_measures.h>
+#include <CGAL_QD/point_coverage.h>
 
 #include <nlohmann/json.hpp>
 
 namespace CGAL_QD {
+
+/// \brief The vertex and centroid check as a JSON object.
+inline nlohmann::json to_json(const Point_coverage& c) {
+  return {{"points", c.points},
+          {"covered", c.covered},
+          {"unreachable", c.unreachable},
+          {"missed", c.uncovered_reachable},
+          {"worst_reachable_gap", c.worst_reachable_gap}};
+}
 
 /// \brief The measures as a JSON object. Rates are fractions in [0, 1] (not
 /// percent); lengths and areas are in the units of the domain.

@@ -196,8 +196,8 @@ private:
         bool found = dir.norm() > 0;
         if (found) {
           dir.normalize();
-          while (hi > 1e-6 * (right - left).norm() && !inside_face(A, f, mid + hi * dir)) hi *= 0.5;
-          found = inside_face(A, f, mid + hi * dir) && dist(mid + hi * dir) >= c;
+          while (hi > 1e-6 * (right - left).norm() && !point_in_face(A, f, mid + hi * dir)) hi *= 0.5;
+          found = point_in_face(A, f, mid + hi * dir) && dist(mid + hi * dir) >= c;
         }
         if (!found) { // the level set leaves the face here (a fold): keep the chord
           stack.pop_back();
@@ -217,16 +217,6 @@ private:
     }
     C.points = std::move(pts);
     C.faces = std::move(faces);
-  }
-
-  static bool inside_face(const Mesh_arrays& A, int f, const Vec3& p) {
-    const Vec3& o = A.position[A.corner[f][0]];
-    const Complex P = A.in_frame(f, p - o), B = A.in_frame(f, A.position[A.corner[f][1]] - o),
-                  C = A.in_frame(f, A.position[A.corner[f][2]] - o);
-    auto cross = [](Complex a, Complex b) { return a.real() * b.imag() - a.imag() * b.real(); };
-    const double area = cross(B, C), tol = -1e-9 * std::abs(area);
-    return cross(B, P) * area >= tol * std::abs(area) && cross(P, C) * area >= tol * std::abs(area) &&
-           cross(C - B, P - B) * area >= tol * std::abs(area);
   }
 
   void consider(int ci, int i, const Vec3& p, Curve_location& best) const {

@@ -182,6 +182,16 @@ Indexed_mesh<TriangleMesh> index_mesh_np(const TriangleMesh& tm, const NamedPara
   return index_mesh(tm, vpm);
 }
 
+/// True if p lies in face f (in the face's plane, up to rounding).
+inline bool point_in_face(const Mesh_arrays& A, int f, const Vec3& p) {
+  const Vec3& o = A.position[A.corner[f][0]];
+  const Complex P = A.in_frame(f, p - o), B = A.in_frame(f, A.position[A.corner[f][1]] - o),
+                C = A.in_frame(f, A.position[A.corner[f][2]] - o);
+  auto cross = [](Complex a, Complex b) { return a.real() * b.imag() - a.imag() * b.real(); };
+  const double area = cross(B, C), tol = 1e-9 * area * area;
+  return cross(B, P) * area >= -tol && cross(P, C) * area >= -tol && cross(C - B, P - B) * area >= -tol;
+}
+
 /// Corner index of vertex v in face f, or -1.
 inline int corner_of(const Mesh_arrays& A, int f, int v) {
   for (int k = 0; k < 3; ++k)

@@ -157,6 +157,51 @@ private:
   std::vector<int> pred_, touched_;
 };
 
+/// The face around f (f itself or one sharing a vertex with it) that holds p and the
+/// start of the segment from p towards q, or -1.
+inline int face_towards(const Mesh_arrays& A, int f, const Vec3& p, const Vec3& q) {
+  const Vec3 ahead = p + 1e-7 * (q - p);
+  if (point_in_face(A, f, p) && point_in_face(A, f, ahead)) return f;
+  for (int k = 0; k < 3; ++k)
+    for (int g : A.vertex_faces[A.corner[f][k]])
+      if (point_in_face(A, g, p) && point_in_face(A, g, ahead)) return g;
+  return -1;
+}
+
+/// Planar meshes: the points where the straight segment from p (in face f) to q
+/// crosses mesh edges, appended to `out`; false if it leaves the mesh or does not
+/// reach q within a bound. With them every point shares a face with the next.
+inline bool walk_segment(const Mesh_arrays& A, int f, const Vec3& p, const Vec3& q, std::vector<Vec3>& out) {
+  f = face_towards(A, f, p, q);
+  if (f < 0) return false;
+  auto cross = [](Complex a, Complex b) { return a.real() * b.imag() - a.imag() * b.real(); };
+  double t_now = 0;
+  int entry = -1;
+  for (int step = 0; step < A.num_faces() + 1; ++step) {
+    if (point_in_face(A, f, q)) return true;
+    const Vec3& o = A.position[A.corner[f][0]];
+    const Complex P = A.in_frame(f, p - o), D = A.in_frame(f, q - p);
+    double best_t = 1e300;
+    int best_j = -1;
+    for (int j = 0; j < 3; ++j) {
+      if (j == entry) continue;
+      const Complex a = A.in_frame(f, A.position[A.corner[f][j]] - o), e = A.in_frame(f, A.edge_vector(f, j));
+      const double den = cross(D, e);
+      if (std::abs(den) < 1e-300) continue;
+      const double t = cross(a - P, e) / den, u = cross(a - P, D) / den;
+      if (t > t_now - 1e-12 && u >= -1e-9 && u <= 1 + 1e-9 && t < best_t) { best_t = t; best_j = j; }
+    }
+    if (best_j < 0 || best_t > 1 + 1e-9) return false;
+    const int nb = A.neighbor[f][best_j];
+    if (nb < 0) return false; // the segment leaves the mesh
+    out.push_back(p + best_t * (q - p));
+    entry = A.neighbor_edge[f][best_j];
+    f = nb;
+    t_now = best_t;
+  }
+  return false;
+}
+
 } // namespace internal
 } // namespace CGAL_QD
 
