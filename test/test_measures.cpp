@@ -5,6 +5,7 @@
 #include <CGAL_QD/coverage_measures.h>
 #include <CGAL_QD/path.h>
 #include <CGAL_QD/path_io.h>
+#include <CGAL_QD/point_coverage.h>
 #include <CGAL_QD/report_json.h>
 
 #include <CGAL/Polygon_mesh_processing/measure.h>
@@ -578,4 +579,46 @@ TEST(PathIO, BadFilesThrowClearErrors) {
   EXPECT_NE(error_of([&] { obj("v 0 0 inf\nv 1 1 1\nl 1 2\n"); }).find("finite"), std::string::npos);
   EXPECT_NE(error_of([&] { read_path("path.kml"); }).find("cannot tell the path format"), std::string::npos);
   EXPECT_NE(error_of([&] { read_path("/nonexistent/dir/p.csv"); }).find("cannot open"), std::string::npos);
+}
+
+// check_point_coverage on the square: the straight boustrophedon above turns on every
+// other gap at each side, so points of the side bands beside the other gaps are
+// missed; a perimeter loop at distance δ closes them. The corner tips are unreachable
+// by any disk of radius δ inside the square: exactly the points farther than δ from
+// the inner square [δ, L − δ]² (the centres of such disks).
+TEST(PointCoverage, CornersAreUnreachableAndAPerimeterLoopClosesTheSideBands) {
+  const Surface_mesh dom = square_mesh(L, 40);
+  Coverage_path path = boustrophedon(L, delta, lanes(n_lanes, delta), delta / 2);
+  const double tol = 0.01;
+  const Point_coverage zigzag = check_point_coverage(dom, path, delta, tol);
+  std::size_t far_out = 0, out = 0;
+  auto count = [&](const Point_3& p) {
+    const double dx = std::max({delta - p.x(), p.x() - (L - delta), 0.0});
+    const double dy = std::max({delta - p.y(), p.y() - (L - delta), 0.0});
+    const double d = std::hypot(dx, dy);
+    far_out += d > delta * (1 + tol);
+    out += d > delta;
+  };
+  for (auto v : vertices(dom)) count(dom.point(v));
+  for (auto f : faces(dom)) {
+    auto h = halfedge(f, dom);
+    count(CGAL::centroid(dom.point(source(h, dom)), dom.point(target(h, dom)), dom.point(target(next(h, dom), dom))));
+  }
+  EXPECT_EQ(zigzag.points, dom.number_of_vertices() + dom.number_of_faces());
+  EXPECT_GE(zigzag.unreachable, far_out);
+  EXPECT_LE(zigzag.unreachable, out);
+  EXPECT_GT(far_out, 0u);
+  EXPECT_GT(zigzag.uncovered_reachable, 0u);
+  for (const Point_3& p : zigzag.missed) EXPECT_TRUE(p.x() < delta || p.x() > L - delta) << p;
+  EXPECT_NEAR(zigzag.worst_reachable_gap, std::sqrt(2.0) * delta, 0.05 * delta); // a side point beside a lane end
+
+  add_run(path, path.points.back(), Point_3(delta, delta, 0), delta / 2, Path_tag::transfer);
+  for (const Point_3& q : {Point_3(L - delta, delta, 0), Point_3(L - delta, L - delta, 0), Point_3(delta, L - delta, 0),
+                           Point_3(delta, delta, 0)})
+    add_run(path, path.points.back(), q, delta / 2, Path_tag::perimeter);
+  const Point_coverage closed = check_point_coverage(dom, path, delta, tol);
+  EXPECT_EQ(closed.uncovered_reachable, 0u);
+  EXPECT_LE(closed.worst_reachable_gap, delta * (1 + tol));
+  EXPECT_EQ(closed.unreachable, zigzag.unreachable);
+  EXPECT_THROW(check_point_coverage(dom, path, 0.0), Error);
 }
