@@ -13,6 +13,8 @@
 #include <CGAL_QD/plan_svg.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Polygon_mesh_processing/measure.h>
+#include <CGAL/Polygon_mesh_processing/remesh.h>
 #include <CGAL/Polyhedron_3.h>
 #include <CGAL/boost/graph/graph_traits_Polyhedron_3.h>
 
@@ -33,6 +35,15 @@ int main(int argc, char** argv) {
 
     Polyhedron surface;
     CGAL_QD::read_triangle_mesh(argv[1], surface);
+    // A mesh with edges longer than the tool radius does not resolve the lane spacing
+    // (on eight.off, mean edge 0.07 for a radius of 0.03, 3 % of the surface is
+    // missed): remesh it to edges of about half the radius first.
+    double edges = 0;
+    for (auto e : CGAL::edges(surface)) edges += CGAL::Polygon_mesh_processing::edge_length(e, surface);
+    if (edges / double(CGAL::num_edges(surface)) > 0.5 * radius) {
+      CGAL::Polygon_mesh_processing::isotropic_remeshing(CGAL::faces(surface), 0.5 * radius, surface);
+      std::cout << "remeshed to edges of " << 0.5 * radius << ": " << CGAL::num_faces(surface) << " triangles\n";
+    }
     auto decomposition = CGAL_QD::decompose_surface(surface);
     std::cout << CGAL_QD::to_string(decomposition.topology.surface_class) << ", genus "
               << decomposition.topology.genus << ": " << decomposition.phi.construction << "\n"
