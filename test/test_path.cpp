@@ -315,6 +315,15 @@ TEST(CoveragePath, StepModeFollowsTheStep) {
   EXPECT_EQ(sparse.spacing, "step");
   EXPECT_GT(dense.lanes, 1.7 * sparse.lanes);
   EXPECT_GT(measure_coverage(m, dense.path, 0.1).coverage_rate, measure_coverage(m, sparse.path, 0.1).coverage_rate);
+  // On the terrain one transversal does not cross a whole cell (measured: 713 m² of a
+  // 2727 m² cell left without lanes, 90 % coverage at eps = 2 delta); the extra
+  // transversals of the missed part fill it in step mode too.
+  Surface_mesh t = terrain_with_three_lakes(20000);
+  o.radius = 1.5;
+  o.step = 2 * o.radius;
+  const Coverage_plan P = plan_coverage_path(decompose_surface(t), o);
+  EXPECT_EQ(P.lane_direction, "horizontal"); // step mode reproduces the paper
+  EXPECT_GT(measure_coverage(t, P.path, 1.5).coverage_rate, 0.97);
 }
 
 TEST(CoveragePath, BadRadiusIsRefused) {

@@ -561,12 +561,12 @@ private:
           if (!route(cur, loop[first], hop)) { ++R.unreachable_lanes; continue; }
           for (const Vec3d& h : hop) emit(h, Path_tag::transfer);
         } else {
-          emit(loop[first], Path_tag::lane);
+          emit(loop[first], Path_tag::perimeter);
         }
         for (std::size_t j = 1; j <= loop.size(); ++j) {
           const Vec3d& q = loop[(first + j) % loop.size()];
           if (!route(cur, q, hop)) break;  // cannot happen for a mitred offset; keep the path valid
-          for (const Vec3d& h : hop) emit(h, Path_tag::lane);
+          for (const Vec3d& h : hop) emit(h, Path_tag::perimeter);
         }
         ++R.lane_count;
       }

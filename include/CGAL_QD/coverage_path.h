@@ -452,7 +452,12 @@ Coverage_plan plan_coverage_path_with(const Surface_decomposition<TriangleMesh>&
 /// planning costs about twice as much. `Coverage_plan::lane_direction` says which won.
 template <class TriangleMesh>
 Coverage_plan plan_coverage_path(const Surface_decomposition<TriangleMesh>& S, const Coverage_options& opt) {
-  if (opt.lane_direction != Lane_direction::automatic) return internal::plan_coverage_path_with(S, opt, false);
+  // the step mode reproduces the paper, whose lanes are horizontal
+  if (opt.lane_direction != Lane_direction::automatic || opt.step > 0) {
+    Coverage_options o = opt;
+    if (opt.step > 0 && opt.lane_direction == Lane_direction::automatic) o.lane_direction = Lane_direction::horizontal;
+    return internal::plan_coverage_path_with(S, o, false);
+  }
   Coverage_options horizontal = opt;
   horizontal.lane_direction = Lane_direction::horizontal;
   Coverage_plan H = internal::plan_coverage_path_with(S, horizontal, false);
@@ -556,7 +561,10 @@ Coverage_plan plan_coverage_path_with(const Surface_decomposition<TriangleMesh>&
       }
     }
   };
-  // Points of the cell's pieces (centroids) farther than the side target from its lanes.
+  // Points of the cell's pieces (centroids) that its lanes miss: farther than the side
+  // target from all of them, or in step mode (sparse on purpose) farther than the step.
+  const double miss_distance = opt.step > 0 ? std::max(opt.step, 1.05 * side_target) : 1.05 * side_target;
+  const double reach_distance = opt.step > 0 ? 0.5 * miss_distance : side_target; // an extra lane kept must come this near
   auto uncovered_points = [&](std::size_t ci, const std::vector<Lane>& raw) {
     std::vector<std::pair<double, int>> far;
     std::vector<Seg3d> segs;
@@ -568,7 +576,7 @@ Coverage_plan plan_coverage_path_with(const Surface_decomposition<TriangleMesh>&
     for (int pi : S.cells.cells[ci].pieces) {
       const Vec3 p = S.cells.pieces[pi].centroid();
       const double d = to_lanes(p);
-      if (d > 1.05 * side_target && dist(p) > 0.5 * c) far.push_back({d, pi});
+      if (d > miss_distance && dist(p) > 0.5 * c) far.push_back({d, pi});
     }
     std::sort(far.rbegin(), far.rend());
     return far;
@@ -596,31 +604,29 @@ Coverage_plan plan_coverage_path_with(const Surface_decomposition<TriangleMesh>&
     // One gradient line may not cross the whole cell (it can run into the boundary
     // before reaching the far side); parts the lanes miss get lanes of their own from
     // a transversal through their farthest point, keeping those lanes that reach them.
-    if (opt.step <= 0)
-      for (int round = 0; round < 8; ++round) {
-        const auto far = uncovered_points(ci, raw);
-        if (far.empty()) break;
-        const Face_piece& piece = S.cells.pieces[far.front().second];
-        const bool vertical = plan.cells[ci].vertical_lanes;
-        const Transversal T2 = vertical ? as_guide(A, builder.leaf_through({piece.face, piece.centroid()}))
-                                        : builder.transversal_through(int(ci), piece.face, piece.centroid());
-        std::vector<Lane> extra;
-        space_lanes(ci, T2, extra, vertical);
-        std::vector<Seg3d> near;
-        std::size_t kept = 0;
-        for (Lane& l : extra) {
-          bool reaches = false;
-          for (std::size_t k = 0; k < far.size() && !reaches; ++k)
-            for (const Vec3& q : l.points)
-              if ((q - S.cells.pieces[far[k].second].centroid()).norm() <= side_target) { reaches = true; break; }
-          if (reaches) { raw.push_back(std::move(l)); ++kept; }
-        }
-        ++plan.cells[ci].extra_transversals;
-        if (kept == 0) {
-          plan.warnings.push_back("cell " + std::to_string(ci) + ": part of the cell is farther than delta from its lanes");
-          break;
-        }
+    for (int round = 0; round < 8; ++round) {
+      const auto far = uncovered_points(ci, raw);
+      if (far.empty()) break;
+      const Face_piece& piece = S.cells.pieces[far.front().second];
+      const bool vertical = plan.cells[ci].vertical_lanes;
+      const Transversal T2 = vertical ? as_guide(A, builder.leaf_through({piece.face, piece.centroid()}))
+                                      : builder.transversal_through(int(ci), piece.face, piece.centroid());
+      std::vector<Lane> extra;
+      space_lanes(ci, T2, extra, vertical);
+      std::size_t kept = 0;
+      for (Lane& l : extra) {
+        bool reaches = false;
+        for (std::size_t k = 0; k < far.size() && !reaches; ++k)
+          for (const Vec3& q : l.points)
+            if ((q - S.cells.pieces[far[k].second].centroid()).norm() <= reach_distance) { reaches = true; break; }
+        if (reaches) { raw.push_back(std::move(l)); ++kept; }
       }
+      ++plan.cells[ci].extra_transversals;
+      if (kept == 0) {
+        plan.warnings.push_back("cell " + std::to_string(ci) + ": part of the cell is farther than delta from its lanes");
+        break;
+      }
+    }
     for (const Lane& l : raw) {
       std::vector<Lane> runs = trim_to_clearance(l, dist, c * (1 + 1e-4)); // the interpolated cut point may sit a hair inside
       if (!runs.empty()) lanes[ci].push_back(std::move(runs));
