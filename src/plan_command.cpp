@@ -84,6 +84,8 @@ int run_plan_qd(const std::string& input, const Input_options& in_opt, const CGA
   j["measures"] = CGAL_QD::to_json(M);
   j["point_check"] = CGAL_QD::to_json(CGAL_QD::check_point_coverage(d.mesh, plan.path, opt.radius));
   for (const auto& w : plan.warnings) j["warnings"].push_back(w);
+  for (std::size_t i = 0; i < plan.warnings.size() && i < 3; ++i) std::cerr << "cgal_qd: warning: " << plan.warnings[i] << "\n";
+  if (plan.warnings.size() > 3) std::cerr << "cgal_qd: " << plan.warnings.size() - 3 << " more warnings in the report\n";
   j["timings"]["plan"] = std::chrono::duration<double>(t2 - t1).count();
   j["timings"]["measure"] = std::chrono::duration<double>(t3 - t2).count();
   j["timings"]["total"] = std::chrono::duration<double>(t3 - t0).count();

@@ -326,6 +326,19 @@ TEST(CoveragePath, StepModeFollowsTheStep) {
   EXPECT_GT(measure_coverage(t, P.path, 1.5).coverage_rate, 0.97);
 }
 
+TEST(CoveragePath, CoarseMeshIsReported) {
+  // eight.off's mean edge is 0.071: too coarse for a radius of 0.03, fine for 0.2
+  auto S = decompose_surface(mesh_file("eight.off"));
+  Coverage_options o;
+  auto coarse = [&](double r) {
+    o.radius = r;
+    const auto w = plan_coverage_path(S, o).warnings;
+    return std::any_of(w.begin(), w.end(), [](const std::string& s) { return s.find("remesh") != std::string::npos; });
+  };
+  EXPECT_TRUE(coarse(0.03));
+  EXPECT_FALSE(coarse(0.2));
+}
+
 TEST(CoveragePath, BadRadiusIsRefused) {
   Surface_mesh m = mesh_polygon_domain(three_hole_donut(), Polygon_meshing_options{0, 4000});
   auto S = decompose_surface(m);

@@ -487,6 +487,12 @@ Coverage_plan plan_coverage_path_with(const Surface_decomposition<TriangleMesh>&
   }
   if (delta > 0.5 * diag) throw invalid_argument("the tool radius is larger than the domain");
   Coverage_plan plan;
+  if (A.mean_edge_length > 0.5 * delta)
+    plan.warnings.push_back("the mesh's mean edge length (" + std::to_string(A.mean_edge_length) +
+                            ") is more than half the tool radius: the clearance curves and the lane spacing are "
+                            "not resolved (measured on such meshes: points missed, the path within 0.73 radius of "
+                            "the boundary); remesh to edges of about radius / 2 first "
+                            "(CGAL::Polygon_mesh_processing::isotropic_remeshing)");
   plan.spacing = opt.step > 0 ? "step" : "guaranteed";
   Boundary_distance dist(A, std::max(c, delta) * 2 + A.mean_edge_length);
   Mesh_router router(A, dist, c * (1 - 1e-9));
