@@ -13,19 +13,16 @@
 
 #include <gtest/gtest.h>
 
+#include "test_data.h"
+
 #include <cmath>
 
 using namespace CGAL_QD;
 
 namespace {
 
-std::string data(const std::string& f) { return std::string(CGAL_QD_TEST_DATA_DIR) + "/" + f; }
-
-Surface_mesh mesh_file(const std::string& f) {
-  Surface_mesh m;
-  read_triangle_mesh(data(f), m);
-  return m;
-}
+using CGAL_QD_test::data;
+using CGAL_QD_test::mesh_file;
 
 // Zeros of a one-form (power 1): what the counts are about.
 Zeros one_form_zeros(const internal::Mesh_arrays& A, const std::vector<std::complex<double>>& a) {

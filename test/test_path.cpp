@@ -23,17 +23,14 @@
 
 #include <gtest/gtest.h>
 
+#include "test_data.h"
+
 using namespace CGAL_QD;
 
 namespace {
 
-std::string data(const std::string& f) { return std::string(CGAL_QD_TEST_DATA_DIR) + "/" + f; }
-
-Surface_mesh mesh_file(const std::string& f) {
-  Surface_mesh m;
-  read_triangle_mesh(data(f), m);
-  return m;
-}
+using CGAL_QD_test::data;
+using CGAL_QD_test::mesh_file;
 
 // A mesh whose edges are longer than the tool radius does not resolve the tool's
 // clearance curve or its lanes' spacing; such inputs are remeshed first.

@@ -706,6 +706,12 @@ Coverage_plan plan_coverage_path_with(const Surface_decomposition<TriangleMesh>&
   // one and that is not a long way round; otherwise the shortest route along mesh
   // edges through vertices that keep the clearance, entered and left through a corner
   // of the end faces on the free side.
+  auto follow_curve = [&](const Curve_location& a, const Curve_location& b, Path_tag tag) {
+    emit(a.point, tag);
+    curves.arc(a, b, way);
+    for (const Vec3& q : way) emit(q, tag);
+    emit(b.point, tag);
+  };
   auto connect = [&](const Vec3& to, int to_face, Path_tag tag) {
     if (here_face < 0) return;
     retag_last(tag);
@@ -714,10 +720,7 @@ Coverage_plan plan_coverage_path_with(const Surface_decomposition<TriangleMesh>&
     if (a.distance <= on_curve && b.distance <= on_curve && a.curve == b.curve) {
       along = curves.arc_length(a, b);
       if (along <= 2 * (to - here).norm() + 2 * c) {
-        emit(a.point, tag);
-        curves.arc(a, b, way);
-        for (const Vec3& q : way) emit(q, tag);
-        emit(b.point, tag);
+        follow_curve(a, b, tag);
         return;
       }
     }
@@ -726,10 +729,7 @@ Coverage_plan plan_coverage_path_with(const Surface_decomposition<TriangleMesh>&
     double routed = r.empty() ? 1e300 : (A.position[r.front()] - here).norm() + (A.position[r.back()] - to).norm();
     for (std::size_t i = 1; i < r.size(); ++i) routed += (A.position[r[i]] - A.position[r[i - 1]]).norm();
     if (along < routed) {
-      emit(a.point, tag);
-      curves.arc(a, b, way);
-      for (const Vec3& q : way) emit(q, tag);
-      emit(b.point, tag);
+      follow_curve(a, b, tag);
       return;
     }
     if (r.empty()) { plan.warnings.push_back("no route keeping the clearance; joined straight"); return; }
