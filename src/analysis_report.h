@@ -30,7 +30,8 @@ nlohmann::json analysis_json(const Mesh& m, const CGAL_QD::Surface_decomposition
   j["zeros"] = nlohmann::json::array();
   for (const Zero& z : S.zeros.zeros) j["zeros"].push_back(zero_json(z));
   j["discarded_zeros"] = {{"corner_artefacts", S.zeros.corner_artefacts.size()},
-                          {"dipole_artefacts", S.zeros.dipole_artefacts.size()}};
+                          {"dipole_artefacts", S.zeros.dipole_artefacts.size()},
+                           {"parity_artefacts", S.zeros.parity_artefacts.size()}};
   j["critical_trajectories"] = nlohmann::json::array();
   for (const auto& T : S.critical.trajectories) {
     nlohmann::json t{{"from_zero", T.zero}, {"ends_at", to_string(T.leaf.end)}, {"length", T.leaf.length}};

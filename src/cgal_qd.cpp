@@ -159,6 +159,10 @@ int main(int argc, char** argv) {
   plan->add_option("--lanes", lanes, "lane direction in strips: horizontal (Im xi = const, boundary to boundary), "
                                      "vertical (Re xi = const, along the boundary arcs) or auto (fewer turns)")
       ->check(CLI::IsMember({"auto", "horizontal", "vertical"}));
+  std::string density = "need";
+  plan->add_option("--lane-density", density, "need: partial lanes where the leaves of a strip converge (a lane is "
+                                              "kept where its neighbours leave a gap above 2 R); full: whole leaves")
+      ->check(CLI::IsMember({"need", "full"}));
   plan->add_option("--method", method, "qd (quadratic differential) or boustrophedon (baseline, polygons only)")
       ->check(CLI::IsMember({"qd", "boustrophedon"}));
   plan->add_option("-o,--output", output, "path file: .csv, .geojson (input coordinates), .obj");
@@ -179,6 +183,7 @@ int main(int argc, char** argv) {
       copt.lane_direction = lanes == "horizontal" ? CGAL_QD::Lane_direction::horizontal
                             : lanes == "vertical" ? CGAL_QD::Lane_direction::vertical
                                                   : CGAL_QD::Lane_direction::automatic;
+      copt.lane_density = density == "full" ? CGAL_QD::Lane_density::full : CGAL_QD::Lane_density::need;
       if (method == "boustrophedon")
         return run_plan_boustrophedon(input, in_opt, copt.radius, copt.clearance, output, svg, report);
       return run_plan_qd(input, in_opt, copt, output, svg, report);

@@ -69,12 +69,15 @@ int run_plan_qd(const std::string& input, const Input_options& in_opt, const CGA
   j["spacing"] = plan.spacing;
   if (opt.step > 0) j["step"] = opt.step;
   j["lane_direction"] = plan.lane_direction;
+  j["lane_density"] = opt.lane_density == CGAL_QD::Lane_density::need ? "need" : "full";
   nlohmann::json cells = nlohmann::json::array();
   for (std::size_t i = 0; i < plan.cells.size(); ++i)
     cells.push_back({{"lanes", plan.cells[i].lanes}, {"visits", plan.cells[i].visits},
                      {"transversal_length", plan.cells[i].transversal_length},
                      {"lane_direction", plan.cells[i].vertical_lanes ? "vertical" : "horizontal"},
-                     {"extra_transversals", plan.cells[i].extra_transversals}});
+                     {"extra_transversals", plan.cells[i].extra_transversals},
+                     {"partial_lanes", plan.cells[i].partial_lanes},
+                     {"lane_length_kept", plan.cells[i].lane_length_kept}});
   j["plan_cells"] = cells;
   j["tour"] = nlohmann::json::array();
   for (const auto& s : plan.tour) j["tour"].push_back({{"cell", s.cell}, {"from_zero", s.from}, {"to_zero", s.to}, {"pass", s.pass}});

@@ -47,3 +47,9 @@ add_test(NAME install_and_consume COMMAND ${CMAKE_COMMAND}
   -DGENERATOR=${CMAKE_GENERATOR}
   -P ${CMAKE_CURRENT_SOURCE_DIR}/install_and_consume.cmake)
 set_tests_properties(install_and_consume PROPERTIES TIMEOUT 600)
+
+# The full robustness suite (issue 13): 200 seeded random domains, a table against
+# theory. Not part of `all` nor of CTest (minutes); scripts/run-robustness builds and
+# runs it. CTest runs a quick slice of the same generator in test_decomposition.
+add_executable(robustness_suite EXCLUDE_FROM_ALL robustness/robustness_suite.cpp)
+target_link_libraries(robustness_suite PRIVATE CGAL_QD::CGAL_QD cgal_qd_warnings)

@@ -143,11 +143,13 @@ void expect_steps_on_adjacent_faces(const Mesh& m, const Coverage_path& path, co
 // Plans, measures and checks what must hold on every domain.
 template <class Mesh>
 Coverage_measures plan_and_check(const Mesh& m, double radius, Expectation e, const char* name,
-                                 Lane_direction direction = Lane_direction::automatic) {
+                                 Lane_direction direction = Lane_direction::automatic,
+                                 Lane_density density = Lane_density::need) {
   auto S = decompose_surface(m);
   Coverage_options o;
   o.radius = radius;
   o.lane_direction = direction;
+  o.lane_density = density;
   Coverage_plan P = plan_coverage_path(S, o);
   EXPECT_GT(P.path.points.size(), 10u) << name;
   EXPECT_EQ(P.path.robot_count(), 1u) << name;
@@ -206,6 +208,31 @@ TEST(CoveragePath, ThreeHoleDonut) {
   Surface_mesh m = mesh_polygon_domain(three_hole_donut());
   auto M = plan_and_check(m, 0.15, {0.995, true}, "donut");
   EXPECT_LT(M.length_ratio, 2.5);
+}
+
+// Partial lanes (DESIGN.md §3b, remedy 1): where the leaves of a strip converge, a
+// lane is kept only where its neighbours leave a gap above 2 delta (1 - m). Every
+// guarantee of plan_and_check still holds (no reachable point missed), and the path
+// is shorter with less overlap than with whole leaves.
+TEST(CoveragePath, NeedBasedDensityIsShorterWithTheSameGuarantee) {
+  Surface_mesh m = mesh_polygon_domain(three_hole_donut());
+  const auto full = plan_and_check(m, 0.15, {0.995, true}, "donut full density", Lane_direction::horizontal,
+                                   Lane_density::full);
+  const auto need = plan_and_check(m, 0.15, {0.995, true}, "donut need density", Lane_direction::horizontal,
+                                   Lane_density::need);
+  EXPECT_LT(need.length, 0.95 * full.length);
+  EXPECT_LT(need.overlap_rate, full.overlap_rate);
+  auto S = decompose_surface(m);
+  Coverage_options o;
+  o.radius = 0.15;
+  o.lane_direction = Lane_direction::horizontal;
+  const Coverage_plan P = plan_coverage_path(S, o);
+  std::size_t partial = 0;
+  for (const Cell_plan& c : P.cells) {
+    partial += c.partial_lanes;
+    EXPECT_LE(c.lane_length_kept, 1.0);
+  }
+  EXPECT_GT(partial, 0u); // the donut's strips converge at the holes
 }
 
 TEST(CoveragePath, LaneDirections) {

@@ -40,6 +40,7 @@
 #include <CGAL_QD/euler_tour.h>
 #include <CGAL_QD/exceptions.h>
 #include <CGAL_QD/internal/clearance_curves.h>
+#include <CGAL_QD/internal/lane_density.h>
 #include <CGAL_QD/internal/level_set_tracer.h>
 #include <CGAL_QD/internal/path_routing.h>
 #include <CGAL_QD/internal/segment_proximity.h>
@@ -61,6 +62,12 @@ enum class Lane_direction {
   vertical    ///< level sets of Re xi: from one critical side to the other, along the boundary arcs
 };
 
+/// \brief How many lanes a strip gets where its leaves converge.
+enum class Lane_density {
+  need, ///< partial lanes: a lane is kept only where its neighbours leave a gap above the target (internal/lane_density.h)
+  full  ///< whole leaves, boundary to boundary, at the largest gap (dense where leaves converge)
+};
+
 struct Coverage_options {
   double radius = 0;        ///< tool radius delta (required, > 0)
   double clearance = -1;    ///< distance kept from the boundary; negative: = radius
@@ -69,6 +76,7 @@ struct Coverage_options {
   std::size_t robots = 1;   ///< split the path into this many contiguous parts of nearly equal length
   std::size_t max_lanes = 200000; ///< bound on the total number of lanes
   Lane_direction lane_direction = Lane_direction::automatic; ///< strips only; rings and cylinders keep closed leaves
+  Lane_density lane_density = Lane_density::need; ///< guaranteed mode, open lanes; step mode keeps whole leaves
 };
 
 struct Cell_plan {
@@ -77,6 +85,8 @@ struct Cell_plan {
   double transversal_length = 0;
   bool closed_transversal = false;
   int extra_transversals = 0; ///< transversals added for parts of the cell the first one's lanes miss
+  std::size_t partial_lanes = 0;  ///< lanes shortened or split by the need-based density
+  double lane_length_kept = 1;    ///< kept / traced lane length (need-based density)
   bool vertical_lanes = false; ///< lanes along Re xi = const (else Im xi = const)
   int visits = 0;
 };
@@ -587,6 +597,30 @@ Coverage_plan plan_coverage_path_with(const Surface_decomposition<TriangleMesh>&
     std::sort(far.rbegin(), far.rend());
     return far;
   };
+  // Which parts of each lane are kept: all of it, or (need-based density, open lanes of
+  // the main transversal in guaranteed mode) the parts the neighbours do not cover.
+  auto needed_lane_parts = [&](std::size_t ci, const std::vector<Lane>& raw, std::size_t main_lanes) {
+    std::vector<Kept_spans> spans(raw.size());
+    for (std::size_t k = 0; k < raw.size(); ++k)
+      if (raw[k].points.size() >= 2) spans[k] = {{0, raw[k].points.size() - 1}};
+    const bool open = std::none_of(raw.begin(), raw.begin() + main_lanes, [](const Lane& l) { return l.closed; });
+    if (opt.lane_density != Lane_density::need || opt.step > 0 || !open || main_lanes < 3) return spans;
+    std::vector<std::vector<Vec3>> pts;
+    for (std::size_t k = 0; k < main_lanes; ++k) pts.push_back(raw[k].points);
+    std::vector<Vec3> checks;
+    for (int pi : S.cells.cells[ci].pieces) {
+      const Vec3 p = S.cells.pieces[pi].centroid();
+      if (dist(p) > 0.5 * c) checks.push_back(p);
+    }
+    Lane_thinning_options to;
+    to.target = target;
+    to.extension = delta;
+    to.bridge = 4 * delta;
+    to.miss_distance = 1.05 * side_target;
+    const std::vector<Kept_spans> thinned = thin_lanes(pts, checks, to);
+    std::copy(thinned.begin(), thinned.end(), spans.begin());
+    return spans;
+  };
   for (std::size_t ci = 0; ci < nc; ++ci) {
     Transversal T = builder.transversal(int(ci));
     plan.cells[ci].kind = S.cells.cells[ci].kind;
@@ -607,6 +641,7 @@ Coverage_plan plan_coverage_path_with(const Surface_decomposition<TriangleMesh>&
                                               (per_strip_choice && double(vertical.size()) < 0.8 * double(raw.size())));
       if (take) { raw = std::move(vertical); plan.cells[ci].vertical_lanes = true; }
     }
+    const std::size_t main_lanes = raw.size();
     // One gradient line may not cross the whole cell (it can run into the boundary
     // before reaching the far side); parts the lanes miss get lanes of their own from
     // a transversal through their farthest point, keeping those lanes that reach them.
@@ -633,10 +668,26 @@ Coverage_plan plan_coverage_path_with(const Surface_decomposition<TriangleMesh>&
         break;
       }
     }
-    for (const Lane& l : raw) {
-      std::vector<Lane> runs = trim_to_clearance(l, dist, c * (1 + 1e-4)); // the interpolated cut point may sit a hair inside
+    const std::vector<Kept_spans> spans = needed_lane_parts(ci, raw, main_lanes);
+    double traced = 0, kept_length = 0;
+    for (std::size_t k = 0; k < raw.size(); ++k) {
+      const Lane& l = raw[k];
+      traced += l.length();
+      std::vector<Lane> runs;
+      for (const auto& [a, b] : spans[k]) {
+        Lane part;
+        part.points.assign(l.points.begin() + a, l.points.begin() + b + 1);
+        part.faces.assign(l.faces.begin() + a, l.faces.begin() + b + 1);
+        part.closed = l.closed && a == 0 && b + 1 == l.points.size();
+        kept_length += part.length();
+        // the interpolated cut point may sit a hair inside
+        for (Lane& run : trim_to_clearance(part, dist, c * (1 + 1e-4))) runs.push_back(std::move(run));
+      }
+      if (spans[k].size() != 1 || spans[k].front().first != 0 || spans[k].front().second + 1 != l.points.size())
+        ++plan.cells[ci].partial_lanes;
       if (!runs.empty()) lanes[ci].push_back(std::move(runs));
     }
+    plan.cells[ci].lane_length_kept = traced > 0 ? kept_length / traced : 1;
     plan.cells[ci].lanes = lanes[ci].size();
     total_lanes += lanes[ci].size();
     transversals[ci] = std::move(T);
@@ -712,6 +763,17 @@ Coverage_plan plan_coverage_path_with(const Surface_decomposition<TriangleMesh>&
     for (const Vec3& q : way) emit(q, tag);
     emit(b.point, tag);
   };
+  // The straight move p -> mid... -> q (its edge crossings) keeps the clearance.
+  auto keeps_clearance = [&](const Vec3& p, const std::vector<Vec3>& mid, const Vec3& q) {
+    Vec3 prev = p;
+    auto segment_ok = [&](const Vec3& x, const Vec3& y) {
+      for (double t : {0.25, 0.5, 0.75, 1.0})
+        if (dist(x + t * (y - x)) < c * (1 - 1e-4)) return false;
+      return true;
+    };
+    for (const Vec3& m : mid) { if (!segment_ok(prev, m)) return false; prev = m; }
+    return segment_ok(prev, q);
+  };
   auto connect = [&](const Vec3& to, int to_face, Path_tag tag) {
     if (here_face < 0) return;
     retag_last(tag);
@@ -721,6 +783,15 @@ Coverage_plan plan_coverage_path_with(const Surface_decomposition<TriangleMesh>&
       along = curves.arc_length(a, b);
       if (along <= 2 * (to - here).norm() + 2 * c) {
         follow_curve(a, b, tag);
+        return;
+      }
+    }
+    if (planar) {
+      // a straight move that keeps the clearance is the shortest route there is (and
+      // saves a mesh search: partial lanes end inside the cell, away from the curves)
+      way.clear();
+      if (walk_segment(A, here_face, here, to, way) && keeps_clearance(here, way, to)) {
+        for (const Vec3& x : way) emit(x, tag);
         return;
       }
     }
@@ -746,16 +817,6 @@ Coverage_plan plan_coverage_path_with(const Surface_decomposition<TriangleMesh>&
     pts.push_back(to);
     pf.push_back(to_face);
     std::vector<Vec3> crossings;
-    auto keeps_clearance = [&](const Vec3& p, const std::vector<Vec3>& mid, const Vec3& q) {
-      Vec3 prev = p;
-      auto segment_ok = [&](const Vec3& x, const Vec3& y) {
-        for (double t : {0.25, 0.5, 0.75, 1.0})
-          if (dist(x + t * (y - x)) < c * (1 - 1e-4)) return false;
-        return true;
-      };
-      for (const Vec3& m : mid) { if (!segment_ok(prev, m)) return false; prev = m; }
-      return segment_ok(prev, q);
-    };
     for (std::size_t i = 0; i + 1 < pts.size();) {
       std::size_t next = i + 1;
       for (std::size_t j = std::min(pts.size() - 1, i + 64); j > i; --j) {

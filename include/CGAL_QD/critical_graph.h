@@ -38,6 +38,12 @@ struct Critical_graph_options {
   /// (a loop around a horizontal boundary) ends there in both cases.
   double snap_distance = -1;
   bool closed_leaves_expected = false;
+  /// Whether a prong can come back to its own zero: only round a horizontal boundary
+  /// loop, which a positive-definite C never makes (every loop is vertical). Then a
+  /// prong passing near its own zero goes on (measured: on random domains with many
+  /// holes, one prong in a few hundred passed within the snap distance of its zero
+  /// and two cells merged).
+  bool prongs_may_return = true;
 };
 
 inline Critical_graph trace_critical_graph(const internal::Mesh_arrays& A, const Natural_coordinates& N,
@@ -53,6 +59,7 @@ inline Critical_graph trace_critical_graph(const internal::Mesh_arrays& A, const
   for (std::size_t zi = 0; zi < G.zeros.size(); ++zi) {
     const int v = G.zeros[zi].vertex;
     if (!opt.closed_leaves_expected) tracer.only_zero = v;
+    tracer.snap_to_zeros = opt.closed_leaves_expected || opt.prongs_may_return;
     int prongs = 0;
     for (int f : A.vertex_faces[v]) {
       int k = corner_of(A, f, v);

@@ -88,7 +88,7 @@ Surface_decomposition<TriangleMesh> decompose_surface(const TriangleMesh& tm, co
     Zero_options one = opt.zeros;
     one.power = 1;
     S.zeros = find_zeros(A, S.phi.root_form, one);
-    for (auto* list : {&S.zeros.zeros, &S.zeros.corner_artefacts, &S.zeros.dipole_artefacts})
+    for (auto* list : {&S.zeros.zeros, &S.zeros.corner_artefacts, &S.zeros.dipole_artefacts, &S.zeros.parity_artefacts})
       for (Zero& z : *list) { z.order *= 2; z.monodromy_odd = false; }
   }
   stage("natural_coordinates");
@@ -98,6 +98,7 @@ Surface_decomposition<TriangleMesh> decompose_surface(const TriangleMesh& tm, co
   stage("critical_graph");
   Critical_graph_options critical = opt.critical;
   critical.closed_leaves_expected = S.phi.closed_leaves_expected;
+  critical.prongs_may_return = critical.prongs_may_return && !S.phi.positive_definite;
   S.critical = trace_critical_graph(A, S.coordinates, S.zeros, critical);
   stage("cells");
   S.cells = decompose_into_cells(A, S.coordinates, S.critical, S.phi.closed_leaves_expected);

@@ -107,6 +107,89 @@ struct Union_find {
 
 } // namespace internal
 
+namespace internal {
+
+/// The level of h through each zero, made to show the zero's k + 2 prongs.
+///
+/// The least-squares h does not impose the transition h' = +-h + c of the cut, so the
+/// value at a branch point is a compromise between the sheets, off by up to the cut
+/// mismatch; measured on domains with many holes, a third of the zeros then had one
+/// prong instead of three (their fan looked like a regular vertex) and cells merged.
+/// A zero's k + 2 prongs are the faces of its fan whose opposite edge straddles the
+/// zero's level, so the level is moved (one common offset for all wedges of the zero)
+/// to the value nearest the fitted one at which exactly k + 2 faces straddle it. This
+/// changes h only inside the fan; every leaf stays a level set of one PL function.
+inline void settle_zero_levels(const Mesh_arrays& A, const Zeros& zeros, Natural_coordinates& N) {
+  for (const Zero& z : zeros.zeros) {
+    const std::vector<int>& fan = A.vertex_faces[z.vertex];
+    std::vector<double> offsets; // opposite-edge values relative to the zero's own value in each face
+    for (int f : fan) {
+      const int k = corner_of(A, f, z.vertex);
+      for (int j : {(k + 1) % 3, (k + 2) % 3}) offsets.push_back(N.h_at(f, j) - N.h_at(f, k));
+    }
+    // "above" as the level-set tracer decides it (a value equal to the level is above)
+    auto above = [](double v, double L) { return v >= L; };
+    auto straddles = [&](double delta) {
+      int n = 0;
+      for (int f : fan) {
+        const int k = corner_of(A, f, z.vertex);
+        const double L = N.h_at(f, k) + delta;
+        n += above(N.h_at(f, (k + 1) % 3), L) != above(N.h_at(f, (k + 2) % 3), L);
+      }
+      return n;
+    };
+    const int wanted = z.order + 2;
+    if (straddles(0) == wanted) continue;
+    std::sort(offsets.begin(), offsets.end());
+    double best = 0;
+    bool found = false;
+    for (std::size_t i = 0; i + 1 < offsets.size(); ++i) {
+      if (!(offsets[i + 1] > offsets[i])) continue;
+      const double delta = 0.5 * (offsets[i] + offsets[i + 1]);
+      if (straddles(delta) == wanted && (!found || std::abs(delta) < std::abs(best))) { best = delta; found = true; }
+    }
+    if (!found) continue;
+    std::vector<int> moved;
+    for (int f : fan) {
+      const int w = N.wedge[f][corner_of(A, f, z.vertex)];
+      if (std::find(moved.begin(), moved.end(), w) != moved.end()) continue;
+      moved.push_back(w);
+      N.h[w] += best;
+    }
+  }
+}
+} // namespace internal
+
+namespace internal {
+
+/// Makes the cut leave each zero in a vertical direction of Phi, between its prongs.
+///
+/// A prong is a direction e with Phi(e, e) > 0. A cut edge that leaves the zero close
+/// to one puts that prong on the seam between the two sheets, where the straddle test
+/// of the critical graph cannot see it (measured: a zero with one prong instead of
+/// three on random domains, and two cells merged). The cost of the edges at a zero is
+/// raised by up to 11 times towards the prong directions (1 + 5 (1 + cos arg
+/// Phi(e, e)), 1 in the vertical directions), so the shortest cut path takes a
+/// vertical edge when one is nearly as short.
+inline void steer_cuts_away_from_prongs(const Mesh_arrays& A, const std::vector<std::complex<double>>& phi,
+                                        const Zeros& zeros, std::vector<double>& edge_cost) {
+  for (const Zero& z : zeros.zeros)
+    for (int f : A.vertex_faces[z.vertex])
+      for (int j = 0; j < 3; ++j) {
+        const int a = A.corner[f][j], b = A.corner[f][(j + 1) % 3];
+        if (a != z.vertex && b != z.vertex) continue;
+        const Complex e = A.in_frame(f, A.position[b == z.vertex ? a : b] - A.position[z.vertex]);
+        const Complex q = phi[f] * e * e;
+        if (!(std::abs(q) > 0)) continue;
+        const double c = q.real() / std::abs(q);
+        // each edge is seen from its two faces; keep the larger penalty
+        const int id = A.edge_id[f][j];
+        const double length = (A.position[b] - A.position[a]).norm();
+        edge_cost[id] = std::max(edge_cost[id], length * (1 + 5 * (1 + c)));
+      }
+}
+} // namespace internal
+
 /// \brief Computes the cut, the aligned square root and the natural coordinates.
 inline Natural_coordinates compute_natural_coordinates(const internal::Mesh_arrays& A, const Harmonic_one_forms& H,
                                                        const std::vector<std::complex<double>>& phi,
@@ -124,8 +207,11 @@ inline Natural_coordinates compute_natural_coordinates(const internal::Mesh_arra
   std::vector<int> odd;
   for (const Zero& z : zeros.zeros)
     if (z.order % 2 != 0) odd.push_back(z.vertex);
-  for (const Zero& z : zeros.corner_artefacts)
-    if (z.order % 2 != 0) odd.push_back(z.vertex); // still branch points of the discrete field
+  // discarded artefacts are still branch points of the discrete field
+  for (const auto* artefacts : {&zeros.corner_artefacts, &zeros.dipole_artefacts, &zeros.parity_artefacts})
+    for (const Zero& z : *artefacts)
+      if (z.monodromy_odd || z.order % 2 != 0) odd.push_back(z.vertex);
+  steer_cuts_away_from_prongs(A, phi, zeros, edge_cost);
   if (H.loops.empty()) {
     std::vector<int> loop_vertices;
     for (const auto& L : H.generator_loops) {
@@ -299,6 +385,8 @@ inline Natural_coordinates compute_natural_coordinates(const internal::Mesh_arra
       N.h[wz] = 0.5 * csum / count;
     }
   }
+
+  settle_zero_levels(A, zeros, N);
 
   if (leaf_potential) {
     // the integral of omega is Im xi up to the sign and scale of the normalised root

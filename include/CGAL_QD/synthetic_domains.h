@@ -15,7 +15,10 @@
 #include <CGAL_QD/mesh_polygon_domain.h>
 #include <CGAL_QD/polygon_domain.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <utility>
 #include <cstddef>
 #include <string>
 #include <vector>
@@ -164,6 +167,91 @@ inline Polygon_domain rectangle(double a, double b)
     throw invalid_argument("rectangle: the sides must be positive, got " + std::to_string(a) + " x " + std::to_string(b));
   Polygon_domain d;
   d.outer = {Point_2(0, 0), Point_2(a, 0), Point_2(a, b), Point_2(0, b)};
+  return internal::validated(std::move(d));
+}
+
+/// \brief Options of `random_holed_domain()`.
+struct Random_domain_options {
+  std::size_t min_holes = 1, max_holes = 12;
+  double min_size = 0.1, max_size = 2000; ///< the outer ring's size, log-uniform
+  double star_probability = 0.4;          ///< a star-shaped outer ring instead of a square
+};
+
+/// \brief A seeded random planar domain for robustness tests: a square or a
+/// star-shaped outer ring, and holes that are circles, random convex polygons or thin
+/// rotated rectangles, some nearly touching each other or the outer ring (gaps of
+/// 0.4 % of the size). Reproducible: the same seed gives the same domain on every
+/// platform (a hand-rolled generator, not std::uniform_real_distribution, whose
+/// output the standard leaves to the implementation). `holes()` of the result may be
+/// fewer than drawn when the domain is crowded.
+inline Polygon_domain random_holed_domain(std::uint64_t seed, const Random_domain_options& opt = {})
+{
+  std::uint64_t state = seed * 0x9E3779B97F4A7C15ull + 0x2545F4914F6CDD1Dull;
+  auto uniform = [&](double a, double b) { // splitmix64
+    state += 0x9E3779B97F4A7C15ull;
+    std::uint64_t z = state;
+    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+    z ^= z >> 31;
+    return a + (b - a) * double(z >> 11) * (1.0 / 9007199254740992.0);
+  };
+  auto pick = [&](std::size_t lo, std::size_t hi) { return lo + std::size_t(uniform(0, 1) * double(hi - lo + 1)) % (hi - lo + 1); };
+  const double pi = std::acos(-1.0);
+  const double S = std::exp(uniform(std::log(opt.min_size), std::log(opt.max_size)));
+  const std::size_t wanted = pick(opt.min_holes, opt.max_holes);
+  Polygon_domain d;
+  const bool star = uniform(0, 1) < opt.star_probability;
+  double inside = 0; // star: holes stay within this radius of the centre
+  if (star) {
+    const std::size_t n = 40;
+    const double phase = uniform(0, 2 * pi);
+    for (std::size_t i = 0; i < n; ++i) {
+      const double a = 2 * pi * double(i) / double(n);
+      const double r = 0.5 * S * (1 + 0.3 * std::sin(3 * a + phase) + 0.1 * uniform(-1, 1));
+      d.outer.emplace_back(0.5 * S + r * std::cos(a), 0.5 * S + r * std::sin(a));
+    }
+    inside = 0.5 * S * 0.55;
+  } else {
+    d.outer = {Point_2(0, 0), Point_2(S, 0), Point_2(S, S), Point_2(0, S)};
+  }
+  struct Disc { double x, y, r; };
+  std::vector<Disc> discs;
+  for (std::size_t tries = 0; d.holes.size() < wanted && tries < 5000; ++tries) {
+    const double r = S * uniform(0.02, 0.12);
+    double cx, cy;
+    if (star) {
+      const double a = uniform(0, 2 * pi), rho = uniform(0, std::max(0.0, inside - r));
+      cx = 0.5 * S + rho * std::cos(a);
+      cy = 0.5 * S + rho * std::sin(a);
+    } else {
+      const double margins[3] = {0.004, 0.03, 0.05};
+      const double m = r + S * margins[pick(0, 2)];
+      if (2 * m >= S) continue;
+      cx = uniform(m, S - m);
+      cy = uniform(m, S - m);
+    }
+    const double gaps[3] = {0.004, 0.02, 0.05};
+    const double gap = S * gaps[pick(0, 2)];
+    bool clear = true;
+    for (const Disc& o : discs) clear = clear && std::hypot(cx - o.x, cy - o.y) >= r + o.r + gap;
+    if (!clear) continue;
+    discs.push_back({cx, cy, r});
+    const double kind = uniform(0, 1);
+    std::vector<Point_2> hole;
+    if (kind < 0.4) {
+      hole = internal::circle_ring(cx, cy, r, pick(12, 32), uniform(0, 1));
+    } else if (kind < 0.75) {
+      std::vector<double> angles(pick(3, 8));
+      for (double& a : angles) a = uniform(0, 2 * pi);
+      std::sort(angles.begin(), angles.end());
+      for (double a : angles) hole.emplace_back(cx + r * std::cos(a), cy + r * std::sin(a));
+    } else {
+      const double a = uniform(0, pi), w = r * uniform(0.1, 0.3), c = std::cos(a), s = std::sin(a);
+      for (auto [x, y] : {std::pair<double, double>{-r, -w}, {r, -w}, {r, w}, {-r, w}})
+        hole.emplace_back(cx + c * x - s * y, cy + s * x + c * y);
+    }
+    d.holes.push_back(std::move(hole));
+  }
   return internal::validated(std::move(d));
 }
 

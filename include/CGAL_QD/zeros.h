@@ -19,9 +19,18 @@
 ///
 /// Corner artefacts (DESIGN.md §3): at a polygon corner of angle alpha, Phi behaves
 /// like z^(2 pi / alpha - 2) and the discrete field shows spurious zeros in the first
-/// rings next to the corner. A corner is not a zero in the conformal sense: such
-/// candidates within `corner_rings` rings of a boundary vertex whose angle differs from
-/// pi by more than `corner_angle_deg` are discarded and counted in the report.
+/// rings next to the corner. A corner is not a zero in the conformal sense. The
+/// artefacts are told from real zeros that happen to lie near a corner by the index of
+/// the boundary vertices: the winding of Phi(e, e) over the half fan of a boundary
+/// vertex is pi (k_b + p), and summed over the whole mesh the indices obey exactly
+///   sum_interior k + 1/2 sum_boundary k_b = -p chi   (2h - 2 for Phi on a planar
+///   domain with h holes),
+/// because every face contributes p pi and the jumps across interior edges cancel. A
+/// corner whose spurious zeros are an artefact carries the opposite boundary index
+/// (k_b = -2 at a convex corner with one spurious simple zero next to it), so each
+/// boundary vertex of index k_b cancels |k_b| / 2 of order of the nearest interior
+/// candidates of the other sign within `corner_rings` rings; a candidate near a
+/// corner whose boundary index is 0 is a real zero and is kept.
 
 #include <CGAL_QD/internal/mesh_arrays.h>
 
@@ -42,18 +51,22 @@ struct Zero {
 struct Zero_options {
   /// power of the field: 2 for a quadratic differential, 1 for a one-form
   int power = 2;
-  double corner_angle_deg = 30;
+  /// how far (in rings of edges) a boundary vertex of nonzero index cancels interior candidates
   int corner_rings = 2;
   int dipole_rings = 3;
 };
 
 struct Zeros {
   std::vector<Zero> zeros;
-  std::vector<Zero> corner_artefacts; ///< discarded, next to sharp boundary corners
+  std::vector<Zero> corner_artefacts; ///< discarded: cancelled by the index of a nearby boundary vertex
   /// Discarded: vertices of negative index (a holomorphic field has no poles) together
   /// with the nearby zeros whose orders they cancel, a discretization dipole of total
   /// index 0 seen on poor meshes (many obtuse triangles).
   std::vector<Zero> dipole_artefacts;
+  /// Discarded: vertices of odd monodromy but winding 0 (seen next to corners where the
+  /// field is poorly resolved). Order 0 is no zero; they stay branch points of the
+  /// discrete square root, so the cut of the natural coordinates still passes them.
+  std::vector<Zero> parity_artefacts;
   std::size_t parity_mismatches = 0;  ///< vertices where monodromy and winding disagree
   int total_order() const {
     int s = 0;
@@ -70,16 +83,74 @@ inline Complex edge_value(const Mesh_arrays& A, const std::vector<Complex>& fiel
   return p == 2 ? field[f] * c * c : field[f] * c;
 }
 
-/// Sharp boundary corners: border vertices whose interior angle differs from pi.
-inline std::vector<char> sharp_corners(const Mesh_arrays& A, double angle_deg) {
-  std::vector<char> sharp(A.num_vertices(), 0);
+/// Index k_b of a boundary vertex: the winding of field(e, e) over its half fan is
+/// pi (k_b + p); 0 on a regular point of a vertical or horizontal boundary. Returns 0
+/// where the field vanishes on the fan (no direction to follow).
+inline int boundary_index(const Mesh_arrays& A, const std::vector<Complex>& field, int v, int p) {
+  const Vertex_fan fan = vertex_fan(A, v);
+  const int n = int(fan.faces.size());
+  if (n == 0 || fan.closed) return 0;
+  double winding = 0;
+  for (int i = 0; i < n; ++i) {
+    const int f = fan.faces[i], k = corner_of(A, f, v);
+    winding += p * corner_angle(A, f, k);
+    if (i + 1 == n) break;
+    const Vec3 e = A.position[A.corner[f][(k + 2) % 3]] - A.position[v]; // shared with the next face
+    const Complex qf = edge_value(A, field, f, e, p), qg = edge_value(A, field, fan.faces[i + 1], e, p);
+    if (std::abs(qf) == 0 || std::abs(qg) == 0) return 0;
+    winding += std::arg(qg / qf);
+  }
+  return int(std::lround(winding / M_PI)) - p;
+}
+
+/// Breadth-first ring distance from `source`, up to `rings`; -1 beyond.
+inline std::vector<std::pair<int, int>> vertices_within_rings(const Mesh_arrays& A, int source, int rings) {
+  std::vector<std::pair<int, int>> found{{source, 0}};
+  std::vector<int> frontier{source}, next;
+  std::vector<int> seen{source};
+  for (int r = 1; r <= rings; ++r) {
+    next.clear();
+    for (int v : frontier)
+      for (int f : A.vertex_faces[v])
+        for (int j = 0; j < 3; ++j) {
+          const int w = A.corner[f][j];
+          if (std::find(seen.begin(), seen.end(), w) != seen.end()) continue;
+          seen.push_back(w);
+          next.push_back(w);
+          found.push_back({w, r});
+        }
+    frontier.swap(next);
+  }
+  return found;
+}
+
+/// Moves to `corner_artefacts` the candidates whose index is cancelled by the index of
+/// a nearby boundary vertex (nearest first), so that what remains near a corner is
+/// what the corner does not account for.
+inline void cancel_corner_indices(const Mesh_arrays& A, const std::vector<Complex>& field, int p, int rings,
+                                  Zeros& Z) {
+  if (rings < 0 || Z.zeros.empty()) return;
+  std::vector<int> candidate_at(A.num_vertices(), -1);
+  for (std::size_t i = 0; i < Z.zeros.size(); ++i) candidate_at[Z.zeros[i].vertex] = int(i);
+  std::vector<char> gone(Z.zeros.size(), 0);
   for (int v = 0; v < A.num_vertices(); ++v) {
     if (!A.on_border[v]) continue;
-    double ang = 0;
-    for (int f : A.vertex_faces[v]) ang += corner_angle(A, f, corner_of(A, f, v));
-    sharp[v] = std::abs(ang - M_PI) > angle_deg * M_PI / 180.0;
+    const int kb = boundary_index(A, field, v, p);
+    // the corner's share of the total index is kb / 2; it cancels candidates of the other sign
+    int remaining = std::abs(kb) / 2;
+    if (remaining == 0) continue;
+    const int sign = kb < 0 ? +1 : -1;
+    for (const auto& [w, r] : vertices_within_rings(A, v, rings)) {
+      const int i = candidate_at[w];
+      if (i < 0 || gone[i] || Z.zeros[i].order * sign <= 0 || std::abs(Z.zeros[i].order) > remaining) continue;
+      remaining -= std::abs(Z.zeros[i].order);
+      gone[i] = 1;
+      if (remaining == 0) break;
+    }
   }
-  return sharp;
+  std::vector<Zero> kept;
+  for (std::size_t i = 0; i < Z.zeros.size(); ++i) (gone[i] ? Z.corner_artefacts : kept).push_back(Z.zeros[i]);
+  Z.zeros.swap(kept);
 }
 
 /// Vertices within `rings` edges of a marked vertex.
@@ -143,8 +214,6 @@ inline Zeros find_zeros(const internal::Mesh_arrays& A, const std::vector<std::c
   Zeros Z;
   const int p = opt.power;
   std::vector<Complex> root = p == 2 ? principal_sqrt(field) : field;
-  const std::vector<char> near_corner =
-      ring_neighbourhood(A, sharp_corners(A, opt.corner_angle_deg), opt.corner_rings);
   for (int v = 0; v < A.num_vertices(); ++v) {
     if (A.on_border[v]) continue;
     Vertex_fan fan = vertex_fan(A, v);
@@ -178,8 +247,9 @@ inline Zeros find_zeros(const internal::Mesh_arrays& A, const std::vector<std::c
     z.vertex = v;
     z.order = order;
     z.monodromy_odd = odd;
-    (near_corner[v] ? Z.corner_artefacts : Z.zeros).push_back(z);
+    (order == 0 ? Z.parity_artefacts : Z.zeros).push_back(z);
   }
+  cancel_corner_indices(A, field, p, opt.corner_rings, Z);
   cancel_dipoles(A, Z, opt.dipole_rings);
   return Z;
 }
