@@ -817,17 +817,35 @@ Coverage_plan plan_coverage_path_with(const Surface_decomposition<TriangleMesh>&
     pts.push_back(to);
     pf.push_back(to_face);
     std::vector<Vec3> crossings;
-    for (std::size_t i = 0; i + 1 < pts.size();) {
-      std::size_t next = i + 1;
-      for (std::size_t j = std::min(pts.size() - 1, i + 64); j > i; --j) {
-        crossings.clear();
-        if (walk_segment(A, pf[i], pts[i], pts[j], crossings) && keeps_clearance(pts[i], crossings, pts[j])) {
-          next = j;
-          for (const Vec3& x : crossings) emit(x, tag);
-          break;
-        }
+    // Galloping then bisection over the later points: O(log n) straight walks per
+    // point instead of one per candidate (the straightening was half the planning
+    // time on a field). Visibility is nearly monotone along a shortest route, so this
+    // finds the farthest visible point or one close to it.
+    std::vector<Vec3> trial;
+    auto visible = [&](std::size_t i, std::size_t j) {
+      trial.clear();
+      return walk_segment(A, pf[i], pts[i], pts[j], trial) && keeps_clearance(pts[i], trial, pts[j]);
+    };
+    const std::size_t last = pts.size() - 1;
+    for (std::size_t i = 0; i < last;) {
+      std::size_t good = i, bad = last + 1;
+      crossings.clear();
+      for (std::size_t step = 1;; step *= 2) {
+        const std::size_t j = std::min(last, i + step);
+        if (!visible(i, j)) { bad = j; break; }
+        good = j;
+        crossings = trial;
+        if (j == last) break;
       }
-      if (next < pts.size() - 1) emit(pts[next], tag);
+      while (bad <= last && bad - good > 1) {
+        const std::size_t m = good + (bad - good) / 2;
+        if (visible(i, m)) { good = m; crossings = trial; }
+        else bad = m;
+      }
+      const std::size_t next = good > i ? good : i + 1; // neighbours on the route share a face
+      if (good > i)
+        for (const Vec3& x : crossings) emit(x, tag);
+      if (next < last) emit(pts[next], tag);
       i = next;
     }
   };
