@@ -18,8 +18,19 @@
 /// times, which resolves the edge of the covered region 2^depth times finer. Without
 /// that step a sampling lattice aligned with the path (a structured mesh under a
 /// boustrophedon) repeats the same lattice error at every lane end and the error
-/// does not cancel (measured: 9 % of the uncovered area at spacing δ/4). The path
-/// segments near a sample are found through a uniform grid (or an AABB tree).
+/// does not cancel (measured: 9 % of the uncovered area at spacing δ/4).
+///
+/// Cost. By default every path segment, in path order, visits the samples within
+/// δ + ρ of it (internal/coverage_sweep.h), which costs ∝ path length × δ /
+/// spacing² and counts passes with one remembered segment per sample. The older
+/// evaluation, every sample asking a uniform grid (or an AABB tree) for the segments
+/// near it, gives the same counts and is kept to cross-check (`Measure_algorithm`).
+///
+/// Error. The distance to the path is 1-Lipschitz, so a leaf whose centroid is
+/// farther than its radius ρ from the distance δ is covered or uncovered as a whole;
+/// the area of the other leaves bounds the error of the covered area
+/// (`Coverage_measures::coverage_error_bound`, ≈ perimeter of the swept region ×
+/// 2ρ at the finest level).
 ///
 /// Distances. On a planar domain (all z = 0, method "planar") distances are exact
 /// planar distances to the polyline. On a surface (method "surface-euclidean-3d")
@@ -32,6 +43,8 @@
 
 #include <CGAL_QD/default_types.h>
 #include <CGAL_QD/exceptions.h>
+#include <CGAL_QD/internal/coverage_sweep.h>
+#include <CGAL_QD/internal/pass_counting.h>
 #include <CGAL_QD/internal/segment_proximity.h>
 #include <CGAL_QD/path.h>
 
@@ -53,6 +66,7 @@
 #include <cstdint>
 #include <deque>
 #include <iomanip>
+#include <limits>
 #include <ostream>
 #include <string>
 #include <vector>
@@ -72,6 +86,14 @@ enum class Measure_method {
 /// (2.5 s and 9.7 s with the boundary refinement). The grid is the default; the
 /// AABB tree is kept to cross-check it (the two give identical results).
 enum class Proximity_index { grid, aabb_tree };
+
+/// \brief How the area samples are evaluated; both give the same pass count at every
+/// sample (so the same areas up to the order of summation), at different costs.
+/// Measured on a 6 800 m² field (δ = 1.5, 19 000 path points, 230 000 samples).
+enum class Measure_algorithm {
+  sweep,      ///< every path segment visits the samples near it (internal/coverage_sweep.h); the default
+  per_sample  ///< every sample asks `proximity_index` for the segments near it; kept to cross-check the sweep
+};
 
 /// \brief Options of `measure_coverage()` and `coverage_field()`.
 struct Measure_options {
@@ -100,14 +122,34 @@ struct Measure_options {
   /// rounding and the sag of its chords does not count.
   double tool_tolerance = 1e-3;
   Measure_method method = Measure_method::automatic;
+  Measure_algorithm algorithm = Measure_algorithm::sweep;
+  /// Per-sample algorithm only: the index that finds the segments near a sample.
   Proximity_index proximity_index = Proximity_index::grid;
   /// Sub-triangles where the pass count may change are split in four, up to this
   /// many times, so that the edge of the covered region is resolved 2^depth times
   /// finer than the base spacing at little cost.
   int refine_depth = 4;
+  /// The same at the edge of the overlap region (where the count goes 1 → 2), which
+  /// runs along every pair of neighbouring lanes and so costs far more pieces than
+  /// the edge of the covered region; −1 means `refine_depth`.
+  int overlap_refine_depth = 2;
   /// `coverage_field()` only: also return every sample (for pictures).
   bool keep_samples = false;
 };
+
+/// \brief Options for measures that cost about one decomposition (what `cgal_qd`
+/// reports): base spacing δ/2, refined 3 times at the edge of the covered region
+/// (pieces of δ/16) and not at the edge of the overlap. Against the defaults (δ/4,
+/// 4 and 2 times) this is 4–7× cheaper; measured on the three-hole donut (δ = 0.15)
+/// and a 6 800 m² field (δ = 1.5) the coverage moved by 0.0003 and 0.003 points, the
+/// overlap by 0.3 and 0.05 points, while the stated bound grows to about 0.4 %.
+inline Measure_options report_measure_options(double radius) {
+  Measure_options o;
+  o.sample_spacing = radius / 2;
+  o.refine_depth = 3;
+  o.overlap_refine_depth = 0;
+  return o;
+}
 
 /// \brief The measures of a path on a domain for a tool of radius δ.
 struct Coverage_measures {
@@ -131,6 +173,11 @@ struct Coverage_measures {
   std::size_t leaf_count = 0;        ///< evaluated pieces after refinement at the coverage boundary
   double sample_spacing = 0;         ///< spacing actually used
   bool sample_cap_reached = false;   ///< true if max_samples forced a coarser spacing
+  std::string algorithm;             ///< "sweep" or "per-sample" (`Measure_options::algorithm`)
+  /// Bound on |covered_area − exact covered area| for the distance used (`method`):
+  /// the area of the evaluated pieces within their radius of the edge of the swept
+  /// region, whose coverage may differ from their centroid's.
+  double coverage_error_bound = 0;
   std::size_t robot_count = 0;
   std::vector<double> robot_lengths;
   std::vector<std::size_t> robot_turns;
@@ -160,31 +207,20 @@ struct Coverage_field {
 
 namespace internal {
 
-/// The pieces of the measures that do not depend on the mesh type: the path as
-/// double segments, the proximity index and the pass counting.
-///
-/// A pass at p is a maximal connected stretch of the path within δ of p
-/// (DESIGN.md §4). Along one segment the points within δ of p form one interval, so
-/// two consecutive segments that are both within δ belong to the same pass exactly
-/// when their shared vertex is within δ. This makes the count independent of how a
-/// straight run is cut into segments. A consequence worth knowing: at a sharp
-/// corner the tool sweeps the inner side twice (it leaves the points there and comes
-/// back), so a 90° corner contributes (1 − π/4)δ² of overlap.
+/// The per-sample evaluation's index: the path segments near a sample point, through
+/// a uniform grid (or an AABB tree), and the pass counting of pass_counting.h over
+/// them. A consequence of that counting worth knowing: at a sharp corner the tool
+/// sweeps the inner side twice (it leaves the points there and comes back), so a 90°
+/// corner contributes (1 − π/4)δ² of overlap.
 class Path_proximity {
 public:
   Path_proximity(const Coverage_path& path, double radius, double reach, bool planar,
                  const std::array<double, 6>& box, Proximity_index index)
-    : r_(radius), r2_(radius * radius), index_(index) {
-    const auto P = [&](std::size_t i) {
-      const Point_3& p = path.points[i];
-      return Vec3d{p.x(), p.y(), planar ? 0.0 : p.z()};
-    };
-    for (std::size_t i = 0; i + 1 < path.points.size(); ++i)
-      if (path.has_segment(i)) { segs_.push_back({P(i), P(i + 1)}); seg_index_.push_back(i); }
+    : r_(radius), r2_(radius * radius), index_(index), P_(path, planar) {
     if (index_ == Proximity_index::grid) {
-      grid_ = Segment_grid(segs_, 2 * reach, reach, box);
+      grid_ = Segment_grid(P_.segs, 2 * reach, reach, box);
     } else {
-      for (const auto& s : segs_)
+      for (const auto& s : P_.segs)
         ksegs_.emplace_back(Kernel::Point_3(s.a[0], s.a[1], s.a[2]), Kernel::Point_3(s.b[0], s.b[1], s.b[2]));
       tree_.insert(ksegs_.begin(), ksegs_.end());
       tree_.build();
@@ -200,7 +236,7 @@ public:
     const double r2 = reach * reach;
     if (index_ == Proximity_index::grid) {
       grid_.for_each_candidate(c, [&](std::uint32_t id) {
-        if (sq_dist_point_segment(c, segs_[id]) <= r2) out.push_back(id);
+        if (sq_dist_point_segment(c, P_.segs[id]) <= r2) out.push_back(id);
       });
     } else {
       hits_.clear();
@@ -209,7 +245,7 @@ public:
       tree_.all_intersected_primitives(q, std::back_inserter(hits_));
       for (auto it : hits_) {
         const auto id = std::uint32_t(it - ksegs_.begin());
-        if (sq_dist_point_segment(c, segs_[id]) <= r2) out.push_back(id);
+        if (sq_dist_point_segment(c, P_.segs[id]) <= r2) out.push_back(id);
       }
       std::sort(out.begin(), out.end());
     }
@@ -221,69 +257,35 @@ public:
     out.clear();
     const double r2 = reach * reach;
     for (std::uint32_t id : in)
-      if (sq_dist_point_segment(c, segs_[id]) <= r2) out.push_back(id);
+      if (sq_dist_point_segment(c, P_.segs[id]) <= r2) out.push_back(id);
   }
 
-  /// True if the pass count may change within the ball B(c, ρ). The count is the
-  /// number of components of {t : f(t) ≤ δ}, f(t) = |γ(t) − c| along the path, and
-  /// it changes only where a local extremum of f crosses δ: a minimum (a component
-  /// appears) or a maximum (a run splits, as on the inner side of a corner). Moving
-  /// the point by ≤ ρ moves f by ≤ ρ, so look for extrema of f within ρ of δ. Per
-  /// segment f is convex, so its extrema are the interior foot points (minima) and
-  /// the vertices where f goes up on both sides or down on both sides (and the ends
-  /// of a robot's path where f goes up). Only segments within δ + ρ (`ids`) matter.
-  /// This is a criterion for refinement, so an occasional miss costs accuracy of one
-  /// small sub-triangle, never correctness of the count at a sample.
-  bool ambiguous(const Vec3d& c, double rho, const std::vector<std::uint32_t>& ids) const {
-    auto near = [&](double f) { return std::abs(f - r_) < rho; };
-    for (std::size_t k = 0; k < ids.size(); ++k) {
-      const std::uint32_t id = ids[k];
-      const Seg3d& s = segs_[id];
-      const Vec3d d = sub3(s.b, s.a);
-      const double dd = dot3(d, d);
-      const Vec3d ca = sub3(s.a, c), cb = sub3(s.b, c);
-      if (dd == 0) {  // degenerate segment: treat it as a possible extremum
-        if (near(norm3(ca))) return true;
-        continue;
-      }
-      const double t = -dot3(ca, d) / dd;
-      if (t > 0 && t < 1 && near(std::sqrt(sq_dist_point_segment(c, s)))) return true;
-      // start vertex
-      const double fa = norm3(ca);
-      if (near(fa)) {
-        const double fwd = dot3(ca, d);  // > 0: f grows leaving the vertex forwards
-        const bool has_prev = k > 0 && ids[k - 1] + 1 == id && seg_index_[id] == seg_index_[ids[k - 1]] + 1;
-        const bool robot_start = id == 0 || seg_index_[id] != seg_index_[id - 1] + 1;
-        if (has_prev) {
-          const Seg3d& p = segs_[ids[k - 1]];
-          const double back = -dot3(ca, sub3(p.b, p.a));  // > 0: f grows leaving backwards
-          if ((fwd >= 0 && back >= 0) || (fwd <= 0 && back <= 0)) return true;
-        } else if (robot_start && fwd >= 0) {
-          return true;
-        }
-      }
-      // end vertex of a robot's path
-      const bool robot_end = id + 1 == segs_.size() || seg_index_[id + 1] != seg_index_[id] + 1;
-      if (robot_end && near(norm3(cb)) && -dot3(cb, d) >= 0) return true;
-    }
-    return false;
+  /// The extrema of the distance that may cross δ within the ball B(c, ρ), from the
+  /// segments `ids` within δ + ρ of `c` (see `extrema_near()`).
+  unsigned extrema(const Vec3d& c, double rho, const std::vector<std::uint32_t>& ids) const {
+    unsigned n = 0;
+    for (std::uint32_t id : ids) n += extrema_near(P_, id, c, r_, rho);
+    return n;
   }
 
   /// Distinct passes within δ of `p`, from a superset `ids` (ascending) of the
   /// segments within δ.
   unsigned passes(const Vec3d& p, const std::vector<std::uint32_t>& ids) const {
     unsigned n = 0;
-    bool have_prev = false;
-    std::uint32_t prev = 0;
+    std::uint32_t last = Path_segments::none;
     for (std::uint32_t id : ids) {
-      if (sq_dist_point_segment(p, segs_[id]) > r2_) continue;
-      const bool joined = have_prev && prev + 1 == id && seg_index_[id] == seg_index_[prev] + 1 &&
-                          dot3(sub3(segs_[id].a, p), sub3(segs_[id].a, p)) <= r2_;
-      if (!joined) ++n;
-      prev = id;
-      have_prev = true;
+      if (sq_dist_point_segment(p, P_.segs[id]) > r2_) continue;
+      if (!same_pass(P_, last, id, p, r2_)) ++n;
+      last = id;
     }
     return n;
+  }
+
+  /// Distance from `p` to the nearest of `ids` (infinite if there is none).
+  double distance(const Vec3d& p, const std::vector<std::uint32_t>& ids) const {
+    double best = std::numeric_limits<double>::infinity();
+    for (std::uint32_t id : ids) best = std::min(best, sq_dist_point_segment(p, P_.segs[id]));
+    return std::sqrt(best);
   }
 
 private:
@@ -293,8 +295,7 @@ private:
 
   double r_, r2_;
   Proximity_index index_;
-  std::vector<Seg3d> segs_;
-  std::vector<std::size_t> seg_index_;
+  Path_segments P_;
   Segment_grid grid_;
   std::vector<Kernel::Segment_3> ksegs_;
   Tree tree_;
@@ -342,9 +343,7 @@ Domain_triangles domain_triangles(const TriangleMesh& tm, const VPM& vpm, Measur
       throw invalid_input("the domain mesh has a face that is not a triangle; triangulate it first");
     std::array<Vec3d, 3> t = {P(source(h, tm)), P(target(h, tm)), P(target(next(h, tm), tm))};
     if (D.planar) for (auto& p : t) p[2] = 0;
-    const Vec3d u = sub3(t[1], t[0]), w = sub3(t[2], t[0]);
-    const Vec3d c = {u[1] * w[2] - u[2] * w[1], u[2] * w[0] - u[0] * w[2], u[0] * w[1] - u[1] * w[0]};
-    D.area += 0.5 * norm3(c);
+    D.area += triangle_area(t);
     D.tris.push_back(t);
   }
   if (D.tris.empty()) throw invalid_input("the domain mesh has no faces");
@@ -409,37 +408,33 @@ void for_each_subtriangle(const Domain_triangles& D, const std::vector<int>& k, 
   }
 }
 
-inline double triangle_area(const std::array<Vec3d, 3>& t) {
-  const Vec3d u = sub3(t[1], t[0]), w = sub3(t[2], t[0]);
-  const Vec3d c = {u[1] * w[2] - u[2] * w[1], u[2] * w[0] - u[0] * w[2], u[0] * w[1] - u[1] * w[0]};
-  return 0.5 * norm3(c);
-}
-
-/// Evaluates one sub-triangle: if the pass count cannot change inside it (no
-/// segment or vertex at a distance within ρ of δ from its centroid, ρ its
-/// circumradius about the centroid) its whole area gets the centroid's count;
-/// otherwise it is split into four (midpoint subdivision) down to `depth` levels.
+/// Evaluates one sub-triangle: if the pass count cannot cross 1 or 2 inside it
+/// (`Refinement`: no segment or vertex at a distance within ρ of δ from its
+/// centroid, ρ its circumradius about the centroid, that could bring it there) its
+/// whole area gets the centroid's count; otherwise it is split into four (midpoint subdivision) down to `depth` levels.
 /// This puts the resolution where the coverage boundary is, so areas converge like
 /// h/2^depth instead of h even when the sampling lattice is aligned with the path
-/// (a structured mesh under a boustrophedon).
-template <class Visit>
-void evaluate_subtriangle(const Path_proximity& prox, std::size_t f, const std::array<Vec3d, 3>& t, int depth,
+/// (a structured mesh under a boustrophedon). `leaf(face, centroid, area, passes,
+/// uncertain)` receives every unsplit piece (`uncertain`: its coverage may differ
+/// from its centroid's).
+template <class Leaf>
+void evaluate_subtriangle(const Path_proximity& prox, std::size_t f, const Triangle3d& t, const Refinement& R,
                           const std::vector<std::uint32_t>* parent, std::vector<std::vector<std::uint32_t>>& pool,
-                          std::size_t level, std::size_t& leaves, Visit& visit) {
-  const Vec3d c = {(t[0][0] + t[1][0] + t[2][0]) / 3, (t[0][1] + t[1][1] + t[2][1]) / 3,
-                   (t[0][2] + t[1][2] + t[2][2]) / 3};
-  const double rho = std::max({norm3(sub3(t[0], c)), norm3(sub3(t[1], c)), norm3(sub3(t[2], c))});
+                          std::size_t level, std::size_t& leaves, Leaf& leaf) {
+  const Vec3d c = triangle_centroid(t);
+  const double rho = radius_about(t, c);
   std::vector<std::uint32_t>& ids = pool[level];
   if (parent) prox.filter(c, prox.radius() + rho, *parent, ids);
   else prox.gather(c, prox.radius() + rho, ids);
-  if (depth == 0 || !prox.ambiguous(c, rho, ids)) {
+  const unsigned n = prox.passes(c, ids);
+  const bool uncertain = coverage_uncertain(prox.distance(c, ids), prox.radius(), rho);
+  if (int(level) >= R.max_depth() || !R.split(int(level), uncertain, n, prox.extrema(c, rho, ids))) {
     ++leaves;
-    visit(f, c, triangle_area(t), prox.passes(c, ids));
+    leaf(f, c, triangle_area(t), n, uncertain);
     return;
   }
-  const Vec3d m01 = lerp3(t[0], t[1], 0.5), m12 = lerp3(t[1], t[2], 0.5), m20 = lerp3(t[2], t[0], 0.5);
-  const std::array<std::array<Vec3d, 3>, 4> kids = {{{t[0], m01, m20}, {m01, t[1], m12}, {m20, m12, t[2]}, {m12, m20, m01}}};
-  for (const auto& kt : kids) evaluate_subtriangle(prox, f, kt, depth - 1, &pool[level], pool, level + 1, leaves, visit);
+  for (const Triangle3d& kt : split4(t))
+    evaluate_subtriangle(prox, f, kt, R, &pool[level], pool, level + 1, leaves, leaf);
 }
 
 /// Heading-change turns of one robot's sub-path (see `Measure_options::turn_window`).
@@ -479,34 +474,73 @@ Coverage_field coverage_field(const TriangleMesh& domain, const Coverage_path& p
 
 namespace internal {
 
+/// The samples of the measures and what they cost.
+struct Sample_run {
+  double spacing = 0;
+  bool capped = false;
+  std::size_t count = 0, leaves = 0;
+  double uncertain_area = 0;  ///< area of the leaves whose coverage may differ from their centroid's
+};
+
+/// Evaluates the area samples of `D` (the faces cut into k² sub-triangles, refined at
+/// the edge of the swept region) and passes every leaf to `visit(face, centroid,
+/// area, passes)`. A leaf whose centroid is farther than ρ from the distance δ (ρ its
+/// radius about the centroid) is covered or uncovered as a whole, since the
+/// distance to the path is 1-Lipschitz; the others add up to `uncertain_area`, a
+/// bound on the error of the covered area.
+template <class Visit>
+void evaluate_samples(const Domain_triangles& D, const std::vector<int>& k, const Coverage_path& path, double radius,
+                      const Measure_options& opt, Sample_run& run, Visit&& visit) {
+  const Refinement refinement{opt.refine_depth, opt.overlap_refine_depth < 0 ? opt.refine_depth : opt.overlap_refine_depth};
+  auto leaf = [&](std::size_t f, const Vec3d& c, double a, unsigned n, bool uncertain) {
+    if (uncertain) run.uncertain_area += a;
+    visit(f, c, a, n);
+  };
+  if (opt.algorithm == Measure_algorithm::sweep) {
+    std::vector<Sweep_sample> S;
+    std::size_t total = 0;
+    for (int kf : k) total += std::size_t(kf) * std::size_t(kf);
+    S.reserve(total);
+    for_each_subtriangle(D, k, [&](std::size_t f, const Triangle3d& t) { S.emplace_back(f, t); });
+    run.count = S.size();
+    sweep_samples(Path_segments(path, D.planar), radius, std::move(S), refinement, run.leaves,
+                  [&](const Sweep_sample& q, const Sweep_state& x, bool uncertain) {
+                    leaf(q.face, q.c, triangle_area(q.t), x.passes, uncertain);
+                  });
+    return;
+  }
+  // every sub-triangle has circumradius (about its centroid) below the spacing
+  Path_proximity prox(path, radius, radius + run.spacing, D.planar, D.box, opt.proximity_index);
+  // one candidate list per refinement level, sized up front: the recursion keeps
+  // pointers into it
+  std::vector<std::vector<std::uint32_t>> pool(std::size_t(refinement.max_depth()) + 1);
+  for_each_subtriangle(D, k, [&](std::size_t f, const Triangle3d& t) {
+    ++run.count;
+    evaluate_subtriangle(prox, f, t, refinement, nullptr, pool, 0, run.leaves, leaf);
+  });
+}
+
 template <class TriangleMesh, class NamedParameters, class Visit>
-void run_samples(const TriangleMesh& domain, const Coverage_path& path, double radius, const Measure_options& opt,
-                 const NamedParameters& np, Domain_triangles& D, double& spacing, bool& capped, std::size_t& count,
-                 std::size_t& leaves, Visit&& visit) {
+Sample_run run_samples(const TriangleMesh& domain, const Coverage_path& path, double radius,
+                       const Measure_options& opt, const NamedParameters& np, Domain_triangles& D, Visit&& visit) {
   if (!(radius > 0) || !std::isfinite(radius))
     throw invalid_argument("the tool radius must be a positive finite number (got " + std::to_string(radius) + ")");
   if (opt.sample_spacing < 0 || !std::isfinite(opt.sample_spacing))
     throw invalid_argument("the sample spacing must be positive (or 0 for radius/4)");
   if (opt.max_samples == 0) throw invalid_argument("max_samples must be positive");
+  if (opt.refine_depth < 0 || opt.refine_depth > 12) throw invalid_argument("refine_depth must be in [0, 12]");
+  if (opt.overlap_refine_depth < -1 || opt.overlap_refine_depth > 12)
+    throw invalid_argument("overlap_refine_depth must be in [0, 12] (or -1: refine_depth)");
   check_path(path);
   const auto vpm = CGAL::parameters::choose_parameter(CGAL::parameters::get_parameter(np, CGAL::internal_np::vertex_point),
                                                      get_const_property_map(CGAL::vertex_point, domain));
   D = domain_triangles(domain, vpm, opt.method);
   const double wanted = opt.sample_spacing > 0 ? opt.sample_spacing : radius / 4;
   std::vector<int> k;
-  spacing = choose_spacing(D, wanted, opt.max_samples, capped, k);
-  if (opt.refine_depth < 0 || opt.refine_depth > 12) throw invalid_argument("refine_depth must be in [0, 12]");
-  // every sub-triangle has circumradius (about its centroid) below the spacing
-  Path_proximity prox(path, radius, radius + spacing, D.planar, D.box, opt.proximity_index);
-  // one candidate list per refinement level, sized up front: the recursion keeps
-  // pointers into it
-  std::vector<std::vector<std::uint32_t>> pool(std::size_t(opt.refine_depth) + 1);
-  count = 0;
-  leaves = 0;
-  for_each_subtriangle(D, k, [&](std::size_t f, const std::array<Vec3d, 3>& t) {
-    ++count;
-    evaluate_subtriangle(prox, f, t, opt.refine_depth, nullptr, pool, 0, leaves, visit);
-  });
+  Sample_run run;
+  run.spacing = choose_spacing(D, wanted, opt.max_samples, run.capped, k);
+  evaluate_samples(D, k, path, radius, opt, run, visit);
+  return run;
 }
 
 } // namespace internal
@@ -516,9 +550,8 @@ Coverage_field coverage_field(const TriangleMesh& domain, const Coverage_path& p
                               const Measure_options& opt, const NamedParameters& np) {
   Coverage_field F;
   internal::Domain_triangles D;
-  std::size_t count = 0;
   std::vector<double> face_area;
-  internal::run_samples(domain, path, radius, opt, np, D, F.sample_spacing, F.sample_cap_reached, count, F.leaf_count,
+  const internal::Sample_run run = internal::run_samples(domain, path, radius, opt, np, D,
                         [&](std::size_t f, const internal::Vec3d& p, double a, unsigned n) {
                           if (F.face_coverage.size() <= f) {
                             F.face_coverage.resize(f + 1, 0.0);
@@ -532,6 +565,9 @@ Coverage_field coverage_field(const TriangleMesh& domain, const Coverage_path& p
                           F.face_passes[f] += a * n;
                           if (opt.keep_samples) F.samples.push_back({Point_3(p[0], p[1], p[2]), a, f, n});
                         });
+  F.sample_spacing = run.spacing;
+  F.sample_cap_reached = run.capped;
+  F.leaf_count = run.leaves;
   F.face_coverage.resize(D.tris.size(), 0.0);
   F.face_overlap.resize(D.tris.size(), 0.0);
   F.face_passes.resize(D.tris.size(), 0.0);
@@ -581,11 +617,16 @@ Coverage_measures measure_coverage(const TriangleMesh& domain, const Coverage_pa
   Coverage_measures M;
   Domain_triangles D;
   double covered = 0, overlap = 0;
-  run_samples(domain, path, radius, opt, np, D, M.sample_spacing, M.sample_cap_reached, M.sample_count, M.leaf_count,
-              [&](std::size_t, const Vec3d&, double a, unsigned n) {
-                if (n >= 1) covered += a;
-                if (n >= 2) overlap += a;
-              });
+  const Sample_run run = run_samples(domain, path, radius, opt, np, D, [&](std::size_t, const Vec3d&, double a, unsigned n) {
+    if (n >= 1) covered += a;
+    if (n >= 2) overlap += a;
+  });
+  M.sample_spacing = run.spacing;
+  M.sample_cap_reached = run.capped;
+  M.sample_count = run.count;
+  M.leaf_count = run.leaves;
+  M.algorithm = opt.algorithm == Measure_algorithm::sweep ? "sweep" : "per-sample";
+  M.coverage_error_bound = std::min(run.uncertain_area, D.area);
   M.method = D.planar ? "planar" : "surface-euclidean-3d";
   M.radius = radius;
   M.domain_area = D.area;
@@ -727,8 +768,10 @@ inline void write_measures_text(std::ostream& os, const Coverage_measures& m) {
   if (m.robot_count > 1)
     for (std::size_t r = 0; r < m.robot_count; ++r)
       os << "  robot " << r << ":             length " << m.robot_lengths[r] << ", turns " << m.robot_turns[r] << "\n";
-  os << "samples:               " << m.sample_count << " (spacing " << m.sample_spacing << ")"
-     << (m.sample_cap_reached ? "  [sample cap reached: spacing enlarged]" : "") << "\n";
+  os << "samples:               " << m.sample_count << " (spacing " << m.sample_spacing << ", " << m.algorithm << ")"
+     << (m.sample_cap_reached ? "  [sample cap reached: spacing enlarged]" : "") << "\n"
+     << "coverage error bound:  " << 100 * m.coverage_error_bound / m.domain_area << " %  (area "
+     << m.coverage_error_bound << ")\n";
   os.flags(flags);
   os.precision(prec);
 }

@@ -49,7 +49,13 @@ inline nlohmann::json to_json(const Coverage_measures& m) {
   for (std::size_t r = 0; r < m.robot_lengths.size(); ++r)
     robots.push_back({{"length", m.robot_lengths[r]}, {"turns", r < m.robot_turns.size() ? m.robot_turns[r] : 0}});
   j["robots"] = robots;
-  j["samples"] = {{"count", m.sample_count}, {"spacing", m.sample_spacing}, {"cap_reached", m.sample_cap_reached}};
+  j["samples"] = {{"count", m.sample_count}, {"leaves", m.leaf_count}, {"spacing", m.sample_spacing},
+                  {"cap_reached", m.sample_cap_reached}, {"algorithm", m.algorithm}};
+  // what the coverage number is: an area estimate from stratified samples refined at
+  // the edge of the swept region, with a bound on its error
+  j["coverage_error"] = {{"estimate", "area samples (sub-triangles of the faces, refined where the pass count changes)"},
+                         {"area_bound", m.coverage_error_bound},
+                         {"rate_bound", m.domain_area > 0 ? m.coverage_error_bound / m.domain_area : 0.0}};
   j["face_count"] = m.face_count;
   j["path_points"] = m.path_points;
   return j;
