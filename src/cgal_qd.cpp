@@ -144,6 +144,10 @@ int main(int argc, char** argv) {
       ->required();
   evaluate->add_flag("--json", json, "print the measures as JSON");
   evaluate->add_option("--report", report, "write the JSON report to a file");
+  bool check = false;  // shared by evaluate and plan
+  const std::string check_help = "also check every vertex and face centroid: covered, unreachable by the tool, or "
+                                 "missed (exact, slower than the sampled measures)";
+  evaluate->add_flag("--check", check, check_help);
 
   CGAL_QD::Coverage_options copt;
   std::string method = "qd";
@@ -164,6 +168,7 @@ int main(int argc, char** argv) {
   plan->add_option("-o,--output", output, "path file: .csv, .geojson (input coordinates), .obj");
   plan->add_option("--svg", svg, "picture of the domain, path and swept area");
   plan->add_option("--report", report, "JSON report: topology, zeros, cells, tour, path, measures, timings");
+  plan->add_flag("--check", check, check_help);
 
   CLI11_PARSE(app, argc, argv);
   try {
@@ -171,7 +176,7 @@ int main(int argc, char** argv) {
     if (mesh->parsed()) return run_mesh(input, in_opt, output);
     if (analyze->parsed()) return run_analyze(input, in_opt, json, svg, report, phi_coefficients);
     if (evaluate->parsed())
-      return run_evaluate(input, path_file, parse_number(radius_text, "--radius"), json, in_opt, report);
+      return run_evaluate(input, path_file, parse_number(radius_text, "--radius"), json, in_opt, report, check);
     if (plan->parsed()) {
       copt.radius = parse_number(radius_text, "--radius");
       copt.clearance = parse_number(clearance_text, "--clearance");
@@ -180,8 +185,8 @@ int main(int argc, char** argv) {
                             : lanes == "vertical" ? CGAL_QD::Lane_direction::vertical
                                                   : CGAL_QD::Lane_direction::automatic;
       if (method == "boustrophedon")
-        return run_plan_boustrophedon(input, in_opt, copt.radius, copt.clearance, output, svg, report);
-      return run_plan_qd(input, in_opt, copt, output, svg, report);
+        return run_plan_boustrophedon(input, in_opt, copt.radius, copt.clearance, output, svg, report, check);
+      return run_plan_qd(input, in_opt, copt, output, svg, report, check);
     }
   } catch (const CGAL_QD::Error& e) {
     std::cerr << "cgal_qd: error: " << e.what() << "\n";

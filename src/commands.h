@@ -14,15 +14,16 @@
 
 namespace cgal_qd_cli {
 
-/// `cgal_qd evaluate INPUT PATH --radius R [--json] [--report F]`: the measures
-/// (coverage, overlap, length ratio, turns, ...) of any path file (CSV, GeoJSON,
-/// OBJ) on the domain INPUT. For a lon/lat polygon domain, CSV and GeoJSON path
+/// `cgal_qd evaluate INPUT PATH --radius R [--json] [--report F] [--check]`: the
+/// measures (coverage, overlap, length ratio, turns, ...) of any path file (CSV,
+/// GeoJSON, OBJ) on the domain INPUT; with `check`, also the exact point check
+/// (point_coverage.h), which can cost more than the measures. For a lon/lat polygon domain, CSV and GeoJSON path
 /// coordinates are lon/lat too and are projected like the domain. Prints a text
 /// report, or JSON with `json`; writes the JSON to `report_file` if it is not empty.
 /// \throws CGAL_QD::Error invalid_argument (exit 5) if `radius` is not a positive
 /// finite number, invalid_input (exit 2) for a bad domain or path file.
 int run_evaluate(const std::string& domain_path, const std::string& path_file, double radius, bool json,
-                 const Input_options& in_opt, const std::string& report_file);
+                 const Input_options& in_opt, const std::string& report_file, bool check);
 
 /// `cgal_qd plan INPUT --method boustrophedon --radius R ...`: the baseline planner
 /// (boustrophedon cellular decomposition) on a planar polygon domain (WKT, GeoJSON,
@@ -30,9 +31,10 @@ int run_evaluate(const std::string& domain_path, const std::string& path_file, d
 /// tool radius. Writes the path to `out_path` (CSV/GeoJSON/OBJ by extension, back in
 /// lon/lat for lon/lat inputs; empty: not written), a picture to `svg` (empty: none)
 /// and the JSON report to `report_file` (empty: none); prints a summary on stdout.
+/// With `check` the report also has the exact point check (`point_check`).
 int run_plan_boustrophedon(const std::string& domain_path, const Input_options& in_opt, double radius,
                            double clearance, const std::string& out_path, const std::string& svg,
-                           const std::string& report_file);
+                           const std::string& report_file, bool check);
 
 /// The temporaries to write the outputs of `plan` to (empty: that output is not
 /// asked for), reserved in `outputs` after checking the `-o` format and the places.
@@ -44,11 +46,11 @@ Plan_outputs reserve_plan_outputs(Output_files& outputs, const std::string& inpu
 
 /// `cgal_qd plan INPUT --radius R ...` with the quadratic-differential method on
 /// any input (mesh, surface or polygon domain): decomposition, lanes, tour, path.
-/// Outputs as for run_plan_boustrophedon. The arguments, the output places and the
+/// Outputs and `check` as for run_plan_boustrophedon. The arguments, the output places and the
 /// size of the tool are checked before the computation (CGAL_QD::invalid_argument,
 /// exit 5); the outputs are written all or none (see output_files.h).
 int run_plan_qd(const std::string& input, const Input_options& in_opt, const CGAL_QD::Coverage_options& opt,
-                const std::string& out_path, const std::string& svg, const std::string& report_file);
+                const std::string& out_path, const std::string& svg, const std::string& report_file, bool check);
 
 } // namespace cgal_qd_cli
 

@@ -14,7 +14,7 @@
 namespace cgal_qd_cli {
 
 int run_evaluate(const std::string& domain_path, const std::string& path_file, double radius, bool json,
-                 const Input_options& in_opt, const std::string& report_file) {
+                 const Input_options& in_opt, const std::string& report_file, bool check) {
   check_radius(radius);  // before the (possibly slow) meshing
   Output_files outputs;
   outputs.add_input(domain_path);
@@ -29,9 +29,12 @@ int run_evaluate(const std::string& domain_path, const std::string& path_file, d
   const CGAL_QD::Coverage_path path = CGAL_QD::read_path(path_file, ro);
   const CGAL_QD::Coverage_measures m = CGAL_QD::measure_coverage(d.mesh, path, radius);
 
-  const CGAL_QD::Point_coverage pc = CGAL_QD::check_point_coverage(d.mesh, path, radius);
   nlohmann::json j = CGAL_QD::to_json(m);
-  j["point_check"] = CGAL_QD::to_json(pc);
+  CGAL_QD::Point_coverage pc;
+  if (check) {
+    pc = CGAL_QD::check_point_coverage(d.mesh, path, radius);
+    j["point_check"] = CGAL_QD::to_json(pc);
+  }
   j["input"] = domain_path;
   j["path_file"] = path_file;
   if (d.geographic) {
@@ -45,7 +48,8 @@ int run_evaluate(const std::string& domain_path, const std::string& path_file, d
   } else {
     if (d.geographic) std::cout << "projection:            " << d.projection << " (lengths and areas in metres)\n";
     CGAL_QD::write_measures_text(std::cout, m);
-    std::cout << "vertices and centroids: " << pc.points << ", within the radius (+1 %) " << pc.covered
+    if (check)
+      std::cout << "vertices and centroids: " << pc.points << ", within the radius (+1 %) " << pc.covered
               << ", unreachable by the tool " << pc.unreachable << ", missed " << pc.uncovered_reachable << "\n";
   }
   return 0;

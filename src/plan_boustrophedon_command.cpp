@@ -30,7 +30,7 @@ double seconds_since(Clock::time_point t) { return std::chrono::duration<double>
 
 int run_plan_boustrophedon(const std::string& domain_path, const Input_options& in_opt, double radius,
                            double clearance, const std::string& out_path, const std::string& svg,
-                           const std::string& report_file) {
+                           const std::string& report_file, bool check) {
   check_radius(radius);
   if (!std::isfinite(clearance))
     throw CGAL_QD::invalid_argument("--clearance must be a finite number (negative: the tool radius)");
@@ -71,7 +71,7 @@ int run_plan_boustrophedon(const std::string& domain_path, const Input_options& 
   }
 
   t = Clock::now();
-  const CGAL_QD::Coverage_measures m = CGAL_QD::measure_coverage(mesh, R.path, radius);
+  const CGAL_QD::Coverage_measures m = CGAL_QD::measure_coverage(mesh, R.path, radius, CGAL_QD::report_measure_options(radius));
   timings["measure"] = seconds_since(t);
 
   if (!svg.empty()) {
@@ -97,7 +97,11 @@ int run_plan_boustrophedon(const std::string& domain_path, const Input_options& 
   j["path"] = {{"length", m.length}, {"points", R.path.size()}, {"turns", m.turns}, {"robots", R.path.robot_count()}};
   if (!out_path.empty()) j["path"]["file"] = out_path;
   j["measures"] = CGAL_QD::to_json(m);
-  j["point_check"] = CGAL_QD::to_json(CGAL_QD::check_point_coverage(mesh, R.path, radius));
+  if (check) {
+    t = Clock::now();
+    j["point_check"] = CGAL_QD::to_json(CGAL_QD::check_point_coverage(mesh, R.path, radius));
+    timings["point_check"] = seconds_since(t);
+  }
   j["timings"] = timings;
   if (!report_file.empty()) write_json_report(tmp.report, report_file, j);
 

@@ -28,7 +28,7 @@ Plan_outputs reserve_plan_outputs(Output_files& outputs, const std::string& inpu
 }
 
 int run_plan_qd(const std::string& input, const Input_options& in_opt, const CGAL_QD::Coverage_options& opt,
-                const std::string& out_path, const std::string& svg, const std::string& report_file) {
+                const std::string& out_path, const std::string& svg, const std::string& report_file, bool check) {
   // everything that can be checked before the (possibly long) computation
   check_radius(opt.radius);
   if (!std::isfinite(opt.clearance))
@@ -42,13 +42,15 @@ int run_plan_qd(const std::string& input, const Input_options& in_opt, const CGA
   check_tool_fits(d.mesh, opt.radius, opt.clearance);
   CGAL_QD::Decomposition_options dopt;
   dopt.progress = [](const std::string& stage) { std::cerr << "cgal_qd: " << stage << "\n"; };
+  const auto t_decompose = std::chrono::steady_clock::now();
   auto S = CGAL_QD::decompose_surface(d.mesh, dopt);
   std::cerr << "cgal_qd: lanes and tour\n";
   auto t1 = std::chrono::steady_clock::now();
   CGAL_QD::Coverage_plan plan = CGAL_QD::plan_coverage_path(S, opt);
   auto t2 = std::chrono::steady_clock::now();
   std::cerr << "cgal_qd: measuring the path\n";
-  CGAL_QD::Coverage_measures M = CGAL_QD::measure_coverage(d.mesh, plan.path, opt.radius);
+  CGAL_QD::Coverage_measures M = CGAL_QD::measure_coverage(d.mesh, plan.path, opt.radius,
+                                                            CGAL_QD::report_measure_options(opt.radius));
   auto t3 = std::chrono::steady_clock::now();
 
   if (!out_path.empty()) {
@@ -82,10 +84,16 @@ int run_plan_qd(const std::string& input, const Input_options& in_opt, const CGA
                {"lanes", plan.lanes}, {"per_robot_lengths", M.robot_lengths}};
   if (!out_path.empty()) j["path"]["file"] = out_path;
   j["measures"] = CGAL_QD::to_json(M);
-  j["point_check"] = CGAL_QD::to_json(CGAL_QD::check_point_coverage(d.mesh, plan.path, opt.radius));
+  if (check) {
+    std::cerr << "cgal_qd: checking every vertex and face centroid\n";
+    const auto tc = std::chrono::steady_clock::now();
+    j["point_check"] = CGAL_QD::to_json(CGAL_QD::check_point_coverage(d.mesh, plan.path, opt.radius));
+    j["timings"]["point_check"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - tc).count();
+  }
   for (const auto& w : plan.warnings) j["warnings"].push_back(w);
   for (std::size_t i = 0; i < plan.warnings.size() && i < 3; ++i) std::cerr << "cgal_qd: warning: " << plan.warnings[i] << "\n";
   if (plan.warnings.size() > 3) std::cerr << "cgal_qd: " << plan.warnings.size() - 3 << " more warnings in the report\n";
+  j["timings"]["decompose"] = std::chrono::duration<double>(t1 - t_decompose).count();
   j["timings"]["plan"] = std::chrono::duration<double>(t2 - t1).count();
   j["timings"]["measure"] = std::chrono::duration<double>(t3 - t2).count();
   j["timings"]["total"] = std::chrono::duration<double>(t3 - t0).count();

@@ -113,6 +113,24 @@ if(rc EQUAL 0)
   check("turns = ${turns} (expected 8)" turns EQUAL 8)
 endif()
 
+# The exact point check only runs with --check (it can cost more than the measures);
+# the measures always state the error bound of their coverage. The path leaves about
+# half the square uncovered, so --check must report missed points.
+if(rc EQUAL 0)
+  string(JSON pc ERROR_VARIABLE jerr GET "${out}" point_check)
+  check("without --check there is no point_check" jerr)
+  string(JSON bound ERROR_VARIABLE jerr GET "${out}" coverage_error area_bound)
+  check("coverage_error.area_bound is reported (${bound})" NOT jerr)
+endif()
+execute_process(COMMAND ${CGAL_QD} evaluate ${WORK}/square.wkt ${WORK}/path.csv --radius 0.5 --json --check
+                        --geographic no
+  RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err TIMEOUT 120)
+check("evaluate --check exits 0 (exit '${rc}', stderr: ${err})" rc EQUAL 0)
+if(rc EQUAL 0)
+  string(JSON missed ERROR_VARIABLE jerr GET "${out}" point_check missed)
+  check("--check reports missed points (${missed})" NOT jerr AND missed GREATER 0)
+endif()
+
 # A bad radius is an invalid argument: exit 5, and the message names the radius.
 foreach(r -1 0 nan)
   execute_process(COMMAND ${CGAL_QD} evaluate ${WORK}/square.wkt ${WORK}/path.csv --radius ${r} --geographic no
