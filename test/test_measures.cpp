@@ -2,11 +2,15 @@
 // The domains are built here (structured triangulations), so these tests do not
 // depend on the polygon mesher.
 
+#include <CGAL_QD/boustrophedon.h>
 #include <CGAL_QD/coverage_measures.h>
+#include <CGAL_QD/mesh_polygon_domain.h>
 #include <CGAL_QD/path.h>
 #include <CGAL_QD/path_io.h>
 #include <CGAL_QD/point_coverage.h>
+#include <CGAL_QD/polygon_domain.h>
 #include <CGAL_QD/report_json.h>
+#include <CGAL_QD/synthetic_domains.h>
 
 #include <CGAL/Polygon_mesh_processing/measure.h>
 
@@ -416,6 +420,114 @@ TEST(Measures, JsonReport) {
   std::ostringstream os;
   write_measures_text(os, m);
   EXPECT_NE(os.str().find("coverage rate"), std::string::npos);
+}
+
+// ------------------------------------------------- sweep, per-sample, error bound
+
+namespace {
+
+Measure_options per_sample() {
+  Measure_options o;
+  o.algorithm = Measure_algorithm::per_sample;
+  return o;
+}
+
+/// The two evaluations count the same passes at the same samples, so the areas agree
+/// up to the order of summation and the pieces are the same.
+void expect_same_measures(const Coverage_measures& a, const Coverage_measures& b, const char* what) {
+  EXPECT_NEAR(a.covered_area, b.covered_area, 1e-9 * a.domain_area) << what;
+  EXPECT_NEAR(a.overlap_area, b.overlap_area, 1e-9 * a.domain_area) << what;
+  EXPECT_NEAR(a.coverage_error_bound, b.coverage_error_bound, 1e-9 * a.domain_area) << what;
+  EXPECT_EQ(a.leaf_count, b.leaf_count) << what;
+  EXPECT_EQ(a.sample_count, b.sample_count) << what;
+}
+
+} // namespace
+
+TEST(Measures, SweepAndPerSampleAgree) {
+  const Surface_mesh dom = square_mesh(L, 20);
+  // a gap, a revisited lane and a second robot: passes that begin, end, split and join
+  std::vector<double> ys = lanes(n_lanes, delta);
+  ys.erase(ys.begin() + 4);
+  Coverage_path path = boustrophedon(L, delta, ys, delta / 2);
+  path.start_robot();
+  add_run(path, Point_3(delta, 5 * delta, 0), Point_3(L - delta, 5.5 * delta, 0), delta / 3, Path_tag::lane);
+  const Coverage_measures s = measure_coverage(dom, path, delta);
+  EXPECT_EQ(s.algorithm, "sweep");
+  const Coverage_measures p = measure_coverage(dom, path, delta, per_sample());
+  EXPECT_EQ(p.algorithm, "per-sample");
+  expect_same_measures(s, p, "square");
+  EXPECT_GT(s.overlap_area, 0.0);
+  EXPECT_LT(s.coverage_rate, 0.99);
+
+  // a surface: a helix on the cylinder
+  const double R = 1, H = 2, d = 0.1, P = 0.3;
+  const Surface_mesh cyl = cylinder_mesh(R, H, 64, 16);
+  Coverage_path helix;
+  for (int i = 0; i <= 400; ++i) {
+    const double t = 2 * pi * 4 * i / 400.0;
+    helix.push_back(Point_3(R * std::cos(t), R * std::sin(t), 0.2 + P * t / (2 * pi)));
+  }
+  expect_same_measures(measure_coverage(cyl, helix, d), measure_coverage(cyl, helix, d, per_sample()), "helix");
+}
+
+// The straight boustrophedon of the first test has an exact uncovered area; the
+// stated bound must contain the error, and refining must shrink the bound. Its lanes
+// touch exactly (2δ apart), so every point between two lanes is at distance δ from
+// both and the band the bound counts runs along every lane: about 1 % of the area at
+// the defaults, 4 % with the report options, against an actual error below 0.02 %.
+TEST(Measures, ErrorBoundHoldsOnTheAnalyticSquare) {
+  const Surface_mesh dom = square_mesh(L, 20);
+  const Coverage_path path = boustrophedon(L, delta, lanes(n_lanes, delta), delta / 2);
+  const double exact_uncovered = (2 * n_lanes + 2) * quarter;
+  for (const auto& [o, most] : {std::pair{Measure_options{}, 0.015}, std::pair{report_measure_options(delta), 0.05}}) {
+    const Coverage_measures m = measure_coverage(dom, path, delta, o);
+    EXPECT_GT(m.coverage_error_bound, 0.0);
+    EXPECT_LE(std::abs(m.uncovered_area - exact_uncovered), m.coverage_error_bound)
+        << "spacing " << m.sample_spacing << " uncovered " << m.uncovered_area << " exact " << exact_uncovered;
+    EXPECT_LT(m.coverage_error_bound, most * L * L);
+    EXPECT_LT(std::abs(m.uncovered_area - exact_uncovered), 2e-4 * L * L);
+  }
+  Measure_options coarse;
+  coarse.refine_depth = 1;
+  EXPECT_GT(measure_coverage(dom, path, delta, coarse).coverage_error_bound,
+            1.5 * measure_coverage(dom, path, delta).coverage_error_bound);
+}
+
+namespace {
+
+/// The measures `cgal_qd plan` reports (report_measure_options) against a much finer
+/// evaluation, on a boustrophedon path: coverage within 0.2 %, and the difference
+/// within the two stated bounds, which must both hold.
+void expect_report_measures_agree(const Polygon_domain& poly, double d, const char* name) {
+  const Surface_mesh mesh = mesh_polygon_domain(poly);
+  const Boustrophedon_result B = boustrophedon_coverage(poly.outer, poly.holes, d);
+  const Coverage_measures quick = measure_coverage(mesh, B.path, d, report_measure_options(d));
+  Measure_options fine_opt;  // pieces of δ/128 at the coverage edge, δ/32 at the overlap edge
+  fine_opt.refine_depth = 5;
+  fine_opt.overlap_refine_depth = 3;
+  const Coverage_measures fine = measure_coverage(mesh, B.path, d, fine_opt);
+  std::cout << "[" << name << "] coverage " << quick.coverage_rate << " (bound " << quick.coverage_error_bound / quick.domain_area
+            << ") fine " << fine.coverage_rate << " (bound " << fine.coverage_error_bound / fine.domain_area
+            << "); overlap " << quick.overlap_rate << " fine " << fine.overlap_rate << "\n";
+  EXPECT_NEAR(quick.coverage_rate, fine.coverage_rate, 0.002 * fine.coverage_rate) << name;
+  EXPECT_LE(std::abs(quick.covered_area - fine.covered_area), quick.coverage_error_bound + fine.coverage_error_bound)
+      << name;
+  EXPECT_LT(fine.coverage_error_bound, quick.coverage_error_bound) << name;
+  EXPECT_NEAR(quick.overlap_rate, fine.overlap_rate, 0.01) << name;
+  EXPECT_LT(2 * quick.leaf_count, fine.leaf_count) << name;
+}
+
+} // namespace
+
+TEST(Measures, ReportMeasuresAgreeWithFineOnesOnDonut) { expect_report_measures_agree(three_hole_donut(), 0.15, "donut"); }
+TEST(Measures, ReportMeasuresAgreeWithFineOnesOnFourHoles) {
+  expect_report_measures_agree(four_hole_domain(), 0.15, "four holes");
+}
+TEST(Measures, ReportMeasuresAgreeWithFineOnesOnField) {
+  const Polygon_domain field = read_polygon_domain(std::string(CGAL_QD_EXAMPLES_DATA_DIR) + "/field_lonlat.geojson");
+  ASSERT_TRUE(field.projection.has_value());
+  expect_report_measures_agree(field, 5.0, "field");
 }
 
 // ------------------------------------------------------------------- path files
