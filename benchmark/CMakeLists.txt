@@ -6,3 +6,5 @@ target_link_libraries(bench_pipeline PRIVATE CGAL_QD::CGAL_QD cgal_qd_warnings)
 
 add_executable(bench_coverage bench_coverage.cpp)
 target_link_libraries(bench_coverage PRIVATE CGAL_QD::CGAL_QD cgal_qd_warnings)
+add_executable(bench_measures bench_measures.cpp)
+target_link_libraries(bench_measures PRIVATE CGAL_QD::CGAL_QD cgal_qd_warnings)
