@@ -89,7 +89,12 @@ enum class Proximity_index { grid, aabb_tree };
 
 /// \brief How the area samples are evaluated; both give the same pass count at every
 /// sample (so the same areas up to the order of summation), at different costs.
-/// Measured on a 6 800 m² field (δ = 1.5, 19 000 path points, 230 000 samples).
+/// Measured on a 6 800 m² field (δ = 1.5, 19 000 path points, 230 000 samples, the
+/// default options, machine under load): sweep 2.2 s, per-sample 1.6 s; the sweep is
+/// the faster of the two on the unrefined samples, the per-sample evaluation on the
+/// refined ones (it filters its parent's segment list instead of sweeping again).
+/// With `report_measure_options()` they cost the same (1.17 s and 1.11 s there; 0.87
+/// and 0.92 s on the donut, δ = 0.15, 17 000 path points).
 enum class Measure_algorithm {
   sweep,      ///< every path segment visits the samples near it (internal/coverage_sweep.h); the default
   per_sample  ///< every sample asks `proximity_index` for the segments near it; kept to cross-check the sweep

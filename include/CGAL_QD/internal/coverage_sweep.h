@@ -7,9 +7,10 @@
 /// The area samples of the coverage measures evaluated segment by segment: the
 /// samples are bucketed in a uniform grid once, and every path segment, in path
 /// order, visits the samples within δ + ρ of it. The work is the number of
-/// (segment, sample) pairs that are actually close, ∝ path length × δ / spacing²,
-/// instead of a candidate list per sample drawn from grid cells several δ wide
-/// (measured on a 6 800 m² field, δ = 1.5, 19 000 path points: 4 s per-sample).
+/// (segment, sample) pairs that are close, ∝ path length × δ / spacing², without a
+/// candidate list per sample drawn from grid cells several δ wide. Every refinement
+/// level is swept again, which on refined samples costs more than filtering the
+/// parent's list as the per-sample evaluation does (see `Measure_algorithm`).
 /// Visiting the segments in path order is what makes pass counting local: a sample
 /// only remembers the last segment within δ (see pass_counting.h). The samples and
 /// the refinement are those of the per-sample evaluation, so the two give the same
