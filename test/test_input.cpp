@@ -197,3 +197,78 @@ TEST(Input, PolygonalFacesAreTriangulatedAndStlMerged) {
   EXPECT_EQ(num_vertices(back), num_vertices(s));
   EXPECT_EQ(compute_topology(back).boundary_loops.size(), 4u);
 }
+
+// ---- issue 13: inputs that used to hang, crash or pass silently
+
+namespace {
+std::string expect_refused(const std::string& file) {
+  Surface_mesh m;
+  const std::string msg = error_of([&] { read_triangle_mesh(file, m); });
+  EXPECT_FALSE(msg.empty()) << file << " was accepted";
+  return msg;
+}
+} // namespace
+
+TEST(BadInput, AbsurdHeaderCountsAreRefusedAtOnce) {
+  // Each header claims a billion elements over a body of a few lines: refused
+  // before any allocation, with the count in the message.
+  for (const char* f : {"bad/huge_count.off", "bad/huge_face_count.off", "bad/huge_count.ply"}) {
+    const std::string msg = expect_refused(data(f));
+    EXPECT_NE(msg.find("claims 1000000000"), std::string::npos) << msg;
+  }
+  // A count beyond 64 bits, and a binary STL whose count the 84 + 50 n bytes do not hold.
+  EXPECT_NE(expect_refused(write_temp("over.off", "OFF\n99999999999999999999999 1 0\n0 0 0\n")).find("claims"),
+            std::string::npos);
+  std::string stl(84, '\0');
+  stl[80] = '\xff'; stl[81] = '\xff'; stl[82] = '\xff'; stl[83] = '\x7f';
+  EXPECT_NE(expect_refused(write_temp("huge.stl", stl)).find("claims 2147483647 triangles"), std::string::npos);
+  // An honest header passes the check.
+  Surface_mesh m;
+  read_triangle_mesh(write_temp("ok.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n"), m);
+  EXPECT_EQ(num_faces(m), 1u);
+}
+
+TEST(BadInput, DuplicatedAndDegenerateFacesAreRefused) {
+  EXPECT_NE(expect_refused(data("bad/duplicate_face.off")).find("face 3 has the same vertices as face 1"),
+            std::string::npos);
+  EXPECT_NE(expect_refused(data("bad/duplicate_face_flipped.off")).find("duplicated face"), std::string::npos);
+  EXPECT_NE(expect_refused(data("bad/degenerate_face.off")).find("degenerate face"), std::string::npos);
+  // Two corners of a face at the same point (distinct indices, same coordinates).
+  EXPECT_NE(expect_refused(write_temp("coincide.off", "OFF\n4 2 0\n0 0 0\n1 0 0\n0 1 0\n1 0 0\n3 0 1 2\n3 0 3 1\n"))
+                .find("same point"),
+            std::string::npos);
+  // A needle: height 1e-12 of a unit edge.
+  EXPECT_NE(expect_refused(write_temp("needle.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0.5 1e-12 0\n3 0 1 2\n")).find("needle"),
+            std::string::npos);
+}
+
+TEST(BadInput, SpikesAreRefused) {
+  // plane.off with three vertices pulled 1e6 away along z.
+  Surface_mesh m;
+  read_triangle_mesh(data("plane.off"), m);
+  std::size_t k = 0;
+  for (auto v : m.vertices())
+    if (k++ % 97 == 0 && k < 300) m.point(v) = m.point(v) + Kernel::Vector_3(0, 0, 1e6);
+  const std::string spiky = ::testing::TempDir() + "spiky.off";
+  write_triangle_mesh(spiky, m);
+  EXPECT_NE(expect_refused(spiky).find("times longer than its median edge"), std::string::npos);
+}
+
+TEST(Input, ByteOrderMarkIsSkipped) {
+  const std::string off = "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n";
+  const std::string obj = "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n";
+  const std::string stl = "solid t\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\nvertex 0 1 0\n"
+                          "endloop\nendfacet\nendsolid t\n";
+  for (const auto& [name, text] : {std::pair<std::string, std::string>{"bom.off", off}, {"bom.obj", obj}, {"bom.stl", stl}}) {
+    Surface_mesh m;
+    read_triangle_mesh(write_temp(name, "\xEF\xBB\xBF" + text), m);
+    EXPECT_EQ(num_faces(m), 1u) << name;
+  }
+}
+
+TEST(Input, BundledMeshesPassTheGeometryChecks) {
+  for (const char* f : {"blade.off", "eight.off", "mech-holes-shark.off", "plane.off", "sphere.off", "three_peaks.off", "torus.obj"}) {
+    Surface_mesh m;
+    EXPECT_NO_THROW(read_triangle_mesh(data(f), m)) << f;
+  }
+}

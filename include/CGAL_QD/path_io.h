@@ -382,6 +382,7 @@ inline Coverage_path read_obj(std::istream& is, const std::string& name = "OBJ p
   while (std::getline(is, line)) {
     ++lineno;
     if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (lineno == 1 && line.compare(0, 3, "\xEF\xBB\xBF") == 0) line.erase(0, 3); // UTF-8 byte order mark
     std::istringstream ss(line);
     std::string kw;
     if (!(ss >> kw)) continue;

@@ -1,0 +1,195 @@
+// Copyright (c) 2026 CGAL_QD contributors.
+// SPDX-License-Identifier: LGPL-3.0-or-later
+#ifndef CGAL_QD_INTERNAL_INPUT_TEXT_H
+#define CGAL_QD_INTERNAL_INPUT_TEXT_H
+
+/// \file internal/input_text.h
+/// Checks every reader makes on the raw bytes of a file before parsing it: the
+/// UTF-8 byte-order mark, and element counts in headers (OFF, PLY, binary STL)
+/// compared with what the file can hold. A header that claims a billion
+/// vertices over a few lines must be refused at once, not trusted with an
+/// allocation or a billion-step loop.
+
+#include <CGAL_QD/exceptions.h>
+
+#include <algorithm>
+#include <cctype>
+#include <charconv>
+#include <cstdio>
+#include <cstddef>
+#include <cstdint>
+#include <cstring>
+#include <string>
+#include <system_error>
+#include <vector>
+
+namespace CGAL_QD {
+namespace internal {
+
+/// Removes a leading UTF-8 byte-order mark (Windows editors write one); returns
+/// whether there was one.
+inline bool strip_utf8_bom(std::string& text)
+{
+  if (text.size() >= 3 && text.compare(0, 3, "\xEF\xBB\xBF") == 0) {
+    text.erase(0, 3);
+    return true;
+  }
+  return false;
+}
+
+/// Reads a whole file as bytes. Throws `invalid_input` naming `path` if it
+/// cannot be opened or read.
+inline std::string read_file_bytes(const std::string& path)
+{
+  std::FILE* f = std::fopen(path.c_str(), "rb");
+  if (!f) throw invalid_input("cannot open '" + path + "'");
+  std::string bytes;
+  char buf[1 << 16];
+  std::size_t n;
+  while ((n = std::fread(buf, 1, sizeof buf, f)) > 0) bytes.append(buf, n);
+  const bool bad = std::ferror(f) != 0;
+  std::fclose(f);
+  if (bad) throw invalid_input("'" + path + "': read error");
+  return bytes;
+}
+
+/// `count * min_bytes` would not fit in `available` bytes (no overflow).
+inline bool count_exceeds(unsigned long long count, unsigned long long min_bytes, std::size_t available)
+{
+  return min_bytes != 0 && count > static_cast<unsigned long long>(available) / min_bytes;
+}
+
+inline std::string absurd_count_message(const std::string& name, const std::string& format,
+                                        const std::string& what, const std::string& count, std::size_t bytes)
+{
+  return "'" + name + "': the " + format + " header claims " + count + " " + what + ", but the file has only " +
+         std::to_string(bytes) + " bytes of data after the header; the header is wrong or the file truncated";
+}
+
+/// A tiny tokenizer over a header: whitespace-separated words, '#' comments to
+/// the end of the line (OFF).
+struct Header_scanner {
+  const std::string& s;
+  std::size_t pos = 0;
+  bool comments = true;
+
+  bool next(std::string& tok)
+  {
+    for (;;) {
+      while (pos < s.size() && std::isspace(static_cast<unsigned char>(s[pos]))) ++pos;
+      if (comments && pos < s.size() && s[pos] == '#') {
+        while (pos < s.size() && s[pos] != '\n') ++pos;
+        continue;
+      }
+      break;
+    }
+    const std::size_t start = pos;
+    while (pos < s.size() && !std::isspace(static_cast<unsigned char>(s[pos])) && !(comments && s[pos] == '#')) ++pos;
+    tok = s.substr(start, pos - start);
+    return !tok.empty();
+  }
+};
+
+/// Parses a whole token as an unsigned count; false if it is not one. A count
+/// too large for 64 bits is reported as `overflow`.
+inline bool parse_count(const std::string& tok, unsigned long long& n, bool& overflow)
+{
+  overflow = false;
+  if (tok.empty()) return false;
+  const auto r = std::from_chars(tok.data(), tok.data() + tok.size(), n);
+  if (r.ec == std::errc::result_out_of_range && r.ptr == tok.data() + tok.size()) {
+    overflow = true;
+    return true;
+  }
+  return r.ec == std::errc() && r.ptr == tok.data() + tok.size();
+}
+
+/// OFF: "[ST][C][N][4][n]OFF [BINARY] [dim] nv nf ne". Each vertex needs at
+/// least two coordinates of two bytes (a digit and a separator, or half a
+/// float), each face at least two bytes. Headers this does not understand are
+/// left to CGAL's reader.
+inline void check_off_counts(const std::string& text, const std::string& name)
+{
+  Header_scanner sc{text};
+  std::string tok;
+  if (!sc.next(tok)) return;
+  bool dimension = false;
+  if (tok.size() >= 3 && tok.compare(tok.size() - 3, 3, "OFF") == 0) {
+    dimension = tok.find('n') != std::string::npos;
+    const std::size_t save = sc.pos;
+    if (sc.next(tok) && tok != "BINARY") sc.pos = save;
+    if (!sc.next(tok)) return;
+  }
+  if (dimension && !sc.next(tok)) return;
+  unsigned long long nv = 0, nf = 0;
+  bool over_v = false, over_f = false;
+  if (!parse_count(tok, nv, over_v)) return;
+  std::string tok_f;
+  if (!sc.next(tok_f) || !parse_count(tok_f, nf, over_f)) return;
+  const std::size_t body = text.size() - (std::min)(sc.pos, text.size());
+  if (over_v || count_exceeds(nv, 4, body))
+    throw invalid_input(absurd_count_message(name, "OFF", "vertices", tok, body));
+  if (over_f || count_exceeds(nf, 2, body))
+    throw invalid_input(absurd_count_message(name, "OFF", "faces", tok_f, body));
+  if (count_exceeds(nv, 4, body - (std::min<std::size_t>)(body, 2 * nf)))
+    throw invalid_input(absurd_count_message(name, "OFF", "vertices and " + tok_f + " faces", tok, body));
+}
+
+/// PLY: the counts of the "element" lines. Every property of every element
+/// takes at least one byte (a binary char; two for ASCII), so the sum of
+/// count x properties bounds the size of the data from below.
+inline void check_ply_counts(const std::string& text, const std::string& name)
+{
+  const std::size_t end = text.find("end_header");
+  if (text.compare(0, 3, "ply") != 0 || end == std::string::npos) return;
+  std::size_t body_start = text.find('\n', end);
+  body_start = body_start == std::string::npos ? text.size() : body_start + 1;
+  const std::size_t body = text.size() - body_start;
+
+  struct Element { std::string name, count; unsigned long long n; bool overflow; unsigned long long properties; };
+  std::vector<Element> elements;
+  std::size_t pos = 0;
+  while (pos < end) {
+    std::size_t eol = text.find('\n', pos);
+    if (eol == std::string::npos || eol > end) eol = end;
+    const std::string line = text.substr(pos, eol - pos);
+    pos = eol + 1;
+    Header_scanner sc{line};
+    sc.comments = false;
+    std::string kw, a, b;
+    if (!sc.next(kw)) continue;
+    if (kw == "element" && sc.next(a) && sc.next(b)) {
+      Element e{a, b, 0, false, 0};
+      if (!parse_count(b, e.n, e.overflow)) return; // malformed: CGAL's reader reports it
+      elements.push_back(e);
+    } else if (kw == "property" && !elements.empty()) {
+      ++elements.back().properties;
+    }
+  }
+  unsigned long long needed = 0;
+  for (const Element& e : elements) {
+    const unsigned long long per = (std::max<unsigned long long>)(1, e.properties);
+    if (e.overflow || count_exceeds(e.n, per, body) || count_exceeds(e.n * per + needed, 1, body))
+      throw invalid_input(absurd_count_message(name, "PLY", e.name + " elements", e.count, body));
+    needed += e.n * per;
+  }
+}
+
+/// Binary STL: an 80-byte header, a 32-bit triangle count, 50 bytes per
+/// triangle. Files starting with "solid" are (taken as) ASCII by CGAL.
+inline void check_stl_counts(const std::string& text, const std::string& name)
+{
+  std::size_t i = 0;
+  while (i < text.size() && std::isspace(static_cast<unsigned char>(text[i]))) ++i;
+  if (text.compare(i, 5, "solid") == 0 || text.size() < 84) return;
+  const unsigned char* c = reinterpret_cast<const unsigned char*>(text.data()) + 80;
+  const std::uint32_t n = std::uint32_t(c[0]) | std::uint32_t(c[1]) << 8 | std::uint32_t(c[2]) << 16 |
+                          std::uint32_t(c[3]) << 24;
+  if (count_exceeds(n, 50, text.size() - 84))
+    throw invalid_input(absurd_count_message(name, "binary STL", "triangles", std::to_string(n), text.size() - 84));
+}
+
+} // namespace internal
+} // namespace CGAL_QD
+
+#endif // CGAL_QD_INTERNAL_INPUT_TEXT_H
