@@ -532,6 +532,70 @@ TEST(PolygonInput, ValidationCases)
   expect_invalid([&] { mesh_polygon_domain(crossing); }, "hole 1 crosses the outer ring");
 }
 
+// ------------------------------------------------------------------ issue 13
+
+TEST(PolygonInput, CgalTextRationalsAndCounts)
+{
+  // CGAL's exact kernels write "p/q"; the hole is the triangle (1/4,1/4) (1/4,1/2) (1/2,1/4).
+  const Polygon_domain d = read_polygon_domain(test_data + "/rational_pwh.dat");
+  ASSERT_EQ(d.outer.size(), 4u);
+  ASSERT_EQ(d.holes.size(), 1u);
+  EXPECT_DOUBLE_EQ(d.area(), 1.5 * 1.5 - 0.5 * 0.25 * 0.25);
+  EXPECT_EQ(std::count(d.outer.begin(), d.outer.end(), Point_2(1.5, 1.5)), 1);
+  expect_invalid([] { parse_cgal_polygon_with_holes("3 0 0 1/0 0 0 1"); }, "coordinate of vertex 2");
+  expect_invalid([] { parse_cgal_polygon_with_holes("3 0 0 1/x 0 0 1"); }, "coordinate of vertex 2");
+  // Several polygons one after the other: the count is named.
+  expect_invalid([&] { read_polygon_domain(test_data + "/bad/two_polygons.dat"); }, "holds 2 polygons");
+  expect_invalid([] { parse_cgal_polygon_with_holes("3 0 0 1 0 0 1 0 3 5 5 6 5 5 6 0 3 8 8 9 8 8 9"); },
+                 "holds 3 polygons");
+  expect_invalid([] { parse_cgal_polygon_with_holes("3 0 0 1 0 0 1 0 junk"); }, "unexpected data after the last hole");
+  // Counts the file cannot hold are refused by the count, without allocating.
+  expect_invalid([&] { read_polygon_domain(test_data + "/bad/huge_count.dat"); }, "claims 1000000000 vertices");
+  expect_invalid([&] { read_polygon_domain(test_data + "/bad/huge_hole_count.dat"); }, "claims 1000000000 holes");
+  expect_invalid([] { parse_cgal_polygon_with_holes("99999999999999999999999 0 0"); }, "absurd");
+}
+
+TEST(PolygonInput, ByteOrderMarkAndGeometryCollection)
+{
+  const Polygon_domain bom = read_polygon_domain(test_data + "/bom_field.geojson");
+  const Polygon_domain gc = read_polygon_domain(test_data + "/geometry_collection.geojson");
+  ASSERT_TRUE(bom.projection && gc.projection);
+  ASSERT_EQ(gc.holes.size(), 1u);
+  EXPECT_NEAR(bom.area(), gc.area(), 1e-9 * gc.area()); // the same field with its pond
+  EXPECT_GT(gc.area(), 45000.0);
+  const std::string bom_text = "\xEF\xBB\xBF";
+  EXPECT_EQ(parse_wkt(bom_text + "POLYGON((0 0, 10 0, 10 10, 0 0))").outer.size(), 3u);
+  EXPECT_EQ(parse_geojson(bom_text + "{\"type\":\"Polygon\",\"coordinates\":[[[0,0],[500,0],[500,200],[0,0]]]}").outer.size(), 3u);
+  EXPECT_EQ(parse_cgal_polygon_with_holes(bom_text + "3 0 0 1 0 0 1").outer.size(), 3u);
+}
+
+TEST(GeographicInput, AntimeridianIsUnwrapped)
+{
+  // 0.0031 degrees of longitude across +-180 at latitude -16.8 (about 330 m by 220 m).
+  const Polygon_domain d = read_polygon_domain(test_data + "/antimeridian.geojson");
+  ASSERT_TRUE(d.projection);
+  EXPECT_NEAR(std::abs(d.projection->reference_longitude()), 180.0, 0.01);
+  double xmin = 1e300, xmax = -1e300, ymin = 1e300, ymax = -1e300;
+  for (const Point_2& p : d.outer) {
+    xmin = std::min(xmin, p.x()); xmax = std::max(xmax, p.x());
+    ymin = std::min(ymin, p.y()); ymax = std::max(ymax, p.y());
+  }
+  const double m_per_deg_lat = 110.8e3, m_per_deg_lon = 111.32e3 * std::cos(16.799 * std::acos(-1.0) / 180);
+  EXPECT_NEAR(xmax - xmin, 0.0031 * m_per_deg_lon, 2.0);
+  EXPECT_NEAR(ymax - ymin, 0.0020 * m_per_deg_lat, 2.0);
+  ASSERT_EQ(d.holes.size(), 1u);
+  // Written back in lon/lat, the longitudes are in [-180, 180] again.
+  for (const auto& r : internal::rings_in_input_coordinates(d))
+    for (const Point_2& p : r) EXPECT_LE(std::abs(p.x()), 180.0);
+  // The same ring as WKT with SRID=4326, and forced lon/lat on plain WKT.
+  Polygon_read_options yes;
+  yes.geographic = Polygon_read_options::Geographic::yes;
+  const Polygon_domain w = parse_wkt("POLYGON((179.9985 -16.8, -179.9984 -16.8, -179.9984 -16.798, 179.9985 -16.798))", yes);
+  EXPECT_NEAR(w.area(), (xmax - xmin) * (ymax - ymin), 1e-3 * w.area());
+  // Unwrapping does not make a domain out of a ring that spans the globe.
+  expect_invalid([&] { parse_wkt("POLYGON((-170 0, 170 0, 170 1, -170 1))", yes); }, "spans");
+}
+
 // ------------------------------------------------------------------ synthetic domains and files
 
 TEST(SyntheticDomains, GeometryAsDocumented)

@@ -134,13 +134,66 @@ inline Polygon_domain finish_domain(Raw_polygon raw, const Polygon_read_options&
   Polygon_domain d;
   d.outer = std::move(raw.rings[0]);
   for (std::size_t r = 1; r < raw.rings.size(); ++r) d.holes.push_back(std::move(raw.rings[r]));
-  validate_and_orient(d);
+
+  // A lon/lat ring across the antimeridian jumps from +180 to -180: read as
+  // written it spans the whole globe (its holes then cross it, or, taken as
+  // planar, it is a 360 x 0.01 sliver). Shifting the western longitudes by 360
+  // makes it continuous. Decided on the raw rings, before the validation, which
+  // would otherwise judge the jumping rings.
+  bool unwrap = false;
+  {
+    double xmin = std::numeric_limits<double>::infinity(), xmax = -xmin, uxmin = xmin, uxmax = -xmin;
+    double ymin = xmin, ymax = -xmin;
+    bool in_range = true, any = false;
+    auto scan = [&](const std::vector<Point_2>& ring) {
+      for (const Point_2& p : ring) {
+        any = true;
+        in_range = in_range && in_lonlat_range(p); // false for NaN too
+        const double x = p.x(), ux = x < 0 ? x + 360 : x;
+        xmin = (std::min)(xmin, x); xmax = (std::max)(xmax, x);
+        uxmin = (std::min)(uxmin, ux); uxmax = (std::max)(uxmax, ux);
+        ymin = (std::min)(ymin, p.y()); ymax = (std::max)(ymax, p.y());
+      }
+    };
+    scan(d.outer);
+    for (const auto& h : d.holes) scan(h);
+    const double uextent = (std::max)(uxmax - uxmin, ymax - ymin);
+    if (any && in_range && xmax - xmin > 180 && uextent <= max_geographic_extent_degrees) {
+      switch (opt.geographic) {
+      case Polygon_read_options::Geographic::no: break;
+      case Polygon_read_options::Geographic::yes: unwrap = true; break;
+      case Polygon_read_options::Geographic::automatic:
+        if (raw.crs == Declared_crs::geographic || (raw.crs == Declared_crs::unspecified && lonlat_by_default))
+          unwrap = true;
+        else if (raw.crs == Declared_crs::unspecified) // as looks_geographic(), on the unwrapped extents
+          unwrap = uxmax - uxmin < 5 && ymax - ymin < 5;
+        break;
+      }
+    }
+  }
+  if (unwrap) {
+    auto shift = [](std::vector<Point_2>& ring) {
+      for (Point_2& p : ring)
+        if (p.x() < 0) p = Point_2(p.x() + 360, p.y());
+    };
+    shift(d.outer);
+    for (auto& h : d.holes) shift(h);
+    try {
+      validate_and_orient(d);
+    } catch (const Error& e) {
+      throw invalid_input(std::string("the ring crosses the antimeridian; after adding 360 degrees to the "
+                                      "western (negative) longitudes: ") + e.what());
+    }
+  } else {
+    validate_and_orient(d);
+  }
 
   std::vector<Point_2> all(d.outer);
   for (const auto& h : d.holes) all.insert(all.end(), h.begin(), h.end());
   const Point_2* out_of_range = nullptr;
-  for (const Point_2& p : all)
-    if (!in_lonlat_range(p)) { out_of_range = &p; break; }
+  if (!unwrap)
+    for (const Point_2& p : all)
+      if (!in_lonlat_range(p)) { out_of_range = &p; break; }
   double xmin = all[0].x(), xmax = xmin, ymin = all[0].y(), ymax = ymin;
   for (const Point_2& p : all) {
     xmin = (std::min)(xmin, p.x()); xmax = (std::max)(xmax, p.x());
@@ -154,7 +207,8 @@ inline Polygon_domain finish_domain(Raw_polygon raw, const Polygon_read_options&
   case Polygon_read_options::Geographic::no: geographic = false; break;
   case Polygon_read_options::Geographic::yes: geographic = true; reason = "the caller said so"; break;
   case Polygon_read_options::Geographic::automatic:
-    if (raw.crs == Declared_crs::planar) geographic = false;
+    if (unwrap) geographic = true;
+    else if (raw.crs == Declared_crs::planar) geographic = false;
     else if (raw.crs == Declared_crs::geographic) { geographic = true; reason = "the file declares " + raw.crs_name; }
     else if (lonlat_by_default) geographic = !out_of_range && extent <= max_geographic_extent_degrees;
     else geographic = looks_geographic(all);
@@ -175,7 +229,9 @@ inline Polygon_domain finish_domain(Raw_polygon raw, const Polygon_read_options&
   }
   // The bounding-box centre of the outer ring: every vertex is within a few
   // kilometres of it, where the projection's scale error is negligible.
-  Geographic_projection projection(0.5 * (xmin + xmax), 0.5 * (ymin + ymax));
+  double lon0 = 0.5 * (xmin + xmax);
+  if (lon0 > 180) lon0 -= 360; // PROJ takes longitudes relative to lon_0, so the shifted ones project alike
+  Geographic_projection projection(lon0, 0.5 * (ymin + ymax));
   for (Point_2& p : d.outer) p = projection.forward(p);
   for (auto& h : d.holes)
     for (Point_2& p : h) p = projection.forward(p);
@@ -206,23 +262,26 @@ inline std::vector<std::vector<Point_2>> rings_in_input_coordinates(const Polygo
 /// \brief Reads a domain from WKT text: `POLYGON ((x y, ...), (hole), ...)` or a
 /// `MULTIPOLYGON` holding exactly one polygon. Z/M ordinates are dropped; an
 /// EWKT `SRID=n;` prefix is honoured for the lon/lat decision.
-inline Polygon_domain parse_wkt(const std::string& text, const Polygon_read_options& opt = {})
+inline Polygon_domain parse_wkt(std::string text, const Polygon_read_options& opt = {})
 {
+  internal::strip_utf8_bom(text);
   return internal::finish_domain(internal::Wkt_reader(text).read(), opt, false);
 }
 
 /// \brief Reads a domain from GeoJSON text: a Polygon or MultiPolygon geometry,
 /// a Feature, or a FeatureCollection with exactly one polygon among its
 /// features (features of other geometry types are ignored).
-inline Polygon_domain parse_geojson(const std::string& text, const Polygon_read_options& opt = {})
+inline Polygon_domain parse_geojson(std::string text, const Polygon_read_options& opt = {})
 {
+  internal::strip_utf8_bom(text);
   return internal::finish_domain(internal::read_geojson_raw(text), opt, true);
 }
 
 /// \brief Reads a domain from CGAL's `Polygon_with_holes_2` text format (outer
 /// boundary as "n x1 y1 ... xn yn", then the number of holes, then the holes).
-inline Polygon_domain parse_cgal_polygon_with_holes(const std::string& text, const Polygon_read_options& opt = {})
+inline Polygon_domain parse_cgal_polygon_with_holes(std::string text, const Polygon_read_options& opt = {})
 {
+  internal::strip_utf8_bom(text);
   return internal::finish_domain(internal::read_cgal_text_raw(text), opt, false);
 }
 

@@ -13,6 +13,7 @@
 
 #include <CGAL_QD/default_types.h>
 #include <CGAL_QD/exceptions.h>
+#include <CGAL_QD/internal/input_text.h>
 
 #include <nlohmann/json.hpp>
 #include <proj.h>
@@ -20,6 +21,7 @@
 #include <algorithm>
 #include <cctype>
 #include <charconv>
+#include <cmath>
 #include <cstddef>
 #include <string>
 #include <system_error>
@@ -284,9 +286,12 @@ inline std::vector<std::vector<Point_2>> geojson_polygon(const nlohmann::json& c
 /// Collects the polygons of a geometry object (Polygon, MultiPolygon,
 /// GeometryCollection); other geometry types (a Point marking a charging
 /// station, a LineString) contribute nothing.
-inline void collect_geojson_polygons(const nlohmann::json& g, std::vector<std::vector<std::vector<Point_2>>>& out)
+inline void collect_geojson_polygons(const nlohmann::json& g, std::vector<std::vector<std::vector<Point_2>>>& out,
+                                     int depth = 0)
 {
   if (g.is_null()) return;
+  // Each level recurses; a hostile file could nest deep enough to overflow the stack.
+  if (depth > 32) throw invalid_input("GeoJSON: GeometryCollections nested more than 32 deep");
   if (!g.is_object() || !g.contains("type") || !g["type"].is_string())
     throw invalid_input("GeoJSON: a geometry must be an object with a \"type\"");
   const std::string type = g["type"].get<std::string>();
@@ -299,7 +304,7 @@ inline void collect_geojson_polygons(const nlohmann::json& g, std::vector<std::v
     for (const auto& poly : g["coordinates"]) out.push_back(geojson_polygon(poly));
   } else if (type == "GeometryCollection") {
     if (g.contains("geometries") && g["geometries"].is_array())
-      for (const auto& sub : g["geometries"]) collect_geojson_polygons(sub, out);
+      for (const auto& sub : g["geometries"]) collect_geojson_polygons(sub, out, depth + 1);
   }
 }
 
@@ -381,14 +386,32 @@ inline Raw_polygon read_cgal_text_raw(const std::string& text)
     }
     std::size_t n = 0;
     const auto r = std::from_chars(tok.data(), tok.data() + tok.size(), n);
+    if (r.ec == std::errc::result_out_of_range && r.ptr == tok.data() + tok.size())
+      fail(what + " " + tok + " is absurd: the file has only " + std::to_string(text.size()) + " bytes", tok);
     if (r.ec != std::errc() || r.ptr != tok.data() + tok.size()) fail("expected " + what, tok);
     return n;
+  };
+  // CGAL's exact kernels (Gmpq, Lazy_exact_nt) write coordinates as "p/q".
+  auto parse_coordinate = [](const std::string& tok, double& v) {
+    const std::size_t slash = tok.find('/');
+    if (slash == std::string::npos) return parse_double(tok.data(), tok.data() + tok.size(), v);
+    double p = 0, q = 0;
+    if (!parse_double(tok.data(), tok.data() + slash, p) ||
+        !parse_double(tok.data() + slash + 1, tok.data() + tok.size(), q) || q == 0)
+      return false;
+    v = p / q;
+    if (!std::isfinite(v) && std::isfinite(p) && std::isfinite(q)) return false;
+    return true;
   };
   auto read_ring = [&](const std::string& name) {
     bool present = false;
     const std::size_t n = read_count("the vertex count of the " + name, false, present);
-    // A count far beyond what the file can hold is garbage, not a reason to allocate.
-    if (n > text.size()) fail("vertex count of the " + name + " exceeds the file size", std::to_string(n));
+    // A count far beyond what the file can hold is garbage, not a reason to allocate
+    // or loop: every vertex takes two numbers of at least two bytes each.
+    if (count_exceeds(n, 4, text.size() - (std::min)(pos, text.size())))
+      fail("the " + name + " claims " + std::to_string(n) + " vertices, more than the " +
+               std::to_string(text.size()) + " bytes of the file can hold",
+           std::to_string(n));
     std::vector<Point_2> ring;
     ring.reserve(n);
     for (std::size_t i = 0; i < n; ++i) {
@@ -397,7 +420,7 @@ inline Raw_polygon read_cgal_text_raw(const std::string& text)
         std::string tok;
         if (!next_token(tok))
           fail("the file ends after " + std::to_string(i) + " of the " + std::to_string(n) + " vertices of the " + name, tok);
-        if (!parse_double(tok.data(), tok.data() + tok.size(), v))
+        if (!parse_coordinate(tok, v))
           fail("expected a coordinate of vertex " + std::to_string(i + 1) + " of the " + name, tok);
       }
       ring.emplace_back(c[0], c[1]);
@@ -405,15 +428,45 @@ inline Raw_polygon read_cgal_text_raw(const std::string& text)
     return ring;
   };
 
+  auto read_polygon = [&](std::vector<std::vector<Point_2>>& rings, const std::string& prefix) {
+    rings.push_back(read_ring(prefix + "outer ring"));
+    bool present = false;
+    const std::size_t holes = read_count("the number of holes", true, present);
+    // each hole takes at least a count and three vertices
+    if (count_exceeds(holes, 8, text.size() - (std::min)(pos, text.size())))
+      fail("the polygon claims " + std::to_string(holes) + " holes, more than the " + std::to_string(text.size()) +
+               " bytes of the file can hold",
+           std::to_string(holes));
+    for (std::size_t k = 0; k < holes; ++k) rings.push_back(read_ring(prefix + "hole " + std::to_string(k + 1)));
+  };
+
   Raw_polygon out;
-  out.rings.push_back(read_ring("outer ring"));
-  bool present = false;
-  const std::size_t holes = read_count("the number of holes", true, present);
-  if (holes > text.size()) fail("the number of holes exceeds the file size", std::to_string(holes));
-  for (std::size_t k = 0; k < holes; ++k) out.rings.push_back(read_ring("hole " + std::to_string(k + 1)));
+  read_polygon(out.rings, "");
   std::string tok;
-  if (next_token(tok)) fail("unexpected data after the last hole", tok);
-  return out;
+  const std::size_t after_first = pos, tokens_of_first = token_index;
+  if (!next_token(tok)) return out;
+  // More data: several polygons written one after the other (operator<< on a
+  // container), or garbage. Count the polygons to say which.
+  pos = after_first;
+  --token_index;
+  std::size_t count = 1;
+  try {
+    while (next_token(tok)) {
+      pos -= tok.size();
+      --token_index;
+      std::vector<std::vector<Point_2>> more;
+      read_polygon(more, "polygon " + std::to_string(count + 1) + ", ");
+      ++count;
+    }
+  } catch (const Error&) {
+    pos = after_first;
+    token_index = tokens_of_first;
+    next_token(tok);
+    fail("unexpected data after the last hole", tok);
+  }
+  throw invalid_input("the CGAL polygon-with-holes text holds " + std::to_string(count) +
+                      " polygons; CGAL_QD plans on exactly one polygon (one connected domain), so split the "
+                      "file or plan each part separately");
 }
 
 } // namespace internal
