@@ -88,9 +88,13 @@ int run_analyze(const std::string& input, const Input_options& opt, bool json, c
       throw CGAL_QD::invalid_argument("--phi-coefficients needs n*n comma-separated numbers (row-major C)");
     o.phi.coefficients = Eigen::Map<Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(v.data(), n, n);
   }
+  const Normalization n = normalization_for(d.mesh, input); // as in plan: computed at unit scale
+  apply_normalization(n, d.mesh);
   auto S = CGAL_QD::decompose_surface(d.mesh, o);
   nlohmann::json j = analysis_json(d.mesh, S);
+  denormalize_report(j, n);
   j["input"] = input;
+  if (n.active()) j["normalization"] = {{"unit", n.unit}};
   if (!svg.empty()) CGAL_QD::write_decomposition_svg(svg_tmp, S);
   if (!report.empty()) write_json_report(report_tmp, report, j);
   outputs.commit();

@@ -8,9 +8,13 @@
 #include <CGAL/AABB_traits.h>
 #include <CGAL/AABB_tree.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cctype>
 #include <cstdlib>
+#include <functional>
+#include <locale>
+#include <set>
 #include <sstream>
 #include <vector>
 
@@ -32,9 +36,21 @@ Loaded_domain load_domain(const std::string& path, const Input_options& opt) {
   }
   CGAL_QD::Polygon_domain poly = CGAL_QD::read_polygon_domain(path, polygon_read_options(opt));
   CGAL_QD::Polygon_meshing_options mo;
-  mo.max_edge = opt.max_edge;
   mo.target_faces = opt.target_faces;
-  CGAL_QD::mesh_polygon_domain(poly, d.mesh, mo);
+  // Meshed at the normalized scale too (power of two: the mesh scaled back is
+  // exactly the one of the input coordinates).
+  CGAL::Bbox_2 box;
+  for (const auto& p : poly.outer) box += p.bbox();
+  const Normalization n = choose_normalization(
+      std::hypot(box.xmax() - box.xmin(), box.ymax() - box.ymin()),
+      std::max({std::abs(box.xmin()), std::abs(box.xmax()), std::abs(box.ymin()), std::abs(box.ymax())}), path);
+  CGAL_QD::Polygon_domain scaled;
+  scaled.outer = poly.outer;
+  scaled.holes = poly.holes;
+  apply_normalization(n, scaled);
+  mo.max_edge = n.to_internal(opt.max_edge);
+  CGAL_QD::mesh_polygon_domain(scaled, d.mesh, mo);
+  for (auto v : d.mesh.vertices()) d.mesh.point(v) = n.to_input(d.mesh.point(v));
   d.from_polygon = true;
   if (poly.projection) {
     d.geographic = true;
@@ -42,6 +58,101 @@ Loaded_domain load_domain(const std::string& path, const Input_options& opt) {
     d.polygon_projection = std::make_shared<CGAL_QD::Geographic_projection>(*poly.projection);
   }
   return d;
+}
+
+Normalization choose_normalization(double diagonal, double max_abs_coordinate, const std::string& input) {
+  std::ostringstream s;
+  s.imbue(std::locale::classic());
+  if (!(diagonal >= 1e-150 && diagonal <= 1e150)) {
+    s << input << ": the domain is " << diagonal << " across (the diagonal of its bounding box); CGAL_QD works on "
+      << "domains between 1e-150 and 1e150 units across: rescale the coordinates (change the unit)";
+    throw CGAL_QD::invalid_input(s.str());
+  }
+  if (diagonal < 1e-9 * max_abs_coordinate) {
+    s << input << ": the domain is " << diagonal << " across but lies " << max_abs_coordinate
+      << " from the origin: its coordinates keep fewer than 6 significant digits of its shape; translate the "
+      << "coordinates close to the origin";
+    throw CGAL_QD::invalid_input(s.str());
+  }
+  Normalization n;
+  if (diagonal < 1) {
+    int e = 0;
+    std::frexp(diagonal, &e); // diagonal = m 2^e, m in [0.5, 1)
+    n.unit = std::ldexp(1.0, e - 1); // diagonal / unit in [1, 2)
+  }
+  return n;
+}
+
+void apply_normalization(const Normalization& n, CGAL_QD::Surface_mesh& mesh) {
+  if (!n.active()) return;
+  for (auto v : mesh.vertices()) {
+    const auto& p = mesh.point(v);
+    mesh.point(v) = CGAL_QD::Point_3(p.x() / n.unit, p.y() / n.unit, p.z() / n.unit);
+  }
+}
+
+void apply_normalization(const Normalization& n, CGAL_QD::Polygon_domain& domain) {
+  if (!n.active()) return;
+  auto scale = [&](std::vector<CGAL_QD::Point_2>& ring) {
+    for (auto& p : ring) p = CGAL_QD::Point_2(p.x() / n.unit, p.y() / n.unit);
+  };
+  scale(domain.outer);
+  for (auto& h : domain.holes) scale(h);
+}
+
+Normalization normalization_for(const CGAL_QD::Surface_mesh& mesh, const std::string& input) {
+  CGAL::Bbox_3 box;
+  for (auto v : mesh.vertices()) box += mesh.point(v).bbox();
+  const double diagonal = std::sqrt(CGAL::square(box.xmax() - box.xmin()) + CGAL::square(box.ymax() - box.ymin()) +
+                                    CGAL::square(box.zmax() - box.zmin()));
+  double far = 0;
+  for (double c : {box.xmin(), box.xmax(), box.ymin(), box.ymax(), box.zmin(), box.zmax()})
+    far = std::max(far, std::abs(c));
+  return choose_normalization(diagonal, far, input);
+}
+
+void denormalize_report(nlohmann::json& j, const Normalization& n) {
+  if (!n.active()) return;
+  static const std::set<std::string> lengths = {
+      "length", "length_outside_domain", "length_tool_outside", "lower_bound", "radius", "clearance", "spacing",
+      "step", "transversal_length", "worst_reachable_gap", "per_robot_lengths", "position", "bbox", "length_by_tag"};
+  static const std::set<std::string> areas = {"area", "domain_area", "covered_area", "uncovered_area", "overlap_area"};
+  std::function<void(nlohmann::json&, double)> scale_numbers = [&](nlohmann::json& v, double f) {
+    if (v.is_number_float() || v.is_number_integer()) v = v.get<double>() * f;
+    else if (v.is_array() || v.is_object())
+      for (auto& x : v) scale_numbers(x, f);
+  };
+  std::function<void(nlohmann::json&)> walk = [&](nlohmann::json& v) {
+    if (v.is_object()) {
+      for (auto it = v.begin(); it != v.end(); ++it) {
+        if (lengths.count(it.key())) scale_numbers(it.value(), n.unit);
+        else if (areas.count(it.key())) scale_numbers(it.value(), n.unit * n.unit);
+        else walk(it.value());
+      }
+    } else if (v.is_array()) {
+      for (auto& x : v) walk(x);
+    }
+  };
+  walk(j);
+}
+
+void denormalize_measures(CGAL_QD::Coverage_measures& m, const Normalization& n) {
+  if (!n.active()) return;
+  const double u = n.unit, a = n.unit * n.unit;
+  for (double* l : {&m.radius, &m.length, &m.lower_bound, &m.length_outside_domain, &m.length_tool_outside,
+                    &m.length_lane, &m.length_turn, &m.length_transfer, &m.length_perimeter, &m.sample_spacing})
+    *l *= u;
+  for (double* x : {&m.domain_area, &m.covered_area, &m.uncovered_area, &m.overlap_area}) *x *= a;
+  for (double& l : m.robot_lengths) l *= u;
+}
+
+void denormalize_point_coverage(CGAL_QD::Point_coverage& c, const Normalization& n) {
+  c.worst_reachable_gap *= n.unit;
+}
+
+void denormalize_path(CGAL_QD::Coverage_path& path, const Normalization& n) {
+  if (!n.active()) return;
+  for (auto& p : path.points) p = n.to_input(p);
 }
 
 double parse_number(const std::string& text, const std::string& option) {

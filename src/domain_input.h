@@ -5,7 +5,12 @@
 #include <CGAL_QD/default_types.h>
 #include <CGAL_QD/geographic_projection.h>
 #include <CGAL_QD/mesh_io.h>
+#include <CGAL_QD/coverage_measures.h>
+#include <CGAL_QD/path.h>
+#include <CGAL_QD/point_coverage.h>
 #include <CGAL_QD/polygon_domain.h>
+
+#include <nlohmann/json.hpp>
 
 #include <memory>
 
@@ -31,6 +36,48 @@ struct Loaded_domain {
 };
 
 Loaded_domain load_domain(const std::string& path, const Input_options& opt);
+
+/// A rescaling of the domain by a power of two (exact in floating point, so it
+/// changes no digit of the geometry) for the computation, and back for every
+/// output. The pipeline's tolerances are tuned for domains at least about one unit
+/// across: a domain a few 1e-30 across made `plan` hang. A domain smaller than 1
+/// is scaled up to between 1 and 2 across; others are left as they are (`unit` 1).
+struct Normalization {
+  double unit = 1; ///< an input length is `unit` times an internal one
+  bool active() const { return unit != 1; }
+  double to_internal(double length) const { return length / unit; }
+  double to_input(double length) const { return length * unit; }
+  CGAL_QD::Point_3 to_input(const CGAL_QD::Point_3& p) const
+  {
+    return CGAL_QD::Point_3(p.x() * unit, p.y() * unit, p.z() * unit);
+  }
+};
+
+/// Refuses (invalid_input, exit 2) a domain whose size is not representable with
+/// room to spare (below 1e-150 or above 1e150 across, where squared lengths
+/// underflow or overflow) or that is too small for its distance from the origin
+/// (fewer than ~6 significant digits left of its coordinates); then chooses the
+/// power of two of `Normalization` for a domain with bounding-box diagonal `diagonal`.
+Normalization choose_normalization(double diagonal, double max_abs_coordinate, const std::string& input);
+
+/// Scales `mesh` by 1/n.unit (exactly: a power of two).
+void apply_normalization(const Normalization& n, CGAL_QD::Surface_mesh& mesh);
+void apply_normalization(const Normalization& n, CGAL_QD::Polygon_domain& domain);
+
+/// The normalization `choose_normalization()` picks for `mesh`.
+Normalization normalization_for(const CGAL_QD::Surface_mesh& mesh, const std::string& input);
+
+/// Scales a report computed on the normalized domain back to input units: the
+/// numbers under length keys ("length", "radius", "spacing", "position", "bbox", ...)
+/// by n.unit, those under area keys ("area", "covered_area", ...) by n.unit^2.
+void denormalize_report(nlohmann::json& j, const Normalization& n);
+
+/// Measures computed on the normalized domain, back in input units.
+void denormalize_measures(CGAL_QD::Coverage_measures& m, const Normalization& n);
+void denormalize_point_coverage(CGAL_QD::Point_coverage& c, const Normalization& n);
+
+/// A path computed on the normalized domain, back in input units.
+void denormalize_path(CGAL_QD::Coverage_path& path, const Normalization& n);
 
 /// The polygon reader's options for the command-line options `opt`.
 CGAL_QD::Polygon_read_options polygon_read_options(const Input_options& opt);

@@ -26,10 +26,15 @@ int run_evaluate(const std::string& domain_path, const std::string& path_file, d
     auto proj = d.polygon_projection;
     ro.from_file = [proj](const CGAL_QD::Point_2& p) { return proj->forward(p); };
   }
-  const CGAL_QD::Coverage_path path = CGAL_QD::read_path(path_file, ro);
-  const CGAL_QD::Coverage_measures m = CGAL_QD::measure_coverage(d.mesh, path, radius);
-
-  const CGAL_QD::Point_coverage pc = CGAL_QD::check_point_coverage(d.mesh, path, radius);
+  CGAL_QD::Coverage_path path = CGAL_QD::read_path(path_file, ro);
+  // measured at unit scale like plan computes, reported in input units
+  const Normalization n = normalization_for(d.mesh, domain_path);
+  apply_normalization(n, d.mesh);
+  for (auto& p : path.points) p = CGAL_QD::Point_3(p.x() / n.unit, p.y() / n.unit, p.z() / n.unit);
+  CGAL_QD::Coverage_measures m = CGAL_QD::measure_coverage(d.mesh, path, n.to_internal(radius));
+  CGAL_QD::Point_coverage pc = CGAL_QD::check_point_coverage(d.mesh, path, n.to_internal(radius));
+  denormalize_measures(m, n);
+  denormalize_point_coverage(pc, n);
   nlohmann::json j = CGAL_QD::to_json(m);
   j["point_check"] = CGAL_QD::to_json(pc);
   j["input"] = domain_path;

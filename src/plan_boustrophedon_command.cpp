@@ -43,7 +43,7 @@ int run_plan_boustrophedon(const std::string& domain_path, const Input_options& 
   const Plan_outputs tmp = reserve_plan_outputs(outputs, domain_path, out_path, svg, report_file);
   nlohmann::json timings;
   auto t = Clock::now();
-  const CGAL_QD::Polygon_domain poly = CGAL_QD::read_polygon_domain(domain_path, polygon_read_options(in_opt));
+  CGAL_QD::Polygon_domain poly = CGAL_QD::read_polygon_domain(domain_path, polygon_read_options(in_opt));
   timings["read"] = seconds_since(t);
 
   t = Clock::now();  // the mesh of the measures also tells whether the tool fits
@@ -54,12 +54,30 @@ int run_plan_boustrophedon(const std::string& domain_path, const Input_options& 
   CGAL_QD::mesh_polygon_domain(poly, mesh, mo);
   timings["mesh_for_measures"] = seconds_since(t);
   check_tool_fits(mesh, radius, clearance);
+  // computed at unit scale (see Normalization), reported in input units
+  const Normalization n = normalization_for(mesh, domain_path);
+  apply_normalization(n, mesh);
+  apply_normalization(n, poly);
+  const double iradius = n.to_internal(radius);
 
   t = Clock::now();
   CGAL_QD::Boustrophedon_options bo;
-  bo.clearance = clearance;
-  const CGAL_QD::Boustrophedon_result R = CGAL_QD::boustrophedon_coverage(poly.outer, poly.holes, radius, bo);
+  bo.clearance = clearance < 0 ? clearance : n.to_internal(clearance);
+  CGAL_QD::Boustrophedon_result R = CGAL_QD::boustrophedon_coverage(poly.outer, poly.holes, iradius, bo);
   timings["plan"] = seconds_since(t);
+  t = Clock::now();
+  CGAL_QD::Coverage_measures m = CGAL_QD::measure_coverage(mesh, R.path, iradius);
+  CGAL_QD::Point_coverage point_check = CGAL_QD::check_point_coverage(mesh, R.path, iradius);
+  timings["measure"] = seconds_since(t);
+  if (!svg.empty()) {
+    t = Clock::now();
+    CGAL_QD::write_path_svg(tmp.svg, mesh, R.path, iradius);
+    timings["svg"] = seconds_since(t);
+  }
+  denormalize_measures(m, n);
+  denormalize_point_coverage(point_check, n);
+  denormalize_path(R.path, n);
+  R.clearance = n.to_input(R.clearance);
 
   if (!out_path.empty()) {
     CGAL_QD::Path_write_options wo;
@@ -70,15 +88,6 @@ int run_plan_boustrophedon(const std::string& domain_path, const Input_options& 
     CGAL_QD::write_path(tmp.path, R.path, wo);
   }
 
-  t = Clock::now();
-  const CGAL_QD::Coverage_measures m = CGAL_QD::measure_coverage(mesh, R.path, radius);
-  timings["measure"] = seconds_since(t);
-
-  if (!svg.empty()) {
-    t = Clock::now();
-    CGAL_QD::write_path_svg(tmp.svg, mesh, R.path, radius);
-    timings["svg"] = seconds_since(t);
-  }
 
   nlohmann::json j;
   j["method"] = "boustrophedon";
@@ -97,7 +106,8 @@ int run_plan_boustrophedon(const std::string& domain_path, const Input_options& 
   j["path"] = {{"length", m.length}, {"points", R.path.size()}, {"turns", m.turns}, {"robots", R.path.robot_count()}};
   if (!out_path.empty()) j["path"]["file"] = out_path;
   j["measures"] = CGAL_QD::to_json(m);
-  j["point_check"] = CGAL_QD::to_json(CGAL_QD::check_point_coverage(mesh, R.path, radius));
+  j["point_check"] = CGAL_QD::to_json(point_check);
+  if (n.active()) j["normalization"] = {{"unit", n.unit}};
   j["timings"] = timings;
   if (!report_file.empty()) write_json_report(tmp.report, report_file, j);
 

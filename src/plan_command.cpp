@@ -40,16 +40,34 @@ int run_plan_qd(const std::string& input, const Input_options& in_opt, const CGA
   auto t0 = std::chrono::steady_clock::now();
   Loaded_domain d = load_domain(input, in_opt);
   check_tool_fits(d.mesh, opt.radius, opt.clearance);
+  auto t_read = std::chrono::steady_clock::now();
+  // The computation runs on the domain scaled by a power of two (see Normalization);
+  // `iopt` holds the tool in those units, every output is scaled back.
+  const Normalization n = normalization_for(d.mesh, input);
+  apply_normalization(n, d.mesh);
+  CGAL_QD::Coverage_options iopt = opt;
+  iopt.radius = n.to_internal(opt.radius);
+  if (opt.clearance >= 0) iopt.clearance = n.to_internal(opt.clearance);
+  iopt.step = n.to_internal(opt.step);
   CGAL_QD::Decomposition_options dopt;
   dopt.progress = [](const std::string& stage) { std::cerr << "cgal_qd: " << stage << "\n"; };
   auto S = CGAL_QD::decompose_surface(d.mesh, dopt);
   std::cerr << "cgal_qd: lanes and tour\n";
   auto t1 = std::chrono::steady_clock::now();
-  CGAL_QD::Coverage_plan plan = CGAL_QD::plan_coverage_path(S, opt);
+  CGAL_QD::Coverage_plan plan = CGAL_QD::plan_coverage_path(S, iopt);
   auto t2 = std::chrono::steady_clock::now();
   std::cerr << "cgal_qd: measuring the path\n";
-  CGAL_QD::Coverage_measures M = CGAL_QD::measure_coverage(d.mesh, plan.path, opt.radius);
+  CGAL_QD::Coverage_measures M = CGAL_QD::measure_coverage(d.mesh, plan.path, iopt.radius);
+  CGAL_QD::Point_coverage point_check = CGAL_QD::check_point_coverage(d.mesh, plan.path, iopt.radius);
   auto t3 = std::chrono::steady_clock::now();
+  // the picture is drawn on the normalized domain: the same drawing, only its
+  // coordinate system differs by the power of two
+  if (!svg.empty()) CGAL_QD::write_plan_svg(tmp.svg, S, plan, iopt.radius);
+  nlohmann::json j = analysis_json(d.mesh, S);
+  denormalize_report(j, n);
+  denormalize_measures(M, n);
+  denormalize_point_coverage(point_check, n);
+  denormalize_path(plan.path, n);
 
   if (!out_path.empty()) {
     CGAL_QD::Path_write_options w;
@@ -59,10 +77,9 @@ int run_plan_qd(const std::string& input, const Input_options& in_opt, const CGA
     }
     CGAL_QD::write_path(tmp.path, plan.path, w);
   }
-  if (!svg.empty()) CGAL_QD::write_plan_svg(tmp.svg, S, plan, opt.radius);
-
-  nlohmann::json j = analysis_json(d.mesh, S);
   j["input"] = input;
+  if (n.active()) j["normalization"] = {{"unit", n.unit}, {"why", "computed on the domain divided by unit; every "
+                                                                  "length and area of this report is in input units"}};
   j["method"] = "quadratic_differential";
   j["radius"] = opt.radius;
   j["clearance"] = opt.clearance < 0 ? opt.radius : opt.clearance;
@@ -72,7 +89,7 @@ int run_plan_qd(const std::string& input, const Input_options& in_opt, const CGA
   nlohmann::json cells = nlohmann::json::array();
   for (std::size_t i = 0; i < plan.cells.size(); ++i)
     cells.push_back({{"lanes", plan.cells[i].lanes}, {"visits", plan.cells[i].visits},
-                     {"transversal_length", plan.cells[i].transversal_length},
+                     {"transversal_length", n.to_input(plan.cells[i].transversal_length)},
                      {"lane_direction", plan.cells[i].vertical_lanes ? "vertical" : "horizontal"},
                      {"extra_transversals", plan.cells[i].extra_transversals}});
   j["plan_cells"] = cells;
@@ -82,10 +99,11 @@ int run_plan_qd(const std::string& input, const Input_options& in_opt, const CGA
                {"lanes", plan.lanes}, {"per_robot_lengths", M.robot_lengths}};
   if (!out_path.empty()) j["path"]["file"] = out_path;
   j["measures"] = CGAL_QD::to_json(M);
-  j["point_check"] = CGAL_QD::to_json(CGAL_QD::check_point_coverage(d.mesh, plan.path, opt.radius));
+  j["point_check"] = CGAL_QD::to_json(point_check);
   for (const auto& w : plan.warnings) j["warnings"].push_back(w);
   for (std::size_t i = 0; i < plan.warnings.size() && i < 3; ++i) std::cerr << "cgal_qd: warning: " << plan.warnings[i] << "\n";
   if (plan.warnings.size() > 3) std::cerr << "cgal_qd: " << plan.warnings.size() - 3 << " more warnings in the report\n";
+  j["timings"]["read_and_mesh"] = std::chrono::duration<double>(t_read - t0).count();
   j["timings"]["plan"] = std::chrono::duration<double>(t2 - t1).count();
   j["timings"]["measure"] = std::chrono::duration<double>(t3 - t2).count();
   j["timings"]["total"] = std::chrono::duration<double>(t3 - t0).count();

@@ -78,6 +78,27 @@ else()
   list(APPEND cases "plan|${sq}|cannot create a file in the directory|5|--radius|0.5|${small}|-o|${OUT}/p.csv|--svg|${ro}/p.svg")
 endif()
 
+# ---- issue 13: inputs that used to hang or pass silently are refused at once, by name
+list(APPEND cases
+  "info|${DATA}/bad/huge_count.off|claims 1000000000 vertices|2"
+  "plan|${DATA}/bad/huge_count.off|claims 1000000000 vertices|2|--radius|0.1"
+  "info|${DATA}/bad/huge_face_count.off|claims 1000000000 faces|2"
+  "info|${DATA}/bad/huge_count.ply|claims 1000000000 vertex elements|2"
+  "plan|${DATA}/bad/huge_count.dat|claims 1000000000 vertices|2|--radius|0.1"
+  "info|${DATA}/bad/huge_hole_count.dat|claims 1000000000 holes|2"
+  "info|${DATA}/bad/duplicate_face.off|duplicated face|2"
+  "plan|${DATA}/bad/duplicate_face_flipped.off|duplicated face|2|--radius|0.1"
+  "info|${DATA}/bad/degenerate_face.off|degenerate face|2"
+  "info|${DATA}/bad/two_polygons.dat|holds 2 polygons|2"
+  "plan|${DATA}/bad/spike.off|times longer than its median edge|2|--radius|0.05")
+
+# domains too small to represent, or too small for their distance from the origin
+file(WRITE ${WORK}/sq_1e-200.wkt "POLYGON((0 0, 1e-200 0, 1e-200 1e-200, 0 1e-200, 0 0))\n")
+file(WRITE ${WORK}/sq_far.wkt "POLYGON((1e10 1e10, 1.0000000000001e10 1e10, 1.0000000000001e10 1.0000000000001e10, 1e10 1.0000000000001e10))\n")
+list(APPEND cases
+  "plan|${WORK}/sq_1e-200.wkt|between 1e-150 and 1e150 units across|2|--radius|1e-201"
+  "plan|${WORK}/sq_far.wkt|translate the coordinates|2|--radius|1e-4")
+
 file(GLOB bad_polygons ${DATA}/bad/*)
 foreach(p ${bad_polygons})
   list(APPEND cases "info|${p}|")
@@ -139,6 +160,77 @@ foreach(c ${cases})
   endif()
 endforeach()
 file(CHMOD ${ro} DIRECTORY_PERMISSIONS OWNER_READ OWNER_WRITE OWNER_EXECUTE)
+
+# ---- inputs that used to hang (issue 13) are planned, within the time bound
+file(WRITE ${WORK}/sq_1e-30.wkt "POLYGON((0 0, 1e-29 0, 1e-29 1e-29, 0 1e-29, 0 0))\n")
+set(good_runs
+  "sq|plan|${sq}|--radius|1|--target-faces|2000"
+  "tiny|plan|${WORK}/sq_1e-30.wkt|--radius|1e-30|--target-faces|2000"
+  "gc|plan|${DATA}/geometry_collection.geojson|--radius|5|--target-faces|2000"
+  "bom|plan|${DATA}/bom_field.geojson|--radius|5|--target-faces|2000"
+  "antimeridian|plan|${DATA}/antimeridian.geojson|--radius|5|--target-faces|2000"
+  "rational|plan|${DATA}/rational_pwh.dat|--radius|0.05|--target-faces|2000"
+  "tiny_mesh|mesh|${WORK}/sq_1e-30.wkt|--target-faces|2000|-o|${WORK}/sq_1e-30.off"
+  "tiny_off|plan|${WORK}/sq_1e-30.off|--radius|1e-30")
+foreach(g ${good_runs})
+  string(REPLACE "|" ";" parts "${g}")
+  list(GET parts 0 tag)
+  list(SUBLIST parts 1 -1 args)
+  set(extra "")
+  list(GET parts 1 sub)
+  if(sub STREQUAL "plan")
+    set(extra --report ${WORK}/good_${tag}.json -o ${WORK}/good_${tag}.csv)
+  endif()
+  execute_process(COMMAND ${CGAL_QD} ${args} ${extra} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err TIMEOUT 60)
+  string(REPLACE ";" " " shown "${args}")
+  if(rc EQUAL 0)
+    message(STATUS "ok   ${shown}")
+  else()
+    message(STATUS "FAIL ${shown}: exit '${rc}' (expected 0), stderr: ${err}")
+    math(EXPR failures "${failures}+1")
+  endif()
+endforeach()
+# The square 1e-30 across gives the path of the square 10 across, scaled: same
+# lanes, coverage and length within 1 % (not bit for bit: the scale factor is not a
+# power of two, and the mesh differs), length 1e-30 times (from the report, in input units).
+function(report_number file key out)
+  if(NOT EXISTS ${file})
+    set(${out} "" PARENT_SCOPE)
+    return()
+  endif()
+  file(READ ${file} j)
+  string(JSON v ERROR_VARIABLE e GET "${j}" ${key})
+  set(${out} "${v}" PARENT_SCOPE)
+endfunction()
+foreach(tiny tiny tiny_off)
+  report_number(${WORK}/good_sq.json "path;lanes" lanes_big)
+  report_number(${WORK}/good_${tiny}.json "path;lanes" lanes_tiny)
+  report_number(${WORK}/good_sq.json "measures;coverage_rate" cov_big)
+  report_number(${WORK}/good_${tiny}.json "measures;coverage_rate" cov_tiny)
+  report_number(${WORK}/good_sq.json "path;length" len_big)
+  report_number(${WORK}/good_${tiny}.json "path;length" len_tiny)
+  set(ok FALSE)
+  if(lanes_big AND lanes_tiny AND cov_big AND cov_tiny AND len_big AND len_tiny)
+    # CMake has no floating point: compare through the digits of the mantissas
+    string(REGEX REPLACE "^([0-9]+)\\.([0-9][0-9][0-9]).*" "\\1\\2" cb "${cov_big}")
+    string(REGEX REPLACE "^([0-9]+)\\.([0-9][0-9][0-9]).*" "\\1\\2" ct "${cov_tiny}")
+    string(REGEX MATCH "e-([0-9]+)$" exp_tiny "${len_tiny}")
+    string(REGEX REPLACE "^([0-9])\\.?([0-9][0-9]).*" "\\1\\2" mt "${len_tiny}")
+    string(REGEX REPLACE "^([0-9])([0-9])\\.?([0-9]).*" "\\1\\2\\3" mb "${len_big}")
+    math(EXPR dcov "${cb} - ${ct}")
+    math(EXPR dlen "${mb} - ${mt}")
+    if(lanes_big EQUAL lanes_tiny AND dcov GREATER_EQUAL -10 AND dcov LESS_EQUAL 10 AND exp_tiny STREQUAL "e-29"
+       AND dlen GREATER_EQUAL -7 AND dlen LESS_EQUAL 7)
+      set(ok TRUE)
+    endif()
+  endif()
+  if(ok)
+    message(STATUS "ok   the ${tiny} square's plan is the 10 x 10 one scaled: ${lanes_tiny} lanes, coverage ${cov_tiny}, length ${len_tiny}")
+  else()
+    message(STATUS "FAIL ${tiny} vs 10 x 10 square: lanes ${lanes_tiny} / ${lanes_big}, coverage ${cov_tiny} / ${cov_big}, length ${len_tiny} / ${len_big}")
+    math(EXPR failures "${failures}+1")
+  endif()
+endforeach()
 
 # ---- a good run writes every output, and nothing else
 set(GOOD ${WORK}/good)
