@@ -36,6 +36,17 @@ target_compile_definitions(CGAL_QD INTERFACE CGAL_EIGEN3_ENABLED)
 add_library(cgal_qd_warnings INTERFACE)
 target_compile_options(cgal_qd_warnings INTERFACE -Wall -Wextra -Wno-unused-parameter)
 
+# AddressSanitizer + UndefinedBehaviorSanitizer on our targets (scripts/run-sanitizers).
+option(CGAL_QD_SANITIZE "Build our targets with -fsanitize=address,undefined" OFF)
+if(CGAL_QD_SANITIZE)
+  target_compile_options(cgal_qd_warnings INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer
+                                                    -fno-sanitize-recover=undefined)
+  target_link_options(cgal_qd_warnings INTERFACE -fsanitize=address,undefined)
+endif()
+# libFuzzer harnesses of the readers (test/fuzz/README.md); needs clang. Never
+# part of the default build or of CI.
+option(CGAL_QD_FUZZ "Build the libFuzzer harnesses under test/fuzz (clang only)" OFF)
+
 # ---------------------------------------------------------------- the program
 find_package(CLI11 REQUIRED CONFIG)
 option(CGAL_QD_BUILD_PROGRAM "Build the cgal_qd command-line program" ON)
@@ -63,6 +74,9 @@ install(FILES ${CMAKE_CURRENT_BINARY_DIR}/CGAL_QDConfig.cmake
 if(CGAL_QD_BUILD_TESTS)
   enable_testing()
   add_subdirectory(test)
+endif()
+if(CGAL_QD_FUZZ)
+  add_subdirectory(test/fuzz)
 endif()
 if(CGAL_QD_BUILD_BENCHMARKS AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/benchmark/CMakeLists.txt)
   add_subdirectory(benchmark)
