@@ -222,6 +222,16 @@ TEST(BadInput, AbsurdHeaderCountsAreRefusedAtOnce) {
   std::string stl(84, '\0');
   stl[80] = '\xff'; stl[81] = '\xff'; stl[82] = '\xff'; stl[83] = '\x7f';
   EXPECT_NE(expect_refused(write_temp("huge.stl", stl)).find("claims 2147483647 triangles"), std::string::npos);
+  // Found by fuzz_mesh: CGAL's PLY reader crashes on a property before any element,
+  // and reads an element count of -1 as 2^64 - 1.
+  EXPECT_NE(expect_refused(data("bad/property_before_element.ply")).find("before any element"), std::string::npos);
+  EXPECT_NE(expect_refused(write_temp("minus.ply", "ply\nformat ascii 1.0\nelement vertex -1\nproperty float x\n"
+                                                    "end_header\n0\n")).find("not a non-negative integer"),
+            std::string::npos);
+  // A face whose vertex count the file cannot hold (CGAL sizes the face before reading it).
+  EXPECT_NE(expect_refused(write_temp("bigface.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n1000000000 0 1 2\n"))
+                .find("a face claims 1000000000 vertices"),
+            std::string::npos);
   // An honest header passes the check.
   Surface_mesh m;
   read_triangle_mesh(write_temp("ok.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n"), m);
@@ -243,15 +253,20 @@ TEST(BadInput, DuplicatedAndDegenerateFacesAreRefused) {
 }
 
 TEST(BadInput, SpikesAreRefused) {
-  // plane.off with three vertices pulled 1e6 away along z.
+  // plane.off (in the plane y = 0) with three vertices pulled 1e6 away from it.
   Surface_mesh m;
   read_triangle_mesh(data("plane.off"), m);
   std::size_t k = 0;
   for (auto v : m.vertices())
-    if (k++ % 97 == 0 && k < 300) m.point(v) = m.point(v) + Kernel::Vector_3(0, 0, 1e6);
+    if (k++ % 97 == 0 && k < 300) m.point(v) = m.point(v) + Kernel::Vector_3(0, 1e6, 0);
   const std::string spiky = ::testing::TempDir() + "spiky.off";
   write_triangle_mesh(spiky, m);
   EXPECT_NE(expect_refused(spiky).find("times longer than its median edge"), std::string::npos);
+  // Pulled within the plane, the faces around them become needles.
+  for (auto v : m.vertices())
+    if (m.point(v).y() > 1) m.point(v) = CGAL_QD::Point_3(m.point(v).x(), 0, m.point(v).z() + 1e6);
+  write_triangle_mesh(spiky, m);
+  EXPECT_NE(expect_refused(spiky).find("needle face (its height is less than 1e-10 times"), std::string::npos);
 }
 
 TEST(Input, ByteOrderMarkIsSkipped) {

@@ -86,10 +86,14 @@ void check_mesh_geometry(const TriangleMesh& tm, const std::string& name)
     const double l2 = (std::max)({CGAL::to_double(CGAL::squared_distance(p, q)), CGAL::to_double(CGAL::squared_distance(q, r)),
                                   CGAL::to_double(CGAL::squared_distance(r, p))});
     // height/longest = 2 area / longest^2
-    if (4 * a2 < CGAL::square(min_triangle_height_ratio) * l2 * l2)
-      throw invalid_input("'" + name + "' has a needle face (its height is less than " +
-                          std::to_string(min_triangle_height_ratio) + " times its longest edge) at " + where() +
-                          "; such faces make the harmonic solve meaningless: remesh or remove them");
+    if (4 * a2 < CGAL::square(min_triangle_height_ratio) * l2 * l2) {
+      std::ostringstream s;
+      s.imbue(std::locale::classic());
+      s << "'" << name << "' has a needle face (its height is less than " << min_triangle_height_ratio
+        << " times its longest edge) at " << where()
+        << "; such faces make the harmonic solve meaningless: remesh or remove them";
+      throw invalid_input(s.str());
+    }
   }
   std::vector<double> sorted = lengths;
   std::nth_element(sorted.begin(), sorted.begin() + sorted.size() / 2, sorted.end());
@@ -105,11 +109,22 @@ void check_mesh_geometry(const TriangleMesh& tm, const std::string& name)
   }
 }
 
-/// Parses mesh bytes in format `ext` (off, obj, ply, stl) into a soup. Throws
-/// on a count in a header that the file cannot hold; returns CGAL's verdict.
+/// A face of the soup as CGAL's readers fill it: they size it to the vertex count
+/// written in the file before reading the indices ("1000000000 0 1 2" in an OFF
+/// would allocate 8 GB). The bound is the size of the file: each index takes a byte.
+struct Bounded_face : std::vector<std::size_t> {
+  inline static thread_local std::size_t max_size = 0;
+  void resize(std::size_t n)
+  {
+    if (n > max_size)
+      throw invalid_input("a face claims " + std::to_string(n) + " vertices, more than the file can hold");
+    std::vector<std::size_t>::resize(n);
+  }
+};
+
 template <class Point>
-bool read_mesh_soup(std::string bytes, const std::string& ext, const std::string& name, std::vector<Point>& points,
-                    std::vector<std::vector<std::size_t>>& polygons)
+bool read_mesh_soup_unchecked(std::string& bytes, const std::string& ext, const std::string& name,
+                              std::vector<Point>& points, std::vector<Bounded_face>& polygons)
 {
   if (ext == "stl") {
     // A BOM before "solid" (an ASCII STL saved by a Windows editor); a binary
@@ -139,6 +154,28 @@ bool read_mesh_soup(std::string bytes, const std::string& ext, const std::string
     return CGAL::IO::read_PLY(is, points, polygons, CGAL::parameters::verbose(false));
   }
   return CGAL::IO::read_OBJ(is, points, polygons, CGAL::parameters::verbose(false));
+}
+
+/// Parses mesh bytes in format `ext` (off, obj, ply, stl) into a soup. Throws
+/// on a count in a header or a face that the file cannot hold; returns CGAL's verdict.
+template <class Point>
+bool read_mesh_soup(std::string bytes, const std::string& ext, const std::string& name, std::vector<Point>& points,
+                    std::vector<std::vector<std::size_t>>& polygons)
+{
+  std::vector<Bounded_face> faces;
+  Bounded_face::max_size = bytes.size();
+  bool ok = false;
+  try {
+    ok = read_mesh_soup_unchecked(bytes, ext, name, points, faces);
+  } catch (const Error& e) {
+    if (e.kind() == Error_kind::invalid_input && std::string(e.what()).rfind("a face claims", 0) == 0)
+      throw invalid_input("'" + name + "': " + e.what());
+    throw;
+  }
+  polygons.clear();
+  polygons.reserve(faces.size());
+  for (auto& f : faces) polygons.push_back(std::move(static_cast<std::vector<std::size_t>&>(f)));
+  return ok;
 }
 
 } // namespace internal

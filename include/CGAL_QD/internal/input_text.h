@@ -135,37 +135,46 @@ inline void check_off_counts(const std::string& text, const std::string& name)
     throw invalid_input(absurd_count_message(name, "OFF", "vertices and " + tok_f + " faces", tok, body));
 }
 
-/// PLY: the counts of the "element" lines. Every property of every element
-/// takes at least one byte (a binary char; two for ASCII), so the sum of
-/// count x properties bounds the size of the data from below.
+/// PLY: the header, line by line as CGAL reads it, up to the line that starts
+/// with "end_header". Every property of every element takes at least one byte
+/// (a binary char; two for ASCII), so the sum of count x properties bounds the
+/// size of the data from below. Also refused here because CGAL's reader does not
+/// survive them: a property before any element (it dereferences an empty list)
+/// and an element count that is not a non-negative integer ("-1" would wrap to
+/// 2^64 - 1).
 inline void check_ply_counts(const std::string& text, const std::string& name)
 {
-  const std::size_t end = text.find("end_header");
-  if (text.compare(0, 3, "ply") != 0 || end == std::string::npos) return;
-  std::size_t body_start = text.find('\n', end);
-  body_start = body_start == std::string::npos ? text.size() : body_start + 1;
-  const std::size_t body = text.size() - body_start;
-
+  if (text.compare(0, 3, "ply") != 0) return;
   struct Element { std::string name, count; unsigned long long n; bool overflow; unsigned long long properties; };
   std::vector<Element> elements;
-  std::size_t pos = 0;
-  while (pos < end) {
+  std::size_t pos = 0, line_number = 0, body_start = std::string::npos;
+  while (pos < text.size()) {
     std::size_t eol = text.find('\n', pos);
-    if (eol == std::string::npos || eol > end) eol = end;
+    if (eol == std::string::npos) eol = text.size();
     const std::string line = text.substr(pos, eol - pos);
     pos = eol + 1;
+    if (++line_number <= 2) continue; // "ply", then the format line
     Header_scanner sc{line};
     sc.comments = false;
     std::string kw, a, b;
     if (!sc.next(kw)) continue;
-    if (kw == "element" && sc.next(a) && sc.next(b)) {
+    if (kw == "end_header") { body_start = (std::min)(pos, text.size()); break; }
+    if (kw == "element") {
+      if (!sc.next(a) || !sc.next(b)) continue; // CGAL refuses the line itself
       Element e{a, b, 0, false, 0};
-      if (!parse_count(b, e.n, e.overflow)) return; // malformed: CGAL's reader reports it
+      if (!parse_count(b, e.n, e.overflow))
+        throw invalid_input("'" + name + "': the PLY header gives element '" + a + "' the count '" + b +
+                            "', which is not a non-negative integer");
       elements.push_back(e);
-    } else if (kw == "property" && !elements.empty()) {
+    } else if (kw == "property") {
+      if (elements.empty())
+        throw invalid_input("'" + name + "': the PLY header has a property (line " + std::to_string(line_number) +
+                            ") before any element");
       ++elements.back().properties;
     }
   }
+  if (body_start == std::string::npos) return; // no end_header: CGAL reports the file as unreadable
+  const std::size_t body = text.size() - body_start;
   unsigned long long needed = 0;
   for (const Element& e : elements) {
     const unsigned long long per = (std::max<unsigned long long>)(1, e.properties);
