@@ -90,6 +90,8 @@ list(APPEND cases
   "plan|${DATA}/bad/duplicate_face_flipped.off|duplicated face|2|--radius|0.1"
   "info|${DATA}/bad/degenerate_face.off|degenerate face|2"
   "info|${DATA}/bad/two_polygons.dat|holds 2 polygons|2"
+  "info|${DATA}/bad/number_overflow.geojson|number overflow|2"
+  "info|${DATA}/bad/property_before_element.ply|before any element|2"
   "plan|${DATA}/bad/spike.off|times longer than its median edge|2|--radius|0.05")
 
 # domains too small to represent, or too small for their distance from the origin

@@ -569,6 +569,18 @@ TEST(PolygonInput, ByteOrderMarkAndGeometryCollection)
   EXPECT_EQ(parse_cgal_polygon_with_holes(bom_text + "3 0 0 1 0 0 1").outer.size(), 3u);
 }
 
+TEST(PolygonInput, FuzzFindings)
+{
+  // fuzz_geojson: nlohmann reports a number beyond double as out_of_range, not as a parse_error
+  expect_invalid([] { parse_geojson("{\"type\":\"Polygon\",\"coordinates\":[[[6e666,0],[1,0],[0,1]]]}"); },
+                 "not valid GeoJSON");
+  expect_invalid([&] { read_polygon_domain(test_data + "/bad/number_overflow.geojson"); }, "number overflow");
+  // nesting deep enough to overflow the stack of the recursive reader
+  std::string deep = "{\"type\":\"Polygon\",\"coordinates\":[[[0,0],[1,0],[0,1]]]}";
+  for (int k = 0; k < 40; ++k) deep = "{\"type\":\"GeometryCollection\",\"geometries\":[" + deep + "]}";
+  expect_invalid([&] { parse_geojson(deep); }, "nested more than 32 deep");
+}
+
 TEST(GeographicInput, AntimeridianIsUnwrapped)
 {
   // 0.0031 degrees of longitude across +-180 at latitude -16.8 (about 330 m by 220 m).

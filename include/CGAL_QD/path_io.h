@@ -339,7 +339,7 @@ inline Coverage_path read_geojson(std::istream& is, const Path_read_options& opt
   nlohmann::json j;
   try {
     j = nlohmann::json::parse(text);
-  } catch (const nlohmann::json::parse_error& e) {
+  } catch (const nlohmann::json::exception& e) { // parse_error, or out_of_range for a number beyond double
     throw invalid_input(name + " is not valid JSON: " + e.what());
   }
   Coverage_path path;

@@ -313,7 +313,8 @@ inline Raw_polygon read_geojson_raw(const std::string& text)
   nlohmann::json j;
   try {
     j = nlohmann::json::parse(text);
-  } catch (const nlohmann::json::parse_error& e) {
+  } catch (const nlohmann::json::exception& e) {
+    // parse_error, and out_of_range for a number beyond double (found by fuzz_geojson: "6e666")
     throw invalid_input(std::string("not valid GeoJSON (JSON syntax error): ") + e.what());
   }
   if (!j.is_object() || !j.contains("type") || !j["type"].is_string())
@@ -407,8 +408,9 @@ inline Raw_polygon read_cgal_text_raw(const std::string& text)
     bool present = false;
     const std::size_t n = read_count("the vertex count of the " + name, false, present);
     // A count far beyond what the file can hold is garbage, not a reason to allocate
-    // or loop: every vertex takes two numbers of at least two bytes each.
-    if (count_exceeds(n, 4, text.size() - (std::min)(pos, text.size())))
+    // or loop. (Every vertex takes at least 4 bytes; a count up to the file size is
+    // left to the loop, which names the vertex where a truncated file ends.)
+    if (count_exceeds(n, 1, text.size() - (std::min)(pos, text.size())))
       fail("the " + name + " claims " + std::to_string(n) + " vertices, more than the " +
                std::to_string(text.size()) + " bytes of the file can hold",
            std::to_string(n));
@@ -432,8 +434,7 @@ inline Raw_polygon read_cgal_text_raw(const std::string& text)
     rings.push_back(read_ring(prefix + "outer ring"));
     bool present = false;
     const std::size_t holes = read_count("the number of holes", true, present);
-    // each hole takes at least a count and three vertices
-    if (count_exceeds(holes, 8, text.size() - (std::min)(pos, text.size())))
+    if (count_exceeds(holes, 1, text.size() - (std::min)(pos, text.size())))
       fail("the polygon claims " + std::to_string(holes) + " holes, more than the " + std::to_string(text.size()) +
                " bytes of the file can hold",
            std::to_string(holes));
