@@ -92,6 +92,7 @@ list(APPEND cases
   "info|${DATA}/bad/two_polygons.dat|holds 2 polygons|2"
   "info|${DATA}/bad/number_overflow.geojson|number overflow|2"
   "info|${DATA}/bad/property_before_element.ply|before any element|2"
+  "info|${DATA}/bad/integer_coordinate.ply|CGAL reads it only as float or double|2"
   "plan|${DATA}/bad/spike.off|times longer than its median edge|2|--radius|0.05")
 
 # domains too small to represent, or too small for their distance from the origin

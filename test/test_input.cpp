@@ -232,6 +232,9 @@ TEST(BadInput, AbsurdHeaderCountsAreRefusedAtOnce) {
   EXPECT_NE(expect_refused(write_temp("bigface.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n1000000000 0 1 2\n"))
                 .find("a face claims 1000000000 vertices"),
             std::string::npos);
+  // ... and dereferences a null pointer on a vertex coordinate that is not float or double.
+  EXPECT_NE(expect_refused(data("bad/integer_coordinate.ply")).find("property 'y' of element 'vertex' has type 'uint8'"),
+            std::string::npos);
   // An honest header passes the check.
   Surface_mesh m;
   read_triangle_mesh(write_temp("ok.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n"), m);

@@ -171,6 +171,20 @@ inline void check_ply_counts(const std::string& text, const std::string& name)
         throw invalid_input("'" + name + "': the PLY header has a property (line " + std::to_string(line_number) +
                             ") before any element");
       ++elements.back().properties;
+      // CGAL reads these properties through a cast to the type it expects and
+      // dereferences the null result of a wrong type (found by fuzz_mesh).
+      std::string type, prop;
+      if (!sc.next(type) || !sc.next(prop)) continue;
+      const std::string& element = elements.back().name;
+      auto refuse = [&](const char* wanted) {
+        throw invalid_input("'" + name + "': the PLY property '" + prop + "' of element '" + element + "' has type '" +
+                            type + "'; CGAL reads it only as " + wanted);
+      };
+      const bool real = type == "float" || type == "float32" || type == "double" || type == "float64";
+      const bool uint = type == "uint" || type == "uint32";
+      if ((element == "vertex" || element == "vertices") && (prop == "x" || prop == "y" || prop == "z") && !real)
+        refuse("float or double");
+      if (element == "halfedge" && (prop == "source" || prop == "target") && !uint) refuse("uint");
     }
   }
   if (body_start == std::string::npos) return; // no end_header: CGAL reports the file as unreadable
