@@ -76,7 +76,7 @@ struct Coverage_options {
   std::size_t robots = 1;   ///< split the path into this many contiguous parts of nearly equal length
   std::size_t max_lanes = 200000; ///< bound on the total number of lanes
   Lane_direction lane_direction = Lane_direction::automatic; ///< strips only; rings and cylinders keep closed leaves
-  Lane_density lane_density = Lane_density::need; ///< guaranteed mode, open lanes; step mode keeps whole leaves
+  Lane_density lane_density = Lane_density::need; ///< guaranteed mode, open lanes of planar domains; step mode and surfaces keep whole leaves
 };
 
 struct Cell_plan {
@@ -604,7 +604,10 @@ Coverage_plan plan_coverage_path_with(const Surface_decomposition<TriangleMesh>&
     for (std::size_t k = 0; k < raw.size(); ++k)
       if (raw[k].points.size() >= 2) spans[k] = {{0, raw[k].points.size() - 1}};
     const bool open = std::none_of(raw.begin(), raw.begin() + main_lanes, [](const Lane& l) { return l.closed; });
-    if (opt.lane_density != Lane_density::need || opt.step > 0 || !open || main_lanes < 3) return spans;
+    // Planar domains only for now: on curved surfaces the routed hop from a lane end
+    // inside the cell to a mesh vertex came within 0.989 of the clearance (shark),
+    // where straight planar moves keep it.
+    if (opt.lane_density != Lane_density::need || opt.step > 0 || !open || main_lanes < 3 || !planar) return spans;
     std::vector<std::vector<Vec3>> pts;
     for (std::size_t k = 0; k < main_lanes; ++k) pts.push_back(raw[k].points);
     std::vector<Vec3> checks;
@@ -774,8 +777,20 @@ Coverage_plan plan_coverage_path_with(const Surface_decomposition<TriangleMesh>&
     for (const Vec3& m : mid) { if (!segment_ok(prev, m)) return false; prev = m; }
     return segment_ok(prev, q);
   };
+  // The face that holds p: f or one around its corners. A lane's cut point at the
+  // clearance carries the face of its outer neighbour, which need not hold it; routes
+  // start and end at corners of the holding face so that every step stays in a face.
+  auto holding_face = [&](int f, const Vec3& p) {
+    if (point_in_face(A, f, p)) return f;
+    for (int k = 0; k < 3; ++k)
+      for (int g : A.vertex_faces[A.corner[f][k]])
+        if (point_in_face(A, g, p)) return g;
+    return f;
+  };
   auto connect = [&](const Vec3& to, int to_face, Path_tag tag) {
     if (here_face < 0) return;
+    here_face = holding_face(here_face, here);
+    to_face = holding_face(to_face, to);
     retag_last(tag);
     const Curve_location a = curves.locate(here_face, here), b = curves.locate(to_face, to);
     double along = 1e300;
@@ -842,6 +857,10 @@ Coverage_plan plan_coverage_path_with(const Surface_decomposition<TriangleMesh>&
         if (visible(i, m)) { good = m; crossings = trial; }
         else bad = m;
       }
+      // Not even the next point is visible (a start off the route's first vertex, on
+      // the clearance curve): look farther, as far as 64 points, nearest last.
+      for (std::size_t j = std::min(last, i + 64); good == i && j > i + 1; --j)
+        if (visible(i, j)) { good = j; crossings = trial; }
       const std::size_t next = good > i ? good : i + 1; // neighbours on the route share a face
       if (good > i)
         for (const Vec3& x : crossings) emit(x, tag);
