@@ -171,6 +171,11 @@ int main(int argc, char** argv) {
   plan->add_option("--lane-density", density, "need: partial lanes where the leaves of a strip converge (a lane is "
                                               "kept where its neighbours leave a gap above 2 R); full: whole leaves")
       ->check(CLI::IsMember({"need", "full"}));
+  std::string island_text = "auto";
+  plan->add_option("--island-size", island_text, "polygon domains: holes at most this wide (input units, metres for "
+                                                 "lon/lat) are islands that the lanes are cut by and the path goes "
+                                                 "round, instead of shaping the lanes; auto: a tenth of the outer "
+                                                 "ring's diameter; 0: none");
   plan->add_option("--method", method, "qd (quadratic differential) or boustrophedon (baseline, polygons only)")
       ->check(CLI::IsMember({"qd", "boustrophedon"}));
   plan->add_option("-o,--output", output, "path file: .csv, .geojson (input coordinates), .obj");
@@ -193,6 +198,11 @@ int main(int argc, char** argv) {
                             : lanes == "vertical" ? CGAL_QD::Lane_direction::vertical
                                                   : CGAL_QD::Lane_direction::automatic;
       copt.lane_density = density == "full" ? CGAL_QD::Lane_density::full : CGAL_QD::Lane_density::need;
+      if (island_text != "auto") {
+        in_opt.island_size = parse_number(island_text, "--island-size");
+        if (!(in_opt.island_size >= 0) || !std::isfinite(in_opt.island_size))
+          throw CGAL_QD::invalid_argument("--island-size must be a finite number >= 0 (0: no islands) or auto");
+      }
       if (method == "boustrophedon")
         return run_plan_boustrophedon(input, in_opt, copt.radius, copt.clearance, output, svg, report, check);
       return run_plan_qd(input, in_opt, copt, output, svg, report, check);

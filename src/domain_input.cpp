@@ -28,13 +28,9 @@ CGAL_QD::Polygon_read_options polygon_read_options(const Input_options& opt) {
   return ro;
 }
 
-Loaded_domain load_domain(const std::string& path, const Input_options& opt) {
-  Loaded_domain d;
-  if (CGAL_QD::is_mesh_file(path)) {
-    CGAL_QD::read_triangle_mesh(path, d.mesh);
-    return d;
-  }
-  CGAL_QD::Polygon_domain poly = CGAL_QD::read_polygon_domain(path, polygon_read_options(opt));
+CGAL_QD::Surface_mesh mesh_polygon_input(const CGAL_QD::Polygon_domain& poly, const Input_options& opt,
+                                         const std::string& path,
+                                         const std::vector<std::vector<CGAL_QD::Point_2>>& constraint_rings) {
   CGAL_QD::Polygon_meshing_options mo;
   mo.target_faces = opt.target_faces;
   // Meshed at the normalized scale too (power of two: the mesh scaled back is
@@ -48,15 +44,32 @@ Loaded_domain load_domain(const std::string& path, const Input_options& opt) {
   scaled.outer = poly.outer;
   scaled.holes = poly.holes;
   apply_normalization(n, scaled);
+  for (auto ring : constraint_rings) {
+    for (auto& p : ring) p = CGAL_QD::Point_2(n.to_internal(p.x()), n.to_internal(p.y()));
+    mo.constraint_rings.push_back(std::move(ring));
+  }
   mo.max_edge = n.to_internal(opt.max_edge);
-  CGAL_QD::mesh_polygon_domain(scaled, d.mesh, mo);
-  for (auto v : d.mesh.vertices()) d.mesh.point(v) = n.to_input(d.mesh.point(v));
+  CGAL_QD::Surface_mesh mesh;
+  CGAL_QD::mesh_polygon_domain(scaled, mesh, mo);
+  for (auto v : mesh.vertices()) mesh.point(v) = n.to_input(mesh.point(v));
+  return mesh;
+}
+
+Loaded_domain load_domain(const std::string& path, const Input_options& opt) {
+  Loaded_domain d;
+  if (CGAL_QD::is_mesh_file(path)) {
+    CGAL_QD::read_triangle_mesh(path, d.mesh);
+    return d;
+  }
+  CGAL_QD::Polygon_domain poly = CGAL_QD::read_polygon_domain(path, polygon_read_options(opt));
+  d.mesh = mesh_polygon_input(poly, opt, path);
   d.from_polygon = true;
   if (poly.projection) {
     d.geographic = true;
     d.projection = poly.projection->description();
     d.polygon_projection = std::make_shared<CGAL_QD::Geographic_projection>(*poly.projection);
   }
+  d.polygon = std::move(poly);
   return d;
 }
 

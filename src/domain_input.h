@@ -23,6 +23,9 @@ struct Input_options {
   std::string geographic = "auto"; // auto | yes | no
   double max_edge = 0;             // 0: automatic
   std::size_t target_faces = 20000;
+  /// plan, polygon domains: holes at most this wide become islands; negative: a
+  /// tenth of the outer ring's diameter; 0: none
+  double island_size = -1;
 };
 
 /// A domain ready for the pipeline: the triangle mesh and, for planar inputs,
@@ -33,9 +36,16 @@ struct Loaded_domain {
   bool geographic = false;
   std::string projection; // description of the lon/lat -> metres transform, if any
   std::shared_ptr<CGAL_QD::Geographic_projection> polygon_projection; // to write outputs back in lon/lat
+  std::optional<CGAL_QD::Polygon_domain> polygon; // planar inputs: the domain, in the mesh's coordinates
 };
 
 Loaded_domain load_domain(const std::string& path, const Input_options& opt);
+
+/// The mesh of a polygon domain read from `path`, meshed with `opt` at the
+/// normalized scale and scaled back; `constraint_rings` (islands) are meshed through.
+CGAL_QD::Surface_mesh mesh_polygon_input(const CGAL_QD::Polygon_domain& poly, const Input_options& opt,
+                                         const std::string& path,
+                                         const std::vector<std::vector<CGAL_QD::Point_2>>& constraint_rings = {});
 
 /// A rescaling of the domain by a power of two (exact in floating point, so it
 /// changes no digit of the geometry) for the computation, and back for every

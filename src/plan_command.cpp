@@ -6,6 +6,7 @@
 #include <CGAL_QD/coverage_measures.h>
 #include <CGAL_QD/coverage_path.h>
 #include <CGAL_QD/decompose_surface.h>
+#include <CGAL_QD/islands.h>
 #include <CGAL_QD/path_io.h>
 #include <CGAL_QD/plan_svg.h>
 #include <CGAL_QD/report_json.h>
@@ -41,19 +42,36 @@ int run_plan_qd(const std::string& input, const Input_options& in_opt, const CGA
   auto t0 = std::chrono::steady_clock::now();
   Loaded_domain d = load_domain(input, in_opt);
   check_tool_fits(d.mesh, opt.radius, opt.clearance);
+  // Small holes become islands: the decomposition runs on the domain with them
+  // meshed through, the path goes round them, the measures are taken on the domain.
+  CGAL_QD::Island_split islands;
+  double island_size = 0;
+  CGAL_QD::Surface_mesh filled;
+  if (d.polygon && in_opt.island_size != 0) {
+    island_size = in_opt.island_size < 0 ? 0.1 * CGAL_QD::outer_diameter(*d.polygon) : in_opt.island_size;
+    islands = CGAL_QD::split_islands(*d.polygon, island_size);
+    if (!islands.islands.empty()) filled = mesh_polygon_input(islands.domain, in_opt, input, islands.islands);
+  }
+  const bool has_islands = !islands.islands.empty();
   auto t_read = std::chrono::steady_clock::now();
   // The computation runs on the domain scaled by a power of two (see Normalization);
   // `iopt` holds the tool in those units, every output is scaled back.
   const Normalization n = normalization_for(d.mesh, input);
   apply_normalization(n, d.mesh);
+  if (has_islands) apply_normalization(n, filled);
+  const CGAL_QD::Surface_mesh& decomposed = has_islands ? filled : d.mesh;
   CGAL_QD::Coverage_options iopt = opt;
+  for (auto ring : islands.islands) {
+    for (auto& p : ring) p = CGAL_QD::Point_2(n.to_internal(p.x()), n.to_internal(p.y()));
+    iopt.islands.push_back(std::move(ring));
+  }
   iopt.radius = n.to_internal(opt.radius);
   if (opt.clearance >= 0) iopt.clearance = n.to_internal(opt.clearance);
   iopt.step = n.to_internal(opt.step);
   CGAL_QD::Decomposition_options dopt;
   dopt.progress = [](const std::string& stage) { std::cerr << "cgal_qd: " << stage << "\n"; };
   const auto t_decompose = std::chrono::steady_clock::now();
-  auto S = CGAL_QD::decompose_surface(d.mesh, dopt);
+  auto S = CGAL_QD::decompose_surface(decomposed, dopt);
   std::cerr << "cgal_qd: lanes and tour\n";
   auto t1 = std::chrono::steady_clock::now();
   CGAL_QD::Coverage_plan plan = CGAL_QD::plan_coverage_path(S, iopt);
@@ -71,7 +89,7 @@ int run_plan_qd(const std::string& input, const Input_options& in_opt, const CGA
   // the picture is drawn on the normalized domain: the same drawing, only its
   // coordinate system differs by the power of two
   if (!svg.empty()) CGAL_QD::write_plan_svg(tmp.svg, S, plan, iopt.radius);
-  nlohmann::json j = analysis_json(d.mesh, S);
+  nlohmann::json j = analysis_json(decomposed, S);
   denormalize_report(j, n);
   denormalize_measures(M, n);
   if (point_check) denormalize_point_coverage(*point_check, n);
@@ -95,6 +113,14 @@ int run_plan_qd(const std::string& input, const Input_options& in_opt, const CGA
   if (opt.step > 0) j["step"] = opt.step;
   j["lane_direction"] = plan.lane_direction;
   j["lane_density"] = opt.lane_density == CGAL_QD::Lane_density::need ? "need" : "full";
+  if (d.polygon) {
+    nlohmann::json isl = nlohmann::json::array();
+    for (std::size_t k = 0; k < islands.islands.size(); ++k)
+      isl.push_back({{"hole", islands.island_hole[k] + 1}, {"diameter", islands.island_diameter[k]}});
+    j["islands"] = {{"size", island_size}, {"islands", isl},
+                    {"why", "holes at most `size` across are islands: the decomposition ignores them, the path goes "
+                            "round them (hole numbers are 1-based, in file order)"}};
+  }
   nlohmann::json cells = nlohmann::json::array();
   for (std::size_t i = 0; i < plan.cells.size(); ++i)
     cells.push_back({{"lanes", plan.cells[i].lanes}, {"visits", plan.cells[i].visits},
@@ -123,6 +149,7 @@ int run_plan_qd(const std::string& input, const Input_options& in_opt, const CGA
   j["timings"]["measure"] = std::chrono::duration<double>(t3 - t2).count();
   j["timings"]["total"] = std::chrono::duration<double>(t3 - t0).count();
   if (!report_file.empty()) write_json_report(tmp.report, report_file, j);
+  if (has_islands) std::cout << islands.islands.size() << " of " << d.polygon->holes.size() << " holes are islands (at most " << island_size << " across); ";
   std::cout << S.zeros.zeros.size() << " zeros, " << S.cells.cells.size() << " cells, " << plan.lanes << " lanes; path "
             << M.length << " long (" << M.length_ratio << " x the lower bound A/2delta), " << M.turns << " turns; coverage "
             << 100 * M.coverage_rate << " %, overlap " << 100 * M.overlap_rate << " %\n";

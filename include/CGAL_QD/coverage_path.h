@@ -40,6 +40,7 @@
 #include <CGAL_QD/euler_tour.h>
 #include <CGAL_QD/exceptions.h>
 #include <CGAL_QD/internal/clearance_curves.h>
+#include <CGAL_QD/internal/free_space.h>
 #include <CGAL_QD/internal/lane_density.h>
 #include <CGAL_QD/internal/level_set_tracer.h>
 #include <CGAL_QD/internal/path_routing.h>
@@ -77,6 +78,11 @@ struct Coverage_options {
   std::size_t max_lanes = 200000; ///< bound on the total number of lanes
   Lane_direction lane_direction = Lane_direction::automatic; ///< strips only; rings and cylinders keep closed leaves
   Lane_density lane_density = Lane_density::need; ///< guaranteed mode, open lanes of planar domains; step mode and surfaces keep whole leaves
+  /// Planar domains: obstacles that were meshed through (see `split_islands()`),
+  /// each a simple polygon in the xy plane. The decomposition ignores them; the
+  /// path goes round them: lanes are cut at their clearance curves, turns and
+  /// transfers keep the clearance from them, and each gets a perimeter pass.
+  std::vector<std::vector<Point_2>> islands;
 };
 
 struct Cell_plan {
@@ -103,6 +109,10 @@ struct Coverage_plan {
   /// to (0 or 1, the two interlaced passes), or -1 for turns, transfers, perimeter
   /// passes and cells swept once. Same length as `path.points`.
   std::vector<int> segment_pass;
+  std::size_t islands = 0; ///< islands the path went round (`Coverage_options::islands`)
+  /// The mesh the path runs in: the decomposed mesh without the faces inside the
+  /// islands (the decomposed mesh itself when there are none). Pictures draw it.
+  std::shared_ptr<const internal::Mesh_arrays> free_space;
 };
 
 #ifndef DBGW
@@ -400,11 +410,21 @@ inline Transversal as_guide(const Mesh_arrays& A, const Lane& leaf) {
 /// the lane, each cut where the lane crosses the clearance (so it ends on a clearance
 /// curve). A closed lane that keeps it everywhere stays one closed run; one that dips
 /// below it is opened at a dip and cut like an open lane.
-inline std::vector<Lane> trim_to_clearance(const Lane& lane, const Boundary_distance& dist, double c) {
-  if (dist.empty() || lane.points.empty()) return {lane};
+///
+/// With islands (`free_face` maps the lane's faces into the free space, -1 inside an
+/// island) the distance counts as negative inside an island, so the lane is cut where
+/// it comes within c of the island from outside, and the runs' faces are those of the
+/// free space.
+inline std::vector<Lane> trim_to_clearance(const Lane& lane, const Boundary_distance& dist, double c,
+                                           const std::vector<int>* free_face = nullptr) {
+  if (lane.points.empty()) return {};
+  if (dist.empty()) return {lane};
   Lane L = lane;
   std::vector<double> d(L.points.size());
-  for (std::size_t i = 0; i < d.size(); ++i) d[i] = dist(L.points[i]);
+  for (std::size_t i = 0; i < d.size(); ++i) {
+    d[i] = dist(L.points[i]);
+    if (free_face && (*free_face)[L.faces[i]] < 0) d[i] = -d[i];
+  }
   const std::size_t lowest = std::min_element(d.begin(), d.end()) - d.begin();
   if (L.closed) {
     if (d[lowest] >= c) return {L};
@@ -434,6 +454,17 @@ inline std::vector<Lane> trim_to_clearance(const Lane& lane, const Boundary_dist
     }
     a = b;
   }
+  if (free_face)
+    for (Lane& run : runs) {
+      // the inner points keep the clearance, so they lie in free faces; a cut point
+      // may carry the island face of its outer neighbour: take its inner neighbour's
+      const std::size_t n = run.faces.size();
+      for (std::size_t i = 0; i < n; ++i) {
+        int g = (*free_face)[run.faces[i]];
+        if (g < 0) g = (*free_face)[run.faces[i == 0 ? std::min<std::size_t>(1, n - 1) : i - 1]];
+        run.faces[i] = g;
+      }
+    }
   return runs;
 }
 
@@ -504,8 +535,16 @@ Coverage_plan plan_coverage_path_with(const Surface_decomposition<TriangleMesh>&
                             "the boundary); remesh to edges of about radius / 2 first "
                             "(CGAL::Polygon_mesh_processing::isotropic_remeshing)");
   plan.spacing = opt.step > 0 ? "step" : "guaranteed";
-  Boundary_distance dist(A, std::max(c, delta) * 2 + A.mean_edge_length);
-  Mesh_router router(A, dist, c * (1 - 1e-9));
+  // Lanes are traced on the decomposed mesh A; the path runs in the free space P,
+  // which is A without its islands (the same mesh when there are none).
+  const Free_space free_space = make_free_space(S.mesh.arrays, opt.islands);
+  const Mesh_arrays& P = *free_space.arrays;
+  if (free_space.has_islands() && !S.topology.planar)
+    throw invalid_argument("islands are planar polygons: they apply to planar domains only");
+  plan.free_space = free_space.arrays;
+  plan.islands = opt.islands.size();
+  Boundary_distance dist(P, std::max(c, delta) * 2 + P.mean_edge_length);
+  Mesh_router router(P, dist, c * (1 - 1e-9));
   const bool planar = S.topology.planar;
   Lane_builder builder(S);
 
@@ -592,7 +631,8 @@ Coverage_plan plan_coverage_path_with(const Surface_decomposition<TriangleMesh>&
     for (int pi : S.cells.cells[ci].pieces) {
       const Vec3 p = S.cells.pieces[pi].centroid();
       const double d = to_lanes(p);
-      if (d > miss_distance && dist(p) > 0.5 * c) far.push_back({d, pi});
+      if (d > miss_distance && dist(p) > 0.5 * c && free_space.free_face[S.cells.pieces[pi].face] >= 0)
+        far.push_back({d, pi});
     }
     std::sort(far.rbegin(), far.rend());
     return far;
@@ -613,7 +653,7 @@ Coverage_plan plan_coverage_path_with(const Surface_decomposition<TriangleMesh>&
     std::vector<Vec3> checks;
     for (int pi : S.cells.cells[ci].pieces) {
       const Vec3 p = S.cells.pieces[pi].centroid();
-      if (dist(p) > 0.5 * c) checks.push_back(p);
+      if (dist(p) > 0.5 * c && free_space.free_face[S.cells.pieces[pi].face] >= 0) checks.push_back(p);
     }
     Lane_thinning_options to;
     to.target = target;
@@ -684,7 +724,8 @@ Coverage_plan plan_coverage_path_with(const Surface_decomposition<TriangleMesh>&
         part.closed = l.closed && a == 0 && b + 1 == l.points.size();
         kept_length += part.length();
         // the interpolated cut point may sit a hair inside
-        for (Lane& run : trim_to_clearance(part, dist, c * (1 + 1e-4))) runs.push_back(std::move(run));
+        for (Lane& run : trim_to_clearance(part, dist, c * (1 + 1e-4), &free_space.free_face))
+          if (std::find(run.faces.begin(), run.faces.end(), -1) == run.faces.end()) runs.push_back(std::move(run));
       }
       if (spans[k].size() != 1 || spans[k].front().first != 0 || spans[k].front().second + 1 != l.points.size())
         ++plan.cells[ci].partial_lanes;
@@ -752,8 +793,8 @@ Coverage_plan plan_coverage_path_with(const Surface_decomposition<TriangleMesh>&
   };
   // Lane ends lie on the clearance curves (up to the linear cut of trim_to_clearance);
   // a point this close to one is on it.
-  const Clearance_curves curves(A, dist, c);
-  const double on_curve = std::min(0.05 * c, 0.25 * A.mean_edge_length);
+  const Clearance_curves curves(P, dist, c);
+  const double on_curve = std::min(0.05 * c, 0.25 * P.mean_edge_length);
   std::vector<char> swept(curves.size(), 0);
   std::vector<Vec3> way;
   // Turns and transfers: along the clearance curve when both ends are on the same
@@ -781,10 +822,10 @@ Coverage_plan plan_coverage_path_with(const Surface_decomposition<TriangleMesh>&
   // clearance carries the face of its outer neighbour, which need not hold it; routes
   // start and end at corners of the holding face so that every step stays in a face.
   auto holding_face = [&](int f, const Vec3& p) {
-    if (point_in_face(A, f, p)) return f;
+    if (point_in_face(P, f, p)) return f;
     for (int k = 0; k < 3; ++k)
-      for (int g : A.vertex_faces[A.corner[f][k]])
-        if (point_in_face(A, g, p)) return g;
+      for (int g : P.vertex_faces[P.corner[f][k]])
+        if (point_in_face(P, g, p)) return g;
     return f;
   };
   auto connect = [&](const Vec3& to, int to_face, Path_tag tag) {
@@ -805,22 +846,22 @@ Coverage_plan plan_coverage_path_with(const Surface_decomposition<TriangleMesh>&
       // a straight move that keeps the clearance is the shortest route there is (and
       // saves a mesh search: partial lanes end inside the cell, away from the curves)
       way.clear();
-      if (walk_segment(A, here_face, here, to, way) && keeps_clearance(here, way, to)) {
+      if (walk_segment(P, here_face, here, to, way) && keeps_clearance(here, way, to)) {
         for (const Vec3& x : way) emit(x, tag);
         return;
       }
     }
     const std::vector<int> r = router.route(router.nearest_allowed_corner(here_face, here),
                                             router.nearest_allowed_corner(to_face, to));
-    double routed = r.empty() ? 1e300 : (A.position[r.front()] - here).norm() + (A.position[r.back()] - to).norm();
-    for (std::size_t i = 1; i < r.size(); ++i) routed += (A.position[r[i]] - A.position[r[i - 1]]).norm();
+    double routed = r.empty() ? 1e300 : (P.position[r.front()] - here).norm() + (P.position[r.back()] - to).norm();
+    for (std::size_t i = 1; i < r.size(); ++i) routed += (P.position[r[i]] - P.position[r[i - 1]]).norm();
     if (along < routed) {
       follow_curve(a, b, tag);
       return;
     }
     if (r.empty()) { plan.warnings.push_back("no route keeping the clearance; joined straight"); return; }
     if (!planar) {
-      for (int v : r) emit(A.position[v], tag);
+      for (int v : r) emit(P.position[v], tag);
       return;
     }
     // Planar: pull the route straight. From each point, the farthest later point of the
@@ -828,7 +869,7 @@ Coverage_plan plan_coverage_path_with(const Surface_decomposition<TriangleMesh>&
     // segment's edge crossings so that every point shares a face with the next.
     std::vector<Vec3> pts{here};
     std::vector<int> pf{here_face};
-    for (int v : r) { pts.push_back(A.position[v]); pf.push_back(A.vertex_faces[v].front()); }
+    for (int v : r) { pts.push_back(P.position[v]); pf.push_back(P.vertex_faces[v].front()); }
     pts.push_back(to);
     pf.push_back(to_face);
     std::vector<Vec3> crossings;
@@ -839,7 +880,7 @@ Coverage_plan plan_coverage_path_with(const Surface_decomposition<TriangleMesh>&
     std::vector<Vec3> trial;
     auto visible = [&](std::size_t i, std::size_t j) {
       trial.clear();
-      return walk_segment(A, pf[i], pts[i], pts[j], trial) && keeps_clearance(pts[i], trial, pts[j]);
+      return walk_segment(P, pf[i], pts[i], pts[j], trial) && keeps_clearance(pts[i], trial, pts[j]);
     };
     const std::size_t last = pts.size() - 1;
     for (std::size_t i = 0; i < last;) {

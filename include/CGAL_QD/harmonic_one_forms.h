@@ -30,6 +30,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numeric>
 #include <string>
 #include <vector>
@@ -48,6 +49,9 @@ struct Harmonic_one_forms {
   std::vector<std::vector<internal::Vec3>> face_gradient; ///< the constant covector of omega_k on each face
   Eigen::MatrixXd flux;            ///< exact forms: flux(k, m) of u_k through loop m (outward conormal)
   std::vector<std::array<int, 4>> disk_corners; ///< disk: the four corner vertices
+  /// disk, corners chosen automatically: the lane spread (`internal::lane_spread`)
+  /// of each candidate corner set tried; the one with the smallest is used
+  std::vector<double> disk_corner_spreads;
   std::vector<std::vector<int>> generator_loops; ///< closed: the 2g homology generators (vertex cycles)
   std::size_t negative_cotangent_edges = 0;
 
@@ -96,40 +100,133 @@ inline Eigen::VectorXd loop_fluxes(const Mesh_arrays& A, const Cotangent_weights
   return F;
 }
 
-/// Four corners of a disk's boundary: the four sharpest turns when the boundary has
-/// at least four clear corners (a rectangle keeps its corners), otherwise the
-/// points at quarter arc length.
-inline std::array<int, 4> disk_corners(const Mesh_arrays& A, const Array_loop& L) {
-  const int n = int(L.vertices.size());
-  if (n < 4) throw invalid_input("the disk's boundary has fewer than four vertices");
-  std::vector<double> turn(n, 0.0);
-  for (int i = 0; i < n; ++i) {
+/// Interior angle deviation |pi - angle| at every vertex of the loop.
+inline std::vector<double> loop_turns(const Mesh_arrays& A, const Array_loop& L) {
+  std::vector<double> turn(L.vertices.size(), 0.0);
+  for (std::size_t i = 0; i < L.vertices.size(); ++i) {
     // interior angle at the vertex = sum of the corner angles of its faces
-    int v = L.vertices[i];
+    const int v = L.vertices[i];
     double ang = 0;
     for (int f : A.vertex_faces[v]) ang += corner_angle(A, f, corner_of(A, f, v));
     turn[i] = std::abs(M_PI - ang);
   }
+  return turn;
+}
+
+/// The four sharpest turns of the loop, if it has four clear corners (above 20°).
+inline bool sharpest_four_corners(const Mesh_arrays& A, const Array_loop& L, std::array<int, 4>& pick) {
+  const int n = int(L.vertices.size());
+  const std::vector<double> turn = loop_turns(A, L);
   std::vector<int> idx(n);
   std::iota(idx.begin(), idx.end(), 0);
   std::partial_sort(idx.begin(), idx.begin() + 4, idx.end(), [&](int a, int b) { return turn[a] > turn[b]; });
+  if (turn[idx[3]] <= 20.0 * M_PI / 180.0) return false;
+  pick = {idx[0], idx[1], idx[2], idx[3]};
+  std::sort(pick.begin(), pick.end());
+  return true;
+}
+
+/// The loop vertices at quarter arc lengths.
+inline std::array<int, 4> quarter_arc_corners(const Mesh_arrays& A, const Array_loop& L) {
+  const int n = int(L.vertices.size());
+  std::vector<double> s(n + 1, 0.0);
+  for (int i = 0; i < n; ++i) s[i + 1] = s[i] + (A.position[L.vertices[(i + 1) % n]] - A.position[L.vertices[i]]).norm();
   std::array<int, 4> pick;
-  if (turn[idx[3]] > 20.0 * M_PI / 180.0) {
-    std::array<int, 4> p = {idx[0], idx[1], idx[2], idx[3]};
-    std::sort(p.begin(), p.end());
-    pick = p;
-  } else {
-    std::vector<double> s(n + 1, 0.0);
-    for (int i = 0; i < n; ++i)
-      s[i + 1] = s[i] + (A.position[L.vertices[(i + 1) % n]] - A.position[L.vertices[i]]).norm();
-    for (int q = 0; q < 4; ++q) {
-      double target = s[n] * q / 4.0;
-      pick[q] = int(std::lower_bound(s.begin(), s.end(), target) - s.begin()) % n;
+  for (int q = 0; q < 4; ++q) pick[q] = int(std::lower_bound(s.begin(), s.end(), s[n] * q / 4.0) - s.begin()) % n;
+  for (int q = 1; q < 4; ++q)
+    if (pick[q] <= pick[q - 1]) pick[q] = std::min(n - 4 + q, pick[q - 1] + 1);
+  return pick;
+}
+
+/// The loop vertices nearest to the corners of the smallest-area rectangle that
+/// encloses the loop (in its best-fitting plane): a field that is roughly a
+/// quadrilateral gets the rectangle map that is nearly affine on it, whatever the
+/// small turns of its outline. False if two corners fall on one vertex.
+inline bool enclosing_rectangle_corners(const Mesh_arrays& A, const Array_loop& L, std::array<int, 4>& pick) {
+  const int n = int(L.vertices.size());
+  Vec3 mean = Vec3::Zero();
+  for (int v : L.vertices) mean += A.position[v];
+  mean /= double(n);
+  Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
+  for (int v : L.vertices) cov += (A.position[v] - mean) * (A.position[v] - mean).transpose();
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(cov);
+  const Vec3 ax = es.eigenvectors().col(2), ay = es.eigenvectors().col(1); // the two largest spreads
+  std::vector<Eigen::Vector2d> q(n);
+  for (int i = 0; i < n; ++i) q[i] = {(A.position[L.vertices[i]] - mean).dot(ax), (A.position[L.vertices[i]] - mean).dot(ay)};
+  // The smallest enclosing rectangle has a side along an edge of the convex hull;
+  // every loop edge direction is a superset of those, and loops are short.
+  double best_area = std::numeric_limits<double>::infinity();
+  std::array<Eigen::Vector2d, 4> rect;
+  for (int i = 0; i < n; ++i) {
+    Eigen::Vector2d d = q[(i + 1) % n] - q[i];
+    if (d.norm() <= 0) continue;
+    d.normalize();
+    const Eigen::Vector2d e(-d.y(), d.x());
+    double lo0 = 1e300, hi0 = -1e300, lo1 = 1e300, hi1 = -1e300;
+    for (const auto& p : q) {
+      lo0 = std::min(lo0, p.dot(d)); hi0 = std::max(hi0, p.dot(d));
+      lo1 = std::min(lo1, p.dot(e)); hi1 = std::max(hi1, p.dot(e));
     }
-    for (int q = 1; q < 4; ++q)
-      if (pick[q] <= pick[q - 1]) pick[q] = std::min(n - 4 + q, pick[q - 1] + 1);
+    const double area = (hi0 - lo0) * (hi1 - lo1);
+    if (area < best_area) {
+      best_area = area;
+      rect = {lo0 * d + lo1 * e, hi0 * d + lo1 * e, hi0 * d + hi1 * e, lo0 * d + hi1 * e};
+    }
   }
-  return pick; // indices into L.vertices, increasing
+  if (!std::isfinite(best_area)) return false;
+  for (int c = 0; c < 4; ++c) {
+    int best = 0;
+    for (int i = 1; i < n; ++i)
+      if ((q[i] - rect[c]).squaredNorm() < (q[best] - rect[c]).squaredNorm()) best = i;
+    pick[c] = best;
+  }
+  std::sort(pick.begin(), pick.end());
+  return std::adjacent_find(pick.begin(), pick.end()) == pick.end();
+}
+
+/// The rectangle map's boundary data: u = 0 on the arc [c0, c1], 1 on [c2, c3]
+/// (fixed), zero Neumann data on the two other arcs.
+inline void rectangle_map_boundary(const Array_loop& L, const std::array<int, 4>& c, int nv, std::vector<char>& fixed,
+                                   std::vector<double>& val) {
+  val.assign(nv, 0.0);
+  for (int i = c[0]; i <= c[1]; ++i) fixed[L.vertices[i]] = 1;
+  for (int i = c[2]; i <= c[3]; ++i) { fixed[L.vertices[i]] = 1; val[L.vertices[i]] = 1.0; }
+}
+
+/// Candidate corner sets of a disk, each four increasing indices into L.vertices:
+/// the enclosing rectangle's, the four sharpest turns, the quarter arc lengths.
+inline std::vector<std::array<int, 4>> disk_corner_candidates(const Mesh_arrays& A, const Array_loop& L) {
+  if (L.vertices.size() < 4) throw invalid_input("the disk's boundary has fewer than four vertices");
+  std::vector<std::array<int, 4>> c;
+  std::array<int, 4> pick;
+  if (enclosing_rectangle_corners(A, L, pick)) c.push_back(pick);
+  if (sharpest_four_corners(A, L, pick)) c.push_back(pick);
+  c.push_back(quarter_arc_corners(A, L));
+  std::sort(c.begin(), c.end());
+  c.erase(std::unique(c.begin(), c.end()), c.end());
+  return c;
+}
+
+/// How unevenly the lanes of a rectangle map would be spaced: the ratio of the 90th
+/// to the 10th percentile (by area) of |grad u|. Lanes are level lines of u or of
+/// its conjugate, spaced as 1/|grad u|, so this is their convergence ratio away from
+/// the four corner singularities (conformal crowding in a lobe makes it huge).
+inline double lane_spread(const Mesh_arrays& A, const std::vector<double>& u) {
+  std::vector<std::pair<double, double>> g; // (|grad u|, area)
+  g.reserve(A.num_faces());
+  double total = 0;
+  for (int f = 0; f < A.num_faces(); ++f) {
+    g.push_back({A.gradient(f, {u[A.corner[f][0]], u[A.corner[f][1]], u[A.corner[f][2]]}).norm(), A.area[f]});
+    total += A.area[f];
+  }
+  std::sort(g.begin(), g.end());
+  double acc = 0, q10 = 0, q90 = 0;
+  for (const auto& [x, a] : g) {
+    if (acc < 0.1 * total) q10 = x;
+    if (acc < 0.9 * total) q90 = x;
+    acc += a;
+  }
+  return q10 > 0 ? q90 / q10 : std::numeric_limits<double>::infinity();
 }
 
 /// Tree-cotree (Eppstein): a BFS spanning tree of the vertices, a BFS spanning tree
@@ -298,12 +395,21 @@ Harmonic_one_forms compute_harmonic_one_forms(const internal::Mesh_arrays& A, lo
       if (!std::is_sorted(c.begin(), c.end()) || c[0] < 0 || c[3] >= int(L.vertices.size()))
         throw invalid_argument("disk corners must be four increasing indices into the boundary loop");
     } else {
-      c = disk_corners(A, L);
+      // the candidate whose lanes are most evenly spaced (one more solve each)
+      double best = std::numeric_limits<double>::infinity();
+      for (const std::array<int, 4>& cand : disk_corner_candidates(A, L)) {
+        std::vector<char> fx(nv, 0);
+        std::vector<double> val;
+        rectangle_map_boundary(L, cand, nv, fx, val);
+        Dirichlet_solver<SparseSolver> D(A, W, fx, solver);
+        const double spread = lane_spread(A, D.solve(val));
+        H.disk_corner_spreads.push_back(spread);
+        if (spread < best) { best = spread; c = cand; }
+      }
     }
     H.disk_corners.push_back({L.vertices[c[0]], L.vertices[c[1]], L.vertices[c[2]], L.vertices[c[3]]});
-    std::vector<double> val(nv, 0.0);
-    for (int i = c[0]; i <= c[1]; ++i) fixed[L.vertices[i]] = 1; // u = 0 on arc [c0, c1]
-    for (int i = c[2]; i <= c[3]; ++i) { fixed[L.vertices[i]] = 1; val[L.vertices[i]] = 1.0; }
+    std::vector<double> val;
+    rectangle_map_boundary(L, c, nv, fixed, val);
     boundary_values.push_back(val);
     H.form_loop.push_back(0);
   } else {

@@ -59,6 +59,10 @@ struct Polygon_meshing_options {
   /// centroid, then refine again" before the remaining ones are split without
   /// refinement (see `internal::refine_domain_cdt`). Typical domains need 1.
   std::size_t max_boundary_fix_rounds = 4;
+  /// Closed polylines inside the domain (each a simple ring, off the boundary and
+  /// off each other) whose edges become edges of the mesh, with their insides
+  /// meshed: the islands of `split_islands()`. They are not validated beyond that.
+  std::vector<std::vector<Point_2>> constraint_rings;
 };
 
 namespace internal {
@@ -172,6 +176,7 @@ inline void refine_domain_cdt(const Polygon_domain& d, double max_edge, const Po
     insert_ring(d.holes[k]);
     seeds.push_back(interior_point(d.holes[k], k + 1));
   }
+  for (const auto& ring : opt.constraint_rings) insert_ring(ring);
   const Mesh_criteria criteria(opt.angle_bound, max_edge);
   // seeds_are_in_domain = false: the seeds mark the holes as outside.
   CGAL::refine_Delaunay_mesh_2(cdt, seeds.begin(), seeds.end(), criteria, false);

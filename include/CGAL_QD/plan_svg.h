@@ -389,7 +389,7 @@ template <class Mesh>
 void write_plan_svg(std::ostream& os, const Surface_decomposition<Mesh>& S, const Coverage_plan& plan, double radius,
                     const Plan_svg_options& opt = {}) {
   internal::Svg_content c;
-  c.A = &S.arrays();
+  c.A = plan.free_space ? plan.free_space.get() : &S.arrays(); // islands are holes of the picture
   c.cells = &S.cells;
   c.critical = &S.critical;
   c.zeros = &S.zeros;

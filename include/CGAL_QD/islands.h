@@ -1,0 +1,86 @@
+// Copyright (c) 2026 CGAL_QD contributors.
+// SPDX-License-Identifier: LGPL-3.0-or-later
+#ifndef CGAL_QD_ISLANDS_H
+#define CGAL_QD_ISLANDS_H
+
+/// \file islands.h
+/// Small obstacles as islands (DESIGN.md §3b, remedy 3).
+///
+/// With an SPD C every boundary loop of a planar domain is vertical, so the leaves
+/// end perpendicular on every hole: a 2 m pole draws a fan of leaves from the whole
+/// field, and the lanes pile into bundles where the leaves converge. An obstacle
+/// that is small against the field need not shape the foliation. `split_islands()`
+/// keeps the large holes as holes and returns the small ones as *islands*; the
+/// domain is then meshed with the islands meshed through (their outlines as
+/// constraint edges, `Polygon_meshing_options::constraint_rings`), decomposed as if
+/// they were not there, and planned with `Coverage_options::islands`: lanes are cut
+/// at the islands' clearance curves and the path goes round them, as field planners
+/// do with poles and trees.
+///
+/// \code
+/// Island_split split = split_islands(domain, 0.1 * outer_diameter(domain));
+/// Polygon_meshing_options mo;
+/// mo.constraint_rings = split.islands;
+/// Surface_mesh mesh = mesh_polygon_domain(split.domain, mo);
+/// auto S = decompose_surface(mesh);
+/// Coverage_options opt;
+/// opt.radius = 1.5;
+/// opt.islands = split.islands;
+/// Coverage_plan plan = plan_coverage_path(S, opt);
+/// \endcode
+
+#include <CGAL_QD/default_types.h>
+#include <CGAL_QD/exceptions.h>
+#include <CGAL_QD/polygon_domain.h>
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+namespace CGAL_QD {
+
+/// \brief A planar domain split into the holes that shape the foliation and the
+/// islands that the path goes round.
+struct Island_split {
+  Polygon_domain domain;                          ///< the outer ring and the holes kept as holes
+  std::vector<std::vector<Point_2>> islands;      ///< the small holes, as given
+  std::vector<std::size_t> island_hole;           ///< per island: its index among the input's holes
+  std::vector<double> island_diameter;            ///< per island: the largest distance between two of its vertices
+};
+
+/// The largest distance between two vertices of a ring.
+inline double ring_diameter(const std::vector<Point_2>& ring) {
+  double d2 = 0;
+  for (std::size_t i = 0; i < ring.size(); ++i)
+    for (std::size_t j = i + 1; j < ring.size(); ++j) d2 = std::max(d2, CGAL::to_double(CGAL::squared_distance(ring[i], ring[j])));
+  return std::sqrt(d2);
+}
+
+/// The diameter of the outer ring of `domain`.
+inline double outer_diameter(const Polygon_domain& domain) { return ring_diameter(domain.outer); }
+
+/// \brief Splits the holes of `domain` by size: holes whose diameter is at most
+/// `max_island_diameter` become islands, the others stay holes. 0 keeps every hole.
+inline Island_split split_islands(const Polygon_domain& domain, double max_island_diameter) {
+  if (!(max_island_diameter >= 0) || !std::isfinite(max_island_diameter))
+    throw invalid_argument("the island size must be a finite number >= 0 (got " + std::to_string(max_island_diameter) +
+                           ")");
+  Island_split s;
+  s.domain.outer = domain.outer;
+  s.domain.projection = domain.projection;
+  for (std::size_t k = 0; k < domain.holes.size(); ++k) {
+    const double d = ring_diameter(domain.holes[k]);
+    if (max_island_diameter > 0 && d <= max_island_diameter) {
+      s.islands.push_back(domain.holes[k]);
+      s.island_hole.push_back(k);
+      s.island_diameter.push_back(d);
+    } else {
+      s.domain.holes.push_back(domain.holes[k]);
+    }
+  }
+  return s;
+}
+
+} // namespace CGAL_QD
+
+#endif // CGAL_QD_ISLANDS_H
