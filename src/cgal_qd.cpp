@@ -176,6 +176,9 @@ int main(int argc, char** argv) {
                                                  "lon/lat) are islands that the lanes are cut by and the path goes "
                                                  "round, instead of shaping the lanes; auto: a tenth of the outer "
                                                  "ring's diameter; 0: none");
+  bool no_remesh = false;
+  plan->add_flag("--no-remesh", no_remesh, "polygon domains: mesh uniformly (--max-edge, --target-faces) instead of "
+                                          "from the tool (edges of R/2 near the boundary, graded coarser inside)");
   plan->add_option("--method", method, "qd (quadratic differential) or boustrophedon (baseline, polygons only)")
       ->check(CLI::IsMember({"qd", "boustrophedon"}));
   plan->add_option("-o,--output", output, "path file: .csv, .geojson (input coordinates), .obj");
@@ -198,6 +201,7 @@ int main(int argc, char** argv) {
                             : lanes == "vertical" ? CGAL_QD::Lane_direction::vertical
                                                   : CGAL_QD::Lane_direction::automatic;
       copt.lane_density = density == "full" ? CGAL_QD::Lane_density::full : CGAL_QD::Lane_density::need;
+      if (!no_remesh) in_opt.tool_radius = copt.radius;
       if (island_text != "auto") {
         in_opt.island_size = parse_number(island_text, "--island-size");
         if (!(in_opt.island_size >= 0) || !std::isfinite(in_opt.island_size))

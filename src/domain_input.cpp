@@ -49,6 +49,7 @@ CGAL_QD::Surface_mesh mesh_polygon_input(const CGAL_QD::Polygon_domain& poly, co
     mo.constraint_rings.push_back(std::move(ring));
   }
   mo.max_edge = n.to_internal(opt.max_edge);
+  mo.tool_radius = n.to_internal(opt.tool_radius);
   CGAL_QD::Surface_mesh mesh;
   CGAL_QD::mesh_polygon_domain(scaled, mesh, mo);
   for (auto v : mesh.vertices()) mesh.point(v) = n.to_input(mesh.point(v));

@@ -26,6 +26,9 @@ struct Input_options {
   /// plan, polygon domains: holes at most this wide become islands; negative: a
   /// tenth of the outer ring's diameter; 0: none
   double island_size = -1;
+  /// polygon domains: > 0, mesh for a tool of this radius (edges of radius / 2 near
+  /// the boundary, graded coarser inside; Polygon_meshing_options::tool_radius)
+  double tool_radius = 0;
 };
 
 /// A domain ready for the pipeline: the triangle mesh and, for planar inputs,

@@ -133,7 +133,9 @@ int run_plan_qd(const std::string& input, const Input_options& in_opt, const CGA
   j["tour"] = nlohmann::json::array();
   for (const auto& s : plan.tour) j["tour"].push_back({{"cell", s.cell}, {"from_zero", s.from}, {"to_zero", s.to}, {"pass", s.pass}});
   j["path"] = {{"length", M.length}, {"points", plan.path.points.size()}, {"turns", M.turns},
-               {"lanes", plan.lanes}, {"per_robot_lengths", M.robot_lengths}};
+               {"lanes", plan.lanes}, {"per_robot_lengths", M.robot_lengths},
+               {"narrow_passages", plan.narrow_passages},
+               {"narrow_passage_length", n.to_input(plan.narrow_passage_length)}};
   if (!out_path.empty()) j["path"]["file"] = out_path;
   j["measures"] = CGAL_QD::to_json(M);
   if (point_check) {

@@ -195,6 +195,48 @@ TEST(HarmonicForms, DiskGetsRectangleMapWithFourCorners) {
   EXPECT_LT(gmax / gmin, 1.0 + 1e-6);
 }
 
+// A field outline is rarely a clean quadrilateral. A 40 x 10 strip with rounded
+// corners (turns of 11 degrees) and zigzag sides (turns of 28 degrees every unit) has
+// dozens of turns sharper than its corners, so "the four sharpest turns" would put
+// all four rectangle corners on one side. The corners are chosen among candidate sets
+// by how evenly the lanes would be spaced: the enclosing rectangle's corners win, and
+// the rectangle map is then nearly affine (|grad u| varies little).
+TEST(HarmonicForms, DiskCornersGiveEvenLanesOnAJaggedStrip) {
+  Polygon_domain d;
+  const double L = 40, W = 10, a = 0.25;
+  auto arc = [&](double cx, double cy, double from_deg) {
+    for (int k = 0; k < 8; ++k) {
+      const double t = (from_deg + 90.0 * k / 8) * M_PI / 180;
+      d.outer.push_back(Point_2(cx + std::cos(t), cy + std::sin(t)));
+    }
+  };
+  for (int i = 1; i <= 38; ++i) d.outer.push_back(Point_2(i, (i % 2) * a));
+  arc(L - 1, 1, -90);
+  for (int i = 1; i <= 8; ++i) d.outer.push_back(Point_2(L, i));
+  arc(L - 1, W - 1, 0);
+  for (int i = 1; i <= 38; ++i) d.outer.push_back(Point_2(L - i, W - (i % 2) * a));
+  arc(1, W - 1, 90);
+  for (int i = 1; i <= 8; ++i) d.outer.push_back(Point_2(0, W - i));
+  arc(1, 1, 180);
+  Polygon_meshing_options mo;
+  mo.target_faces = 6000;
+  Surface_mesh m = mesh_polygon_domain(d, mo);
+  auto M = indexed(m);
+  Harmonic_one_forms H = compute_harmonic_one_forms(M.A(), 0);
+  ASSERT_EQ(H.kind, One_form_kind::disk_rectangle);
+  ASSERT_GE(H.disk_corner_spreads.size(), 2u); // the rectangle's and another candidate were compared
+  const double chosen = internal::lane_spread(M.A(), H.potential[0]);
+  for (double s : H.disk_corner_spreads) EXPECT_LE(chosen, s * (1 + 1e-9));
+  EXPECT_LT(chosen, 1.6);
+  for (int v : H.disk_corners[0]) {
+    const internal::Vec3& p = M.A().position[v];
+    double nearest = 1e300;
+    for (auto [x, y] : std::vector<std::pair<double, double>>{{0, 0}, {L, 0}, {L, W}, {0, W}})
+      nearest = std::min(nearest, std::hypot(p.x() - x, p.y() - y));
+    EXPECT_LT(nearest, 1.0) << "corner vertex at " << p.transpose();
+  }
+}
+
 TEST(HarmonicForms, SameOnPolyhedron) {
   using Polyhedron = CGAL::Polyhedron_3<Kernel>;
   Polyhedron p;

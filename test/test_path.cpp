@@ -4,10 +4,12 @@
 #include <CGAL_QD/decompose_surface.h>
 #include <CGAL_QD/default_types.h>
 #include <CGAL_QD/euler_tour.h>
+#include <CGAL_QD/islands.h>
 #include <CGAL_QD/mesh_io.h>
 #include <CGAL_QD/mesh_polygon_domain.h>
 #include <CGAL_QD/path_io.h>
 #include <CGAL_QD/point_coverage.h>
+#include <CGAL_QD/polygon_domain.h>
 #include <CGAL_QD/synthetic_domains.h>
 
 #include <CGAL/AABB_face_graph_triangle_primitive.h>
@@ -146,15 +148,19 @@ void expect_steps_on_adjacent_faces(const Mesh& m, const Coverage_path& path, co
 }
 
 // Plans, measures and checks what must hold on every domain.
+// With islands, `decomposed` is the domain with the islands meshed through and `m`
+// the domain itself; otherwise both are the same mesh.
 template <class Mesh>
 Coverage_measures plan_and_check(const Mesh& m, double radius, Expectation e, const char* name,
                                  Lane_direction direction = Lane_direction::automatic,
-                                 Lane_density density = Lane_density::need) {
-  auto S = decompose_surface(m);
+                                 Lane_density density = Lane_density::need, const Mesh* decomposed = nullptr,
+                                 const std::vector<std::vector<Point_2>>& islands = {}) {
+  auto S = decompose_surface(decomposed ? *decomposed : m);
   Coverage_options o;
   o.radius = radius;
   o.lane_direction = direction;
   o.lane_density = density;
+  o.islands = islands;
   Coverage_plan P = plan_coverage_path(S, o);
   EXPECT_GT(P.path.points.size(), 10u) << name;
   EXPECT_EQ(P.path.robot_count(), 1u) << name;
@@ -259,6 +265,53 @@ TEST(CoveragePath, LaneDirections) {
   const Coverage_plan A = plan_coverage_path(S, o);
   EXPECT_EQ(A.lane_direction, "mixed");
   EXPECT_LT(measure_coverage(f, A.path, 0.15).turns, 0.8 * measure_coverage(f, H.path, 0.15).turns);
+}
+
+// The domain without the faces inside the islands: the same triangulation as the
+// decomposed mesh, so that the path's steps can be checked face by face.
+Surface_mesh without_islands(const Surface_mesh& filled, const std::vector<std::vector<Point_2>>& islands) {
+  std::vector<Point_3> points(filled.points().begin(), filled.points().end());
+  std::vector<std::array<std::size_t, 3>> triangles;
+  for (auto f : filled.faces()) {
+    std::array<std::size_t, 3> t;
+    int k = 0;
+    double x = 0, y = 0;
+    for (auto v : vertices_around_face(filled.halfedge(f), filled)) {
+      t[k++] = v.idx();
+      x += filled.point(v).x() / 3;
+      y += filled.point(v).y() / 3;
+    }
+    bool inside = false;
+    for (const auto& ring : islands)
+      inside = inside || CGAL::bounded_side_2(ring.begin(), ring.end(), Point_2(x, y), Kernel()) == CGAL::ON_BOUNDED_SIDE;
+    if (!inside) triangles.push_back(t);
+  }
+  Surface_mesh m;
+  CGAL::Polygon_mesh_processing::polygon_soup_to_polygon_mesh(points, triangles, m);
+  return m;
+}
+
+// Small obstacles as islands (DESIGN.md §3b, remedy 3) on the two real fields: the
+// obstacles no longer draw the leaves, the field is one disk whose rectangle-map
+// corners are chosen for even lanes, and the path goes round the islands. Every
+// guarantee of plan_and_check holds on the domain with its obstacles.
+TEST(CoveragePath, FieldsWithIslands) {
+  struct Case { const char* file; std::size_t islands; double max_ratio; };
+  for (const Case& c : {Case{"ee_field_103_obstacles.wkt", 3, 1.6}, Case{"nl_field_188_obstacles.wkt", 2, 2.2}}) {
+    const Polygon_domain d = read_polygon_domain(data(c.file));
+    const Island_split split = split_islands(d, 0.1 * outer_diameter(d));
+    ASSERT_EQ(split.islands.size(), c.islands) << c.file;
+    EXPECT_TRUE(split.domain.holes.empty()) << c.file;
+    Polygon_meshing_options mo;
+    mo.constraint_rings = split.islands;
+    mo.max_edge = 0.75; // half the tool radius
+    const Surface_mesh filled = mesh_polygon_domain(split.domain, mo);
+    const Surface_mesh m = without_islands(filled, split.islands);
+    ASSERT_EQ(compute_topology(m).holes(), c.islands) << c.file;
+    const auto M = plan_and_check(m, 1.5, {0.995, true}, c.file, Lane_direction::automatic, Lane_density::need, &filled,
+                                  split.islands);
+    EXPECT_LT(M.length_ratio, c.max_ratio) << c.file;
+  }
 }
 
 TEST(CoveragePath, FourHoleDomain) {

@@ -51,6 +51,7 @@
 #include <algorithm>
 #include <iostream>
 #include <cmath>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -110,6 +111,11 @@ struct Coverage_plan {
   /// passes and cells swept once. Same length as `path.points`.
   std::vector<int> segment_pass;
   std::size_t islands = 0; ///< islands the path went round (`Coverage_options::islands`)
+  /// Moves between parts of the free space that no route keeping the clearance joins
+  /// (necks narrower than twice the clearance), and their total length: they go
+  /// through the neck along its middle, inside the domain but closer than the clearance.
+  std::size_t narrow_passages = 0;
+  double narrow_passage_length = 0;
   /// The mesh the path runs in: the decomposed mesh without the faces inside the
   /// islands (the decomposed mesh itself when there are none). Pictures draw it.
   std::shared_ptr<const internal::Mesh_arrays> free_space;
@@ -528,12 +534,6 @@ Coverage_plan plan_coverage_path_with(const Surface_decomposition<TriangleMesh>&
   }
   if (delta > 0.5 * diag) throw invalid_argument("the tool radius is larger than the domain");
   Coverage_plan plan;
-  if (A.mean_edge_length > 0.5 * delta)
-    plan.warnings.push_back("the mesh's mean edge length (" + std::to_string(A.mean_edge_length) +
-                            ") is more than half the tool radius: the clearance curves and the lane spacing are "
-                            "not resolved (measured on such meshes: points missed, the path within 0.73 radius of "
-                            "the boundary); remesh to edges of about radius / 2 first "
-                            "(CGAL::Polygon_mesh_processing::isotropic_remeshing)");
   plan.spacing = opt.step > 0 ? "step" : "guaranteed";
   // Lanes are traced on the decomposed mesh A; the path runs in the free space P,
   // which is A without its islands (the same mesh when there are none).
@@ -544,7 +544,28 @@ Coverage_plan plan_coverage_path_with(const Surface_decomposition<TriangleMesh>&
   plan.free_space = free_space.arrays;
   plan.islands = opt.islands.size();
   Boundary_distance dist(P, std::max(c, delta) * 2 + P.mean_edge_length);
+  {
+    // The clearance curves and the lane ends need edges of about delta / 2 near the
+    // boundary; a graded mesh (mesh_polygon_domain's tool_radius) may be coarser inside.
+    double sum = 0;
+    std::size_t count = 0;
+    for (const auto& e : P.edge_vertices) {
+      const Vec3 &a = P.position[e[0]], &b = P.position[e[1]];
+      if (!dist.empty() && std::min(dist(a), dist(b)) > c + delta) continue;
+      sum += (b - a).norm();
+      ++count;
+    }
+    const double near_edge = count ? sum / double(count) : 0;
+    if (near_edge > 0.5 * delta * (1 + 1e-3))
+      plan.warnings.push_back("the mesh's mean edge length near the boundary (" + std::to_string(near_edge) +
+                              ") is more than half the tool radius: the clearance curves and the lane spacing are "
+                              "not resolved (measured on such meshes: points missed, the path within 0.73 radius of "
+                              "the boundary); remesh to edges of about radius / 2 first "
+                              "(CGAL::Polygon_mesh_processing::isotropic_remeshing; polygon domains: "
+                              "Polygon_meshing_options::tool_radius)");
+  }
   Mesh_router router(P, dist, c * (1 - 1e-9));
+  std::optional<Mesh_router> narrow_router; // built when a move finds no route keeping the clearance
   const bool planar = S.topology.planar;
   Lane_builder builder(S);
 
@@ -851,15 +872,27 @@ Coverage_plan plan_coverage_path_with(const Surface_decomposition<TriangleMesh>&
         return;
       }
     }
-    const std::vector<int> r = router.route(router.nearest_allowed_corner(here_face, here),
-                                            router.nearest_allowed_corner(to_face, to));
+    const int r_from = router.nearest_allowed_corner(here_face, here), r_to = router.nearest_allowed_corner(to_face, to);
+    const std::vector<int> r = router.route(r_from, r_to);
     double routed = r.empty() ? 1e300 : (P.position[r.front()] - here).norm() + (P.position[r.back()] - to).norm();
     for (std::size_t i = 1; i < r.size(); ++i) routed += (P.position[r[i]] - P.position[r[i - 1]]).norm();
     if (along < routed) {
       follow_curve(a, b, tag);
       return;
     }
-    if (r.empty()) { plan.warnings.push_back("no route keeping the clearance; joined straight"); return; }
+    if (r.empty()) {
+      // The free space at the clearance is disconnected here (a neck narrower than
+      // twice the clearance): go through the neck along its middle, never outside.
+      if (!narrow_router) narrow_router.emplace(P, dist, c, true);
+      const std::vector<int> n = narrow_router->route(r_from, r_to);
+      if (n.empty()) { plan.warnings.push_back("no route inside the domain; joined straight"); return; }
+      double length = (P.position[n.front()] - here).norm() + (P.position[n.back()] - to).norm();
+      for (std::size_t i = 1; i < n.size(); ++i) length += (P.position[n[i]] - P.position[n[i - 1]]).norm();
+      ++plan.narrow_passages;
+      plan.narrow_passage_length += length;
+      for (int v : n) emit(P.position[v], tag);
+      return;
+    }
     if (!planar) {
       for (int v : r) emit(P.position[v], tag);
       return;
@@ -982,6 +1015,10 @@ Coverage_plan plan_coverage_path_with(const Surface_decomposition<TriangleMesh>&
     sweep_perimeter(a);
   }
   if (path.points.size() < 2) throw invalid_argument("no lane fits in the domain with this radius and clearance");
+  if (plan.narrow_passages > 0)
+    plan.warnings.push_back(std::to_string(plan.narrow_passages) + " moves pass necks narrower than twice the "
+                            "clearance (" + std::to_string(plan.narrow_passage_length) + " long in all): the path "
+                            "comes closer than the clearance to the boundary there (tagged as turns or transfers)");
   // the tag of the last point has no segment; keep it a lane
 
   // ---- robots: contiguous parts of nearly equal length

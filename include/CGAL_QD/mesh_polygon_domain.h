@@ -21,6 +21,9 @@
 
 #include <CGAL/Constrained_Delaunay_triangulation_2.h>
 #include <CGAL/Delaunay_mesh_face_base_2.h>
+#include <CGAL/AABB_segment_primitive.h>
+#include <CGAL/AABB_traits.h>
+#include <CGAL/AABB_tree.h>
 #include <CGAL/Delaunay_mesh_size_criteria_2.h>
 #include <CGAL/Delaunay_mesher_2.h>
 #include <CGAL/Polygon_2_algorithms.h>
@@ -37,6 +40,8 @@
 #include <map>
 #include <sstream>
 #include <string>
+#include <functional>
+#include <memory>
 #include <type_traits>
 #include <vector>
 
@@ -63,6 +68,12 @@ struct Polygon_meshing_options {
   /// off each other) whose edges become edges of the mesh, with their insides
   /// meshed: the islands of `split_islands()`. They are not validated beyond that.
   std::vector<std::vector<Point_2>> constraint_rings;
+  /// Mesh from the tool (DESIGN.md §3b, remedy 6): > 0, the radius δ of the tool
+  /// the mesh is for. Edges are then at most δ/2 within 2δ of the boundary and of
+  /// the constraint rings (where the clearance curves and the perimeter passes run),
+  /// and grow from there at half the distance, up to the interior bound (`max_edge`,
+  /// or the uniform edge of `target_faces`, without its count correction).
+  double tool_radius = 0;
 };
 
 namespace internal {
@@ -146,6 +157,81 @@ inline std::vector<Point_2> boundary_triangle_splits(const Mesh_cdt& cdt, bool u
   return splits;
 }
 
+/// Delaunay refinement with an edge bound that varies over the domain: a triangle is
+/// too big when its longest edge exceeds `size` at its centroid. The shape test is
+/// CGAL's (`Delaunay_mesh_size_criteria_2`, of which this is the graded form).
+template <class CDT>
+class Graded_size_criteria_2 : public CGAL::Delaunay_mesh_size_criteria_2<CDT> {
+  using Size_base = CGAL::Delaunay_mesh_size_criteria_2<CDT>;
+  using Traits = typename CDT::Geom_traits;
+
+public:
+  using Quality = typename Size_base::Quality;
+  using Size = std::function<double(double, double)>;
+
+  Graded_size_criteria_2(double aspect_bound, Size size, const Traits& traits = Traits())
+      : CGAL::Delaunay_mesh_criteria_2<CDT>(aspect_bound, traits), Size_base(aspect_bound, 1.0, traits),
+        size_(std::move(size)) {}
+
+  class Is_bad : public Size_base::Is_bad {
+  public:
+    Is_bad(double aspect_bound, const Size& size, const Traits& traits)
+        : Size_base::Is_bad(aspect_bound, 1.0, traits), size_(size) {}
+    CGAL::Mesh_2::Face_badness operator()(const Quality q) const { return Size_base::Is_bad::operator()(q); }
+    CGAL::Mesh_2::Face_badness operator()(const typename CDT::Face_handle& fh, Quality& q) const {
+      const auto& pa = fh->vertex(0)->point();
+      const auto& pb = fh->vertex(1)->point();
+      const auto& pc = fh->vertex(2)->point();
+      std::array<double, 3> l = {CGAL::to_double(CGAL::squared_distance(pb, pc)),
+                                 CGAL::to_double(CGAL::squared_distance(pc, pa)),
+                                 CGAL::to_double(CGAL::squared_distance(pa, pb))};
+      std::sort(l.begin(), l.end());
+      const double h = size_((CGAL::to_double(pa.x()) + CGAL::to_double(pb.x()) + CGAL::to_double(pc.x())) / 3,
+                             (CGAL::to_double(pa.y()) + CGAL::to_double(pb.y()) + CGAL::to_double(pc.y())) / 3);
+      q.second = l[2] / (h * h);
+      if (q.size() > 1) {
+        q.first = 1;
+        return CGAL::Mesh_2::IMPERATIVELY_BAD;
+      }
+      const double area = 2 * CGAL::to_double(CGAL::area(pa, pb, pc));
+      q.first = area * area / (l[2] * l[1]);
+      return q.sine() < this->B ? CGAL::Mesh_2::BAD : CGAL::Mesh_2::NOT_BAD;
+    }
+
+  private:
+    Size size_;
+  };
+
+  Is_bad is_bad_object() const { return Is_bad(this->bound(), size_, this->traits); }
+
+private:
+  Size size_;
+};
+
+/// The edge bound of a mesh for a tool of radius `delta`: delta/2 within 2 delta of
+/// the rings, then growing at half the distance, up to `interior`.
+inline std::function<double(double, double)> tool_size_field(const Polygon_domain& d,
+                                                              const std::vector<std::vector<Point_2>>& more_rings,
+                                                              double delta, double interior) {
+  using Segment = Kernel::Segment_3;
+  using Tree = CGAL::AABB_tree<CGAL::AABB_traits<Kernel, CGAL::AABB_segment_primitive<Kernel, std::vector<Segment>::const_iterator>>>;
+  auto segments = std::make_shared<std::vector<Segment>>();
+  auto add = [&](const std::vector<Point_2>& r) {
+    for (std::size_t i = 0; i < r.size(); ++i)
+      segments->push_back(Segment(Point_3(r[i].x(), r[i].y(), 0), Point_3(r[(i + 1) % r.size()].x(), r[(i + 1) % r.size()].y(), 0)));
+  };
+  add(d.outer);
+  for (const auto& h : d.holes) add(h);
+  for (const auto& r : more_rings) add(r);
+  auto tree = std::make_shared<Tree>(segments->cbegin(), segments->cend());
+  tree->accelerate_distance_queries();
+  const double near = std::min(0.5 * delta, interior), band = 2 * delta;
+  return [segments, tree, near, band, interior](double x, double y) {
+    const double dist = std::sqrt(CGAL::to_double(tree->squared_distance(Point_3(x, y, 0))));
+    return std::min(interior, near + 0.5 * std::max(0.0, dist - band));
+  };
+}
+
 /// Meshes a validated domain with edge bound `max_edge`: constraints, seeds,
 /// refinement, then the boundary-triangle splits.
 ///
@@ -177,14 +263,22 @@ inline void refine_domain_cdt(const Polygon_domain& d, double max_edge, const Po
     seeds.push_back(interior_point(d.holes[k], k + 1));
   }
   for (const auto& ring : opt.constraint_rings) insert_ring(ring);
-  const Mesh_criteria criteria(opt.angle_bound, max_edge);
   // seeds_are_in_domain = false: the seeds mark the holes as outside.
-  CGAL::refine_Delaunay_mesh_2(cdt, seeds.begin(), seeds.end(), criteria, false);
+  auto refine = [&]() {
+    if (opt.tool_radius > 0) {
+      const Graded_size_criteria_2<Mesh_cdt> graded(
+          opt.angle_bound, tool_size_field(d, opt.constraint_rings, opt.tool_radius, max_edge));
+      CGAL::refine_Delaunay_mesh_2(cdt, seeds.begin(), seeds.end(), graded, false);
+    } else {
+      CGAL::refine_Delaunay_mesh_2(cdt, seeds.begin(), seeds.end(), Mesh_criteria(opt.angle_bound, max_edge), false);
+    }
+  };
+  refine();
   for (std::size_t round = 0; round < opt.max_boundary_fix_rounds; ++round) {
     const std::vector<Point_2> splits = boundary_triangle_splits(cdt, false);
     if (splits.empty()) return;
     for (const Point_2& p : splits) cdt.insert(p);
-    CGAL::refine_Delaunay_mesh_2(cdt, seeds.begin(), seeds.end(), criteria, false);
+    refine();
   }
   // Each pass removes at least one offending triangle (see above); the bound
   // only guards against a bug.
@@ -223,6 +317,9 @@ inline void check_meshing_options(const Polygon_meshing_options& opt)
                            std::to_string(opt.max_edge));
   if (opt.max_edge == 0 && opt.target_faces == 0)
     throw invalid_argument("target_faces must be positive when max_edge is 0 (automatic)");
+  if (!(opt.tool_radius >= 0) || !std::isfinite(opt.tool_radius))
+    throw invalid_argument("tool_radius must be a finite number >= 0 (0 = no grading), got " +
+                           std::to_string(opt.tool_radius));
   if (!(opt.angle_bound >= 0 && opt.angle_bound <= 0.125))
     throw invalid_argument("angle_bound must be in [0, 0.125] (sin² of the smallest angle; 0.125 ≈ 20.7° is "
                            "the largest bound for which Delaunay refinement is known to terminate)");
@@ -267,6 +364,27 @@ void mesh_polygon_domain(const Polygon_domain& domain, TriangleMesh& out,
       throw invalid_argument(s.str());
     }
     internal::refine_domain_cdt(d, opt.max_edge, opt, cdt);
+  } else if (opt.tool_radius > 0) {
+    // the tool sets the size near the rings; the face target only the interior's
+    const double edge = std::sqrt(internal::refinement_density_factor * area /
+                                  (equilateral * static_cast<double>(std::max<std::size_t>(opt.target_faces, 1))));
+    double perimeter = 0;
+    auto add = [&](const std::vector<Point_2>& r) {
+      for (std::size_t i = 0; i < r.size(); ++i) perimeter += std::sqrt(CGAL::to_double(CGAL::squared_distance(r[i], r[(i + 1) % r.size()])));
+    };
+    add(d.outer);
+    for (const auto& h : d.holes) add(h);
+    for (const auto& r : opt.constraint_rings) add(r);
+    const double near = std::min(0.5 * opt.tool_radius, edge);
+    const double estimate = internal::refinement_density_factor * std::min(area, 2 * opt.tool_radius * perimeter) /
+                            (equilateral * near * near);
+    if (estimate > internal::max_polygon_mesh_faces) {
+      std::ostringstream s;
+      s << "a mesh for a tool of radius " << opt.tool_radius << " along a boundary " << perimeter
+        << " long would have about " << estimate << " triangles; the radius is too small for this domain";
+      throw invalid_argument(s.str());
+    }
+    internal::refine_domain_cdt(d, edge, opt, cdt);
   } else {
     const double target = static_cast<double>(opt.target_faces);
     if (target > internal::max_polygon_mesh_faces)

@@ -68,23 +68,34 @@ private:
 
 /// Shortest routes along mesh edges, through vertices at least `clearance` from the
 /// boundary (the two end vertices excepted).
+///
+/// With `narrow_passages` every vertex and edge may be used, and an edge costs its
+/// length times 1 + 20 (1 - d / clearance) where its midpoint is at d < clearance
+/// from the boundary: the route through a neck narrower than twice the clearance
+/// (where no route keeps it) runs along the neck's middle and leaves the clearance
+/// only where it has to.
 class Mesh_router {
 public:
-  Mesh_router(const Mesh_arrays& A, const Boundary_distance& dist, double clearance) : A_(A) {
+  Mesh_router(const Mesh_arrays& A, const Boundary_distance& dist, double clearance, bool narrow_passages = false)
+      : A_(A) {
     allowed_.resize(A.num_vertices());
-    for (int v = 0; v < A.num_vertices(); ++v) allowed_[v] = dist(A.position[v]) >= clearance;
+    for (int v = 0; v < A.num_vertices(); ++v) allowed_[v] = narrow_passages || dist(A.position[v]) >= clearance;
     adj_.resize(A.num_vertices());
     for (const auto& e : A.edge_vertices) {
-      // an edge between two vertices that keep the clearance may still dip below it
-      // near a convex corner of the boundary; such edges are not used
       const Vec3 &a = A.position[e[0]], &b = A.position[e[1]];
-      if (allowed_[e[0]] && allowed_[e[1]] && dist(a) < clearance + (b - a).norm()) {
+      double cost = (b - a).norm();
+      if (narrow_passages) {
+        const double d = dist(0.5 * (a + b));
+        if (d < clearance) cost *= 1 + 20 * (1 - d / clearance);
+      } else if (allowed_[e[0]] && allowed_[e[1]] && dist(a) < clearance + (b - a).norm()) {
+        // an edge between two vertices that keep the clearance may still dip below it
+        // near a convex corner of the boundary; such edges are not used
         bool dips = false;
         for (double t : {0.25, 0.5, 0.75}) dips = dips || dist(a + t * (b - a)) < clearance;
         if (dips) continue;
       }
-      adj_[e[0]].push_back(e[1]);
-      adj_[e[1]].push_back(e[0]);
+      adj_[e[0]].push_back({e[1], cost});
+      adj_[e[1]].push_back({e[0], cost});
     }
     d_.assign(A.num_vertices(), std::numeric_limits<double>::infinity());
     pred_.assign(A.num_vertices(), -1);
@@ -133,9 +144,9 @@ public:
       pq.pop();
       if (d > d_[v]) continue;
       if (v == b) break;
-      for (int w : adj_[v]) {
+      for (const auto& [w, cost] : adj_[v]) {
         if (!allowed_[w] && w != b) continue;
-        const double nd = d + (A_.position[v] - A_.position[w]).norm();
+        const double nd = d + cost;
         if (nd < d_[w]) {
           if (std::isinf(d_[w])) touched_.push_back(w);
           d_[w] = nd; pred_[w] = v; pq.push({nd, w});
@@ -152,7 +163,7 @@ public:
 private:
   const Mesh_arrays& A_;
   std::vector<char> allowed_;
-  std::vector<std::vector<int>> adj_;
+  std::vector<std::vector<std::pair<int, double>>> adj_; // neighbour, cost
   std::vector<double> d_;
   std::vector<int> pred_, touched_;
 };
