@@ -40,6 +40,10 @@ add_test(NAME cli_evaluate COMMAND ${CMAKE_COMMAND}
   -DCGAL_QD=$<TARGET_FILE:cgal_qd> -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli_evaluate
   -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_evaluate.cmake)
 set_tests_properties(cli_evaluate PROPERTIES TIMEOUT 300)
+add_test(NAME cli_islands COMMAND ${CMAKE_COMMAND}
+  -DCGAL_QD=$<TARGET_FILE:cgal_qd> -DFIELD=${CMAKE_CURRENT_SOURCE_DIR}/data/ee_field_103_obstacles.wkt
+  -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli_islands -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_islands.cmake)
+set_tests_properties(cli_islands PROPERTIES TIMEOUT 300)
 
 # A downstream project finds the installed package with find_package(CGAL_QD).
 add_test(NAME install_and_consume COMMAND ${CMAKE_COMMAND}

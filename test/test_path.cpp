@@ -304,7 +304,7 @@ TEST(CoveragePath, FieldsWithIslands) {
     EXPECT_TRUE(split.domain.holes.empty()) << c.file;
     Polygon_meshing_options mo;
     mo.constraint_rings = split.islands;
-    mo.max_edge = 0.75; // half the tool radius
+    mo.tool_radius = 1.5; // edges of 0.75 near the boundary and the islands
     const Surface_mesh filled = mesh_polygon_domain(split.domain, mo);
     const Surface_mesh m = without_islands(filled, split.islands);
     ASSERT_EQ(compute_topology(m).holes(), c.islands) << c.file;
@@ -312,6 +312,35 @@ TEST(CoveragePath, FieldsWithIslands) {
                                   split.islands);
     EXPECT_LT(M.length_ratio, c.max_ratio) << c.file;
   }
+}
+
+// The same field in slightly different units (scaled by 1.003, as between a lon/lat
+// projection and a surveyed metric outline) gets the same plan up to a few percent:
+// once it was 91 % coverage at one scale and a full path 55 % longer at the other.
+TEST(CoveragePath, FieldPlanIsStableUnderASmallRescaling) {
+  const Polygon_domain d = read_polygon_domain(data("ee_field_103_obstacles.wkt"));
+  std::vector<double> lengths;
+  for (double scale : {1.0, 1.003}) {
+    Polygon_domain s = d;
+    for (auto& p : s.outer) p = Point_2(scale * p.x(), scale * p.y());
+    for (auto& h : s.holes)
+      for (auto& p : h) p = Point_2(scale * p.x(), scale * p.y());
+    const Island_split split = split_islands(s, 0.1 * outer_diameter(s));
+    Polygon_meshing_options mo;
+    mo.constraint_rings = split.islands;
+    mo.tool_radius = 1.5;
+    const Surface_mesh filled = mesh_polygon_domain(split.domain, mo);
+    Coverage_options o;
+    o.radius = 1.5;
+    o.islands = split.islands;
+    const Coverage_plan P = plan_coverage_path(decompose_surface(filled), o);
+    const Coverage_measures M = measure_coverage(without_islands(filled, split.islands), P.path, 1.5);
+    std::cout << "ee field scaled by " << scale << ": length " << M.length << " ratio " << M.length_ratio
+              << " coverage " << M.coverage_rate << "\n";
+    EXPECT_GE(M.coverage_rate, 0.995);
+    lengths.push_back(M.length);
+  }
+  EXPECT_LT(std::abs(lengths[1] / lengths[0] - 1), 0.03);
 }
 
 TEST(CoveragePath, FourHoleDomain) {

@@ -248,6 +248,58 @@ TEST(PolygonMeshing, MaxEdgeRespected)
   EXPECT_LE(max_edge_length(m), 0.5 * (1 + 1e-9));
 }
 
+// Mesh from the tool: every triangle within 2 delta of a boundary ring or of an
+// island (constraint ring) has edges of at most delta / 2; the interior is coarser,
+// so the mesh has far fewer faces than a uniform delta / 2 mesh. The island's
+// outline is made of mesh edges and its inside is meshed.
+TEST(PolygonMeshing, ToolRadiusGradesTheMesh)
+{
+  const double delta = 0.15;
+  const Polygon_domain donut = three_hole_donut();
+  Polygon_domain without_first_hole = donut;
+  without_first_hole.holes.erase(without_first_hole.holes.begin());
+  Polygon_meshing_options opt;
+  opt.tool_radius = delta;
+  opt.target_faces = 2000; // interior edges of about 0.45
+  opt.constraint_rings = {donut.holes.front()};
+  const Surface_mesh m = mesh_polygon_domain(without_first_hole, opt);
+  EXPECT_EQ(count_boundary_loops(m), 3u); // the island is meshed through
+  std::vector<Kernel::Segment_2> rings;
+  auto add = [&](const std::vector<Point_2>& r) {
+    for (std::size_t i = 0; i < r.size(); ++i) rings.push_back({r[i], r[(i + 1) % r.size()]});
+  };
+  add(donut.outer);
+  for (const auto& h : donut.holes) add(h);
+  std::size_t near = 0;
+  double longest_inside = 0;
+  for (auto f : m.faces()) {
+    std::vector<Point_2> p;
+    for (auto v : vertices_around_face(m.halfedge(f), m)) p.push_back(Point_2(m.point(v).x(), m.point(v).y()));
+    const Point_2 c = CGAL::centroid(p[0], p[1], p[2]);
+    double d = 1e300, longest = 0;
+    for (const auto& s : rings) d = std::min(d, std::sqrt(CGAL::squared_distance(c, s)));
+    for (int k = 0; k < 3; ++k) longest = std::max(longest, std::sqrt(CGAL::squared_distance(p[k], p[(k + 1) % 3])));
+    if (d <= 2 * delta) {
+      ++near;
+      EXPECT_LE(longest, 0.5 * delta * (1 + 1e-9)) << "face at " << c;
+    } else {
+      longest_inside = std::max(longest_inside, longest);
+    }
+  }
+  EXPECT_GT(near, 1000u);
+  EXPECT_GT(longest_inside, 2 * delta); // graded: the interior is not at delta / 2
+  Polygon_meshing_options uniform;
+  uniform.max_edge = 0.5 * delta;
+  EXPECT_LT(2 * m.number_of_faces(), mesh_polygon_domain(donut, uniform).number_of_faces());
+  // the island's outline is in the mesh: its vertices are mesh vertices
+  std::set<std::pair<double, double>> vertices;
+  for (auto v : m.vertices()) vertices.insert({m.point(v).x(), m.point(v).y()});
+  for (const Point_2& q : donut.holes.front()) EXPECT_TRUE(vertices.count({q.x(), q.y()})) << q;
+  Polygon_meshing_options bad;
+  bad.tool_radius = -1;
+  EXPECT_THROW(mesh_polygon_domain(donut, bad), invalid_argument);
+}
+
 TEST(PolygonMeshing, TargetFaceCount)
 {
   for (std::size_t target : {2000u, 20000u}) {

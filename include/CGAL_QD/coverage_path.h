@@ -592,6 +592,9 @@ Coverage_plan plan_coverage_path_with(const Surface_decomposition<TriangleMesh>&
       // A side that is a critical leaf is covered from the neighbouring cell too: the
       // first lane comes within delta of it. A side on the boundary is covered only by
       // this cell's lane that runs along it at the clearance, whose disk reaches it.
+      // (Relying on the perimeter pass instead, first lane within c + 2 delta (1 - m),
+      // was measured worse at session 4: fewer lanes, but the automatic direction then
+      // chose vertical lanes with long turns; donut 1.87 -> 2.43 times the bound.)
       const double start_target = T.zero_at_start < 0 ? c * 1.01 : side_target;
       const double end_target = T.zero_at_end < 0 ? c * 1.01 : side_target;
       Lane side = lane_at(0);
@@ -641,6 +644,8 @@ Coverage_plan plan_coverage_path_with(const Surface_decomposition<TriangleMesh>&
   // target from all of them, or in step mode (sparse on purpose) farther than the step.
   const double miss_distance = opt.step > 0 ? std::max(opt.step, 1.05 * side_target) : 1.05 * side_target;
   const double reach_distance = opt.step > 0 ? 0.5 * miss_distance : side_target; // an extra lane kept must come this near
+  // Points this near the boundary are not counted as missed by the lanes of a cell.
+  const double perimeter_band = 0.5 * c;
   auto uncovered_points = [&](std::size_t ci, const std::vector<Lane>& raw) {
     std::vector<std::pair<double, int>> far;
     std::vector<Seg3d> segs;
@@ -652,7 +657,7 @@ Coverage_plan plan_coverage_path_with(const Surface_decomposition<TriangleMesh>&
     for (int pi : S.cells.cells[ci].pieces) {
       const Vec3 p = S.cells.pieces[pi].centroid();
       const double d = to_lanes(p);
-      if (d > miss_distance && dist(p) > 0.5 * c && free_space.free_face[S.cells.pieces[pi].face] >= 0)
+      if (d > miss_distance && dist(p) > perimeter_band && free_space.free_face[S.cells.pieces[pi].face] >= 0)
         far.push_back({d, pi});
     }
     std::sort(far.rbegin(), far.rend());
@@ -674,7 +679,7 @@ Coverage_plan plan_coverage_path_with(const Surface_decomposition<TriangleMesh>&
     std::vector<Vec3> checks;
     for (int pi : S.cells.cells[ci].pieces) {
       const Vec3 p = S.cells.pieces[pi].centroid();
-      if (dist(p) > 0.5 * c && free_space.free_face[S.cells.pieces[pi].face] >= 0) checks.push_back(p);
+      if (dist(p) > perimeter_band && free_space.free_face[S.cells.pieces[pi].face] >= 0) checks.push_back(p);
     }
     Lane_thinning_options to;
     to.target = target;
@@ -787,8 +792,22 @@ Coverage_plan plan_coverage_path_with(const Surface_decomposition<TriangleMesh>&
     }
   for (std::size_t ci = 0; ci < nc; ++ci) {
     if (on_graph[ci]) continue;
+    const int n = int(lanes[ci].size());
+    // A strip off the graph (a disk) whose lanes were thinned is crossed twice as on the
+    // graph: out on the even lanes, back on the odd ones, which the need-based
+    // density shortens most (they are the first thinned). Taken in order, the path
+    // would drive the dropped parts anyway, from one lane's end to the next one's.
+    if (S.cells.cells[ci].kind == Cell_kind::strip && plan.cells[ci].lane_length_kept < 0.95 && n >= 3) {
+      Visit out{int(ci), 0, {}}, back{int(ci), 1, {}};
+      for (int k = 0; k < n; k += 2) out.lanes.push_back(k);
+      for (int k = n - 1; k >= 0; --k)
+        if (k % 2 == 1) back.lanes.push_back(k);
+      visits.push_back(std::move(out));
+      visits.push_back(std::move(back));
+      continue;
+    }
     Visit v{int(ci), -1, {}};
-    for (int k = 0; k < int(lanes[ci].size()); ++k) v.lanes.push_back(k);
+    for (int k = 0; k < n; ++k) v.lanes.push_back(k);
     visits.push_back(std::move(v));
   }
   for (const Visit& v : visits) ++plan.cells[v.cell].visits;

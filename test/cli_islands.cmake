@@ -1,0 +1,54 @@
+cmake_minimum_required(VERSION 3.19)  # string(JSON)
+# `cgal_qd plan` on a real field with three small obstacles (test/data/
+# ee_field_103_obstacles.wkt, lon/lat, tool radius 1.5 m): by default the three holes
+# (14, 2.8 and 5 m across, the field ~190 m) are islands; the report lists them, the
+# mesh is made for the tool (no mesh warning), no move is joined straight, and the
+# path stays inside the domain. `--island-size 0` keeps them as holes (no islands,
+# 2h - 2 = 4 zeros); `--island-size -1` and `--island-size x` exit 5.
+#
+# Usage: cmake -DCGAL_QD=<cgal_qd> -DFIELD=<wkt> -DWORK=<scratch dir> -P cli_islands.cmake
+file(MAKE_DIRECTORY ${WORK})
+set(failures 0)
+function(check what)
+  if(${ARGN})
+    message(STATUS "ok   ${what}")
+  else()
+    message(STATUS "FAIL ${what}")
+    math(EXPR failures "${failures}+1")
+    set(failures ${failures} PARENT_SCOPE)
+  endif()
+endfunction()
+
+execute_process(COMMAND ${CGAL_QD} plan ${FIELD} --radius 1.5 --report ${WORK}/islands.json
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+check("plan exits 0 (${rc})" rc EQUAL 0)
+file(READ ${WORK}/islands.json j)
+string(JSON n LENGTH "${j}" islands islands)
+check("three islands (${n})" n EQUAL 3)
+string(JSON zeros LENGTH "${j}" zeros)
+check("a disk: no zeros (${zeros})" zeros EQUAL 0)
+string(JSON narrow GET "${j}" path narrow_passages)
+check("no narrow passage (${narrow})" narrow EQUAL 0)
+string(JSON outside GET "${j}" measures length_outside_domain)
+check("nothing outside the domain (${outside})" outside EQUAL 0)
+check("no mesh warning" NOT err MATCHES "remesh")
+check("nothing joined straight" NOT j MATCHES "joined straight")
+
+execute_process(COMMAND ${CGAL_QD} plan ${FIELD} --radius 1.5 --island-size 0 --report ${WORK}/holes.json
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+check("--island-size 0 exits 0 (${rc})" rc EQUAL 0)
+file(READ ${WORK}/holes.json j)
+string(JSON n LENGTH "${j}" islands islands)
+check("--island-size 0: no island (${n})" n EQUAL 0)
+string(JSON zeros LENGTH "${j}" zeros)
+check("--island-size 0: 4 zeros (${zeros})" zeros EQUAL 4)
+
+foreach(bad -1 x nan)
+  execute_process(COMMAND ${CGAL_QD} plan ${FIELD} --radius 1.5 --island-size ${bad}
+                  RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  check("--island-size ${bad} exits 5 (${rc}) naming the option" rc EQUAL 5 AND err MATCHES "island-size")
+endforeach()
+
+if(failures GREATER 0)
+  message(FATAL_ERROR "${failures} checks failed")
+endif()
