@@ -140,7 +140,8 @@ void denormalize_measures(CGAL_QD::Coverage_measures& m, const Normalization& n)
   if (!n.active()) return;
   const double u = n.unit, a = n.unit * n.unit;
   for (double* l : {&m.radius, &m.length, &m.lower_bound, &m.length_outside_domain, &m.length_tool_outside,
-                    &m.length_lane, &m.length_turn, &m.length_transfer, &m.length_perimeter, &m.sample_spacing})
+                    &m.length_lane, &m.length_turn, &m.length_transfer, &m.length_perimeter, &m.length_passage,
+                    &m.sample_spacing})
     *l *= u;
   for (double* x : {&m.domain_area, &m.covered_area, &m.uncovered_area, &m.overlap_area, &m.coverage_error_bound}) *x *= a;
   for (double& l : m.robot_lengths) l *= u;

@@ -173,7 +173,7 @@ struct Coverage_measures {
   double turn_angle_deg = 45;
   double length_outside_domain = 0;  ///< path length whose points are not on Ω
   double length_tool_outside = 0;    ///< path length where the tool disk leaves Ω (off Ω, or closer than δ to ∂Ω)
-  double length_lane = 0, length_turn = 0, length_transfer = 0, length_perimeter = 0;  ///< length per segment tag
+  double length_lane = 0, length_turn = 0, length_transfer = 0, length_perimeter = 0, length_passage = 0;  ///< length per segment tag
   std::size_t sample_count = 0;      ///< base samples (sub-triangles of the k² subdivision)
   std::size_t leaf_count = 0;        ///< evaluated pieces after refinement at the coverage boundary
   double sample_spacing = 0;         ///< spacing actually used
@@ -667,6 +667,7 @@ Coverage_measures measure_coverage(const TriangleMesh& domain, const Coverage_pa
         case Path_tag::turn: M.length_turn += l; break;
         case Path_tag::transfer: M.length_transfer += l; break;
         case Path_tag::perimeter: M.length_perimeter += l; break;
+        case Path_tag::passage: M.length_passage += l; break;
       }
     }
     M.robot_lengths.push_back(L);
@@ -763,7 +764,9 @@ inline void write_measures_text(std::ostream& os, const Coverage_measures& m) {
      << "coverage rate:         " << 100 * m.coverage_rate << " %  (uncovered area " << m.uncovered_area << ")\n"
      << "overlap rate:          " << 100 * m.overlap_rate << " %  (area " << m.overlap_area << ")\n"
      << "length:                " << m.length << "  (lane " << m.length_lane << ", turn " << m.length_turn
-     << ", transfer " << m.length_transfer << ", perimeter " << m.length_perimeter << ")\n"
+     << ", transfer " << m.length_transfer << ", perimeter " << m.length_perimeter;
+  if (m.length_passage > 0) os << ", passage " << m.length_passage;
+  os << ")\n"
      << "lower bound A/(2r):    " << m.lower_bound << "\n"
      << "length ratio:          " << m.length_ratio << "\n"
      << "turns (>" << m.turn_angle_deg << " deg):        " << m.turns << "\n"

@@ -24,16 +24,19 @@ namespace CGAL_QD {
 
 /// \brief What a segment of the path is for. Only used for reporting (length per
 /// kind) and pictures; the measures treat every segment the same, because the tool
-/// sweeps whatever the robot drives over.
-enum class Path_tag { lane, turn, transfer, perimeter };
+/// sweeps whatever the robot drives over. A `passage` is a move through a neck of the
+/// domain narrower than twice the clearance (it joins parts of the free space that
+/// no clearance-keeping move joins, and keeps less than the clearance there).
+enum class Path_tag { lane, turn, transfer, perimeter, passage };
 
-/// \brief The name written to files ("lane", "turn", "transfer", "perimeter").
+/// \brief The name written to files ("lane", "turn", "transfer", "perimeter", "passage").
 inline const char* to_string(Path_tag t) {
   switch (t) {
     case Path_tag::lane: return "lane";
     case Path_tag::turn: return "turn";
     case Path_tag::transfer: return "transfer";
     case Path_tag::perimeter: return "perimeter";
+    case Path_tag::passage: return "passage";
   }
   return "lane";
 }
@@ -46,6 +49,7 @@ inline bool parse_path_tag(std::string s, Path_tag& out) {
   if (s == "turn" || s == "1") { out = Path_tag::turn; return true; }
   if (s == "transfer" || s == "2") { out = Path_tag::transfer; return true; }
   if (s == "perimeter" || s == "3") { out = Path_tag::perimeter; return true; }
+  if (s == "passage" || s == "4") { out = Path_tag::passage; return true; }
   return false;
 }
 

@@ -91,7 +91,8 @@ inline Svg_view make_svg_view(const Mesh_arrays& A) {
 
 /// The strokes of the pictures: what a segment of the path (or of the critical graph) is.
 enum Svg_stroke {
-  svg_pass0, svg_pass1, svg_once, svg_lane, svg_turn, svg_transfer, svg_perimeter, svg_critical, svg_strokes
+  svg_pass0, svg_pass1, svg_once, svg_lane, svg_turn, svg_transfer, svg_perimeter, svg_critical, svg_passage,
+  svg_strokes
 };
 
 struct Svg_stroke_style {
@@ -110,7 +111,8 @@ inline const Svg_stroke_style& svg_stroke_style(int s) {
       {"#525252", 0.7, "", "turns"},
       {"#7b3294", 0.9, "4,2", "transfers"},
       {"#00a6b4", 1.4, "", "perimeter passes"},
-      {"#8b0000", 0.8, "", "critical graph"}};
+      {"#8b0000", 0.8, "", "critical graph"},
+      {"#e7298a", 1.8, "3,2", "narrow passages (below the clearance)"}};
   return styles[s];
 }
 
@@ -131,6 +133,7 @@ inline int svg_stroke_of(const Svg_content& c, std::size_t i) {
     case Path_tag::turn: return svg_turn;
     case Path_tag::transfer: return svg_transfer;
     case Path_tag::perimeter: return svg_perimeter;
+    case Path_tag::passage: return svg_passage;
     case Path_tag::lane: break;
   }
   if (!c.segment_pass || c.segment_pass->size() != c.path->points.size()) return svg_lane;

@@ -37,7 +37,7 @@ inline nlohmann::json to_json(const Coverage_measures& m) {
   j["overlap_rate"] = m.overlap_rate;
   j["overlap_area"] = m.overlap_area;
   j["length"] = m.length;
-  j["length_by_tag"] = {{"lane", m.length_lane}, {"turn", m.length_turn}, {"transfer", m.length_transfer}, {"perimeter", m.length_perimeter}};
+  j["length_by_tag"] = {{"lane", m.length_lane}, {"turn", m.length_turn}, {"transfer", m.length_transfer}, {"perimeter", m.length_perimeter}, {"passage", m.length_passage}};
   j["lower_bound"] = m.lower_bound;
   j["length_ratio"] = m.length_ratio;
   j["turns"] = m.turns;
