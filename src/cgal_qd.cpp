@@ -171,6 +171,13 @@ int main(int argc, char** argv) {
   plan->add_option("--lane-density", density, "need: partial lanes where the leaves of a strip converge (a lane is "
                                               "kept where its neighbours leave a gap above 2 R); full: whole leaves")
       ->check(CLI::IsMember({"need", "full"}));
+  std::string sweep_angle_text = "auto", objective = "length";
+  plan->add_option("--sweep-angle", sweep_angle_text, "boustrophedon: direction of the sweep in degrees (lanes "
+                                                      "perpendicular to it), or auto: the best of the outer ring's "
+                                                      "edge directions and every 15 degrees");
+  plan->add_option("--objective", objective, "boustrophedon, --sweep-angle auto: keep the direction with the "
+                                             "shortest path (length) or the fewest turns (turns)")
+      ->check(CLI::IsMember({"length", "turns"}));
   plan->add_option("--method", method, "qd (quadratic differential) or boustrophedon (baseline, polygons only)")
       ->check(CLI::IsMember({"qd", "boustrophedon"}));
   plan->add_option("-o,--output", output, "path file: .csv, .geojson (input coordinates), .obj");
@@ -193,8 +200,13 @@ int main(int argc, char** argv) {
                             : lanes == "vertical" ? CGAL_QD::Lane_direction::vertical
                                                   : CGAL_QD::Lane_direction::automatic;
       copt.lane_density = density == "full" ? CGAL_QD::Lane_density::full : CGAL_QD::Lane_density::need;
+      Boustrophedon_cli_options bcd;
+      if (sweep_angle_text != "auto") bcd.sweep_angle_deg = parse_number(sweep_angle_text, "--sweep-angle");
+      bcd.fewest_turns = objective == "turns";
       if (method == "boustrophedon")
-        return run_plan_boustrophedon(input, in_opt, copt.radius, copt.clearance, output, svg, report, check);
+        return run_plan_boustrophedon(input, in_opt, copt.radius, copt.clearance, bcd, output, svg, report, check);
+      if (bcd.sweep_angle_deg || bcd.fewest_turns)
+        throw CGAL_QD::invalid_argument("--sweep-angle and --objective go with --method boustrophedon");
       return run_plan_qd(input, in_opt, copt, output, svg, report, check);
     }
   } catch (const CGAL_QD::Error& e) {

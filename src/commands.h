@@ -10,6 +10,7 @@
 
 #include <CGAL_QD/coverage_path.h>
 
+#include <optional>
 #include <string>
 
 namespace cgal_qd_cli {
@@ -25,6 +26,12 @@ namespace cgal_qd_cli {
 int run_evaluate(const std::string& domain_path, const std::string& path_file, double radius, bool json,
                  const Input_options& in_opt, const std::string& report_file, bool check);
 
+/// The boustrophedon planner's own options (`--sweep-angle`, `--objective`).
+struct Boustrophedon_cli_options {
+  std::optional<double> sweep_angle_deg;  ///< empty: chosen (CGAL_QD::Boustrophedon_options)
+  bool fewest_turns = false;              ///< choose the direction with the fewest turns, not the shortest path
+};
+
 /// `cgal_qd plan INPUT --method boustrophedon --radius R ...`: the baseline planner
 /// (boustrophedon cellular decomposition) on a planar polygon domain (WKT, GeoJSON,
 /// CGAL polygon-with-holes text; meshes are refused). `clearance < 0` means the
@@ -32,9 +39,10 @@ int run_evaluate(const std::string& domain_path, const std::string& path_file, d
 /// lon/lat for lon/lat inputs; empty: not written), a picture to `svg` (empty: none)
 /// and the JSON report to `report_file` (empty: none); prints a summary on stdout.
 /// With `check` the report also has the exact point check (`point_check`).
+/// Warnings go to stderr (the first three) and to the report's `warnings`.
 int run_plan_boustrophedon(const std::string& domain_path, const Input_options& in_opt, double radius,
-                           double clearance, const std::string& out_path, const std::string& svg,
-                           const std::string& report_file, bool check);
+                           double clearance, const Boustrophedon_cli_options& bcd, const std::string& out_path,
+                           const std::string& svg, const std::string& report_file, bool check);
 
 /// The temporaries to write the outputs of `plan` to (empty: that output is not
 /// asked for), reserved in `outputs` after checking the `-o` format and the places.

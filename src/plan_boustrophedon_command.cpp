@@ -30,8 +30,8 @@ double seconds_since(Clock::time_point t) { return std::chrono::duration<double>
 } // namespace
 
 int run_plan_boustrophedon(const std::string& domain_path, const Input_options& in_opt, double radius,
-                           double clearance, const std::string& out_path, const std::string& svg,
-                           const std::string& report_file, bool check) {
+                           double clearance, const Boustrophedon_cli_options& bcd, const std::string& out_path,
+                           const std::string& svg, const std::string& report_file, bool check) {
   check_radius(radius);
   if (!std::isfinite(clearance))
     throw CGAL_QD::invalid_argument("--clearance must be a finite number (negative: the tool radius)");
@@ -64,6 +64,8 @@ int run_plan_boustrophedon(const std::string& domain_path, const Input_options& 
   t = Clock::now();
   CGAL_QD::Boustrophedon_options bo;
   bo.clearance = clearance < 0 ? clearance : n.to_internal(clearance);
+  bo.sweep_angle_deg = bcd.sweep_angle_deg;
+  bo.objective = bcd.fewest_turns ? CGAL_QD::Boustrophedon_objective::turns : CGAL_QD::Boustrophedon_objective::length;
   CGAL_QD::Boustrophedon_result R = CGAL_QD::boustrophedon_coverage(poly.outer, poly.holes, iradius, bo);
   timings["plan"] = seconds_since(t);
   t = Clock::now();
@@ -85,6 +87,15 @@ int run_plan_boustrophedon(const std::string& domain_path, const Input_options& 
   if (point_check) denormalize_point_coverage(*point_check, n);
   denormalize_path(R.path, n);
   R.clearance = n.to_input(R.clearance);
+  for (auto& c : R.components) {
+    c.area *= n.unit * n.unit;
+    c.path_length = n.to_input(c.path_length);
+    c.passage_length = n.to_input(c.passage_length);
+  }
+  for (auto& c : R.sweep_candidates) {
+    c.length = n.to_input(c.length);
+    c.estimated_length = n.to_input(c.estimated_length);
+  }
 
   if (!out_path.empty()) {
     CGAL_QD::Path_write_options wo;
@@ -110,6 +121,41 @@ int run_plan_boustrophedon(const std::string& domain_path, const Input_options& 
   j["lanes"] = R.lane_count;
   j["unreachable_lanes"] = R.unreachable_lanes;
   j["visit_order"] = R.visit_order;
+  j["sweep_angle_deg"] = R.sweep_angle_deg;
+  j["sweep_objective"] = bcd.fewest_turns ? "turns" : "length";
+  j["sweep_angle_chosen"] = !bcd.sweep_angle_deg.has_value();
+  nlohmann::json cand = nlohmann::json::array();
+  for (const auto& c : R.sweep_candidates)
+  {
+    nlohmann::json e = {{"angle_deg", c.angle_deg}, {"estimated_length", c.estimated_length},
+                        {"estimated_turns", c.estimated_turns}, {"planned", c.planned}};
+    if (c.planned) {
+      e["length"] = c.length;
+      e["turns"] = c.turns;
+      e["unreachable"] = c.unreachable;
+    }
+    cand.push_back(e);
+  }
+  j["sweep_candidates"] = cand;
+  nlohmann::json comps = nlohmann::json::array();
+  for (const auto& c : R.components)
+    comps.push_back({{"area", c.area}, {"order", c.order}, {"cells", c.cells}, {"lane_pieces", c.lane_pieces},
+                     {"perimeter_loops", c.perimeter_loops}, {"path_length", c.path_length},
+                     {"passage_length", c.passage_length}});
+  j["components"] = comps;
+  j["component_order"] = R.component_order;
+  nlohmann::json passages = nlohmann::json::array();
+  double passage_length = 0, below = 0;
+  for (const auto& p : R.passages) {
+    passages.push_back({{"component", p.component}, {"length", n.to_input(p.length)},
+                        {"length_below_clearance", n.to_input(p.length_below_clearance)},
+                        {"clearance_kept", n.to_input(p.clearance_kept)}});
+    passage_length += n.to_input(p.length);
+    below += n.to_input(p.length_below_clearance);
+  }
+  j["passages"] = {{"count", R.passages.size()}, {"length", passage_length}, {"length_below_clearance", below},
+                   {"moves", passages}};
+  j["warnings"] = R.warnings;  // always present (an empty array when all is well)
   j["path"] = {{"length", m.length}, {"points", R.path.size()}, {"turns", m.turns}, {"robots", R.path.robot_count()}};
   if (!out_path.empty()) j["path"]["file"] = out_path;
   j["measures"] = CGAL_QD::to_json(m);
@@ -118,11 +164,14 @@ int run_plan_boustrophedon(const std::string& domain_path, const Input_options& 
   j["timings"] = timings;
   if (!report_file.empty()) write_json_report(tmp.report, report_file, j);
 
-  std::cout << "boustrophedon: " << R.bcd_cell_count << " cells (" << R.trapezoid_count << " trapezoids), "
-            << R.lane_count << " lanes, " << R.path.size() << " path points\n";
-  if (R.unreachable_lanes > 0)
-    std::cout << "warning: " << R.unreachable_lanes
-              << " lane pieces cannot be reached while keeping the clearance; they are not on the path\n";
+  std::cout << "boustrophedon: sweep angle " << R.sweep_angle_deg << " deg"
+            << (bcd.sweep_angle_deg ? "" : " (best of " + std::to_string(R.sweep_candidates.size()) + ")") << ", "
+            << R.bcd_cell_count << " cells (" << R.trapezoid_count << " trapezoids), " << R.lane_count << " lanes, "
+            << R.components.size() << " parts of the free space, " << R.passages.size() << " narrow passages, "
+            << R.path.size() << " path points\n";
+  // as the QD command: the first three on stderr, all of them in the report
+  for (std::size_t i = 0; i < R.warnings.size() && i < 3; ++i) std::cerr << "cgal_qd: warning: " << R.warnings[i] << "\n";
+  if (R.warnings.size() > 3) std::cerr << "cgal_qd: " << R.warnings.size() - 3 << " more warnings in the report\n";
   CGAL_QD::write_measures_text(std::cout, m);
   outputs.commit(&std::cerr);
   return 0;

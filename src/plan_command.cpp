@@ -114,6 +114,7 @@ int run_plan_qd(const std::string& input, const Input_options& in_opt, const CGA
     j["point_check"] = CGAL_QD::to_json(*point_check);
     j["timings"]["point_check"] = point_check_seconds;
   }
+  j["warnings"] = nlohmann::json::array();  // always present, so that a reader need not test for it
   for (const auto& w : plan.warnings) j["warnings"].push_back(w);
   for (std::size_t i = 0; i < plan.warnings.size() && i < 3; ++i) std::cerr << "cgal_qd: warning: " << plan.warnings[i] << "\n";
   if (plan.warnings.size() > 3) std::cerr << "cgal_qd: " << plan.warnings.size() - 3 << " more warnings in the report\n";

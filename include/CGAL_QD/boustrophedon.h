@@ -39,10 +39,30 @@
 /// straight segment keeps the clearance, and otherwise along the shortest path in
 /// the visibility graph of the eroded domain, whose nodes sit at distance c
 /// (mitred, and on the clearance arc) around the reflex corners of the domain —
-/// where shortest paths bend.
+/// where shortest paths bend (internal/boustrophedon_routing.h).
+///
+/// Parts of the free space. Shrunk by the clearance, the domain may fall apart
+/// (a neck narrower than 2c). Every part is planned — its headland loops, then its
+/// lane pieces cell by cell — and the parts are joined, nearest first, by *narrow
+/// passages*: routes that keep the clearance wherever they can and drop below it
+/// (to a half, a quarter, …, a thousandth of it) only in the neck. They are tagged
+/// `Path_tag::passage`, listed with their lengths in `Boustrophedon_result::passages`
+/// and named in a warning: nothing reachable is dropped silently.
+///
+/// Sweep direction. Unless `Boustrophedon_options::sweep_angle_deg` fixes it, the
+/// planner tries the directions that make lanes parallel to the long edges of the
+/// outer ring and a uniform set every `sweep_angle_step_deg` (at most
+/// `max_sweep_candidates` in all; internal/boustrophedon_sweep_angle.h), estimates
+/// each from its lanes, plans the best few estimates and 0° in full, and keeps the
+/// plan that leaves the fewest pieces out and then has the shortest path (or the
+/// fewest turns, `Boustrophedon_objective::turns`). 0° is always planned, so the
+/// choice is never worse than the old fixed direction.
 
 #include <CGAL_QD/default_types.h>
 #include <CGAL_QD/exceptions.h>
+#include <CGAL_QD/coverage_measures.h>
+#include <CGAL_QD/internal/boustrophedon_routing.h>
+#include <CGAL_QD/internal/boustrophedon_sweep_angle.h>
 #include <CGAL_QD/internal/segment_proximity.h>
 #include <CGAL_QD/path.h>
 
@@ -55,14 +75,23 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <cstdio>
 #include <limits>
 #include <map>
-#include <queue>
+#include <memory>
+#include <optional>
+#include <tuple>
 #include <string>
 #include <utility>
 #include <vector>
 
 namespace CGAL_QD {
+
+/// \brief What the automatic sweep direction minimises.
+enum class Boustrophedon_objective {
+  length,  ///< the path length
+  turns    ///< the heading changes above 45° (as `Coverage_measures::turns` counts them)
+};
 
 /// \brief Options of `boustrophedon_coverage()`.
 struct Boustrophedon_options {
@@ -70,8 +99,20 @@ struct Boustrophedon_options {
   /// (the tool then touches the boundary but never crosses it).
   double clearance = -1;
   /// Direction in which the sweep line moves, degrees from the x axis; the lanes
-  /// are perpendicular to it.
-  double sweep_angle_deg = 0;
+  /// are perpendicular to it. Empty (the default): chosen among candidates, see
+  /// `objective`, `sweep_angle_step_deg`, `max_sweep_candidates`. Set it to 0 for
+  /// the fixed direction of old.
+  std::optional<double> sweep_angle_deg;
+  /// What the chosen sweep direction minimises.
+  Boustrophedon_objective objective = Boustrophedon_objective::length;
+  /// Spacing of the uniform candidate directions (degrees, in (0, 180]).
+  double sweep_angle_step_deg = 15;
+  /// Most candidate directions tried. Each is first estimated from its lanes alone
+  /// (decomposition, no routing); the `planned_sweep_candidates` best estimates and
+  /// 0° are then planned in full (without measures) and the best plan kept.
+  std::size_t max_sweep_candidates = 24;
+  /// How many of the best-estimated directions are planned in full (at least 1).
+  std::size_t planned_sweep_candidates = 3;
   /// Distance between neighbouring lanes; 0 means 2δ (no gap, no overlap).
   double lane_spacing = 0;
   /// First drive once around every boundary ring at the clearance (a headland
@@ -89,16 +130,58 @@ struct Boustrophedon_cell {
   std::size_t lanes = 0;               ///< lane pieces planned in the cell
 };
 
+/// \brief A part of the free space at the clearance (see the file comment) and what
+/// the path does in it.
+struct Boustrophedon_component {
+  double area = 0;                 ///< area of the part (the mitred offset polygon with holes)
+  std::size_t order = 0;           ///< its rank in `Boustrophedon_result::component_order`
+  std::size_t cells = 0;           ///< cell visits with lanes in it
+  std::size_t lane_pieces = 0;     ///< lane pieces on the path in it
+  std::size_t perimeter_loops = 0; ///< headland loops driven in it
+  double path_length = 0;          ///< path length from entering it to leaving it, passages into it included
+  double passage_length = 0;       ///< length of the narrow passages that lead into (or within) it
+};
+
+/// \brief A move through a neck narrower than twice the clearance.
+struct Boustrophedon_passage {
+  std::size_t component = 0;         ///< the part it leads into
+  Point_2 from, to;                  ///< its ends (input coordinates)
+  double length = 0;                 ///< its length
+  double length_below_clearance = 0; ///< the length of its segments closer than the clearance to the boundary
+  double clearance_kept = 0;         ///< the clearance it keeps there (at least)
+};
+
+/// \brief One sweep direction tried (`Boustrophedon_options::sweep_angle_deg` empty).
+struct Boustrophedon_sweep_candidate {
+  double angle_deg = 0;
+  double estimated_length = 0;  ///< lane length plus a spacing per lane end (no transfers, no headland)
+  std::size_t estimated_turns = 0;  ///< two per lane piece
+  bool planned = false;         ///< planned in full: the three below are set
+  double length = 0;            ///< path length
+  std::size_t turns = 0;        ///< heading changes above 45°
+  std::size_t unreachable = 0;  ///< pieces left out (`Boustrophedon_result::unreachable_lanes`)
+};
+
 /// \brief The decomposition and the path.
 struct Boustrophedon_result {
   std::size_t bcd_cell_count = 0;        ///< cells of positive width
   std::size_t trapezoid_count = 0;       ///< cells of the trapezoidal decomposition (positive width)
   std::vector<Boustrophedon_cell> cells; ///< all cells, including zero-width ones
-  std::vector<std::size_t> visit_order;  ///< depth-first order of the cells with lanes
+  /// Cells with lanes in the order they are swept (depth first within each part of
+  /// the free space; a cell that several parts cross appears once per part).
+  std::vector<std::size_t> visit_order;
   Coverage_path path;                    ///< z = 0, in the input coordinates
-  std::size_t lane_count = 0;            ///< lane pieces on the path
-  std::size_t unreachable_lanes = 0;     ///< lane pieces that no clearance-keeping transfer reaches
+  std::size_t lane_count = 0;            ///< lane pieces (and headland loops) on the path
+  /// Lane pieces and loops that no move reaches, not even a narrow passage (only
+  /// where the domain itself is disconnected by rounding); they are not on the path.
+  std::size_t unreachable_lanes = 0;
   double clearance = 0;
+  double sweep_angle_deg = 0;                               ///< the sweep direction used
+  std::vector<Boustrophedon_sweep_candidate> sweep_candidates; ///< the directions tried, in order
+  std::vector<Boustrophedon_component> components;          ///< the parts of the free space
+  std::vector<std::size_t> component_order;                 ///< the parts in the order the path covers them
+  std::vector<Boustrophedon_passage> passages;              ///< the narrow passages on the path
+  std::vector<std::string> warnings;                        ///< for the user: passages, pieces left out
 };
 
 namespace internal {
@@ -113,28 +196,30 @@ public:
   using P2 = Kernel::Point_2;
 
   Boustrophedon_planner(std::vector<std::vector<P2>> rings, double radius, const Boustrophedon_options& opt)
-    : rings_(std::move(rings)), delta_(radius), perimeter_(opt.perimeter_pass) {
+    : delta_(radius), perimeter_(opt.perimeter_pass) {
     clearance_ = opt.clearance < 0 ? radius : opt.clearance;
     // the headland pass sweeps everything within c + δ of the boundary, so the
     // lanes need to come only that close (less overlap, same coverage)
     lane_clearance_ = perimeter_ ? clearance_ + radius : clearance_;
     spacing_ = opt.lane_spacing > 0 ? opt.lane_spacing : 2 * radius;
-    for (const auto& r : rings_)
-      for (std::size_t i = 0; i < r.size(); ++i) {
-        const P2& a = r[i];
-        const P2& b = r[(i + 1) % r.size()];
-        edges_.push_back({Vec3d{a.x(), a.y(), 0.0}, Vec3d{b.x(), b.y(), 0.0}});
-      }
-    std::array<double, 6> box = {rings_[0][0].x(), rings_[0][0].y(), 0, rings_[0][0].x(), rings_[0][0].y(), 0};
-    for (const auto& r : rings_)
-      for (const P2& p : r) {
-        box[0] = std::min(box[0], p.x()); box[1] = std::min(box[1], p.y());
-        box[3] = std::max(box[3], p.x()); box[4] = std::max(box[4], p.y());
-      }
-    box_ = box;
-    ext_ = std::max(box[3] - box[0], box[4] - box[1]);
-    const double cell = std::max({2 * lane_clearance_, 2 * radius, ext_ / 512});
-    grid_ = Segment_grid(edges_, cell, lane_clearance_ + 1e-9 * ext_, box);
+    g_ = Bcd_geometry(std::move(rings), std::max(lane_clearance_, radius));
+  }
+
+  /// A cheap stand-in for the path at this sweep direction: the decomposition and
+  /// the lanes, no routing. Lane length plus one spacing per lane end (the turns),
+  /// and two turns per lane piece; the headland is the same at every direction.
+  std::pair<double, std::size_t> estimate() {
+    Boustrophedon_result R;
+    decompose(R);
+    double length = 0;
+    std::size_t pieces = 0;
+    for (std::size_t k = 0; k < cells_.size(); ++k)
+      for (double X : lane_positions(k))
+        for (const auto& [a, b] : lane_pieces(k, X)) {
+          length += b - a + spacing_;
+          ++pieces;
+        }
+    return {length, 2 * pieces};
   }
 
   Boustrophedon_result run() {
@@ -176,41 +261,8 @@ private:
     return a.y() + t * (b.y() - a.y());
   }
 
-  /// Shortest distance from segment pq to the boundary is at least c − tol (tol
-  /// absorbs the rounding of rotated or offset coordinates; 1e-10·max(1, c)).
-  bool segment_clear(const Vec3d& p, const Vec3d& q) const {
-    const Seg3d s{p, q};
-    grid_.candidates(s, 0.0, cand_);
-    const double lim = clearance_ - tol();
-    const double lim2 = lim > 0 ? lim * lim : 0;
-    for (std::uint32_t id : cand_) {
-      const Seg3d& e = edges_[id];
-      if (segments_cross_2(s, e)) return false;
-      const double d2 = std::min({sq_dist_point_segment(s.a, e), sq_dist_point_segment(s.b, e),
-                                  sq_dist_point_segment(e.a, s), sq_dist_point_segment(e.b, s)});
-      if (d2 < lim2) return false;
-    }
-    return true;
-  }
-  static bool segments_cross_2(const Seg3d& s, const Seg3d& e) {
-    auto orient = [](const Vec3d& a, const Vec3d& b, const Vec3d& c) {
-      const double v = (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]);
-      return (v > 0) - (v < 0);
-    };
-    const int o1 = orient(s.a, s.b, e.a), o2 = orient(s.a, s.b, e.b);
-    const int o3 = orient(e.a, e.b, s.a), o4 = orient(e.a, e.b, s.b);
-    return o1 * o2 < 0 && o3 * o4 < 0;
-  }
-  bool inside(const Vec3d& p) const {
-    const P2 q(p[0], p[1]);
-    if (CGAL::bounded_side_2(rings_[0].begin(), rings_[0].end(), q, Kernel()) != CGAL::ON_BOUNDED_SIDE) return false;
-    for (std::size_t r = 1; r < rings_.size(); ++r)
-      if (CGAL::bounded_side_2(rings_[r].begin(), rings_[r].end(), q, Kernel()) != CGAL::ON_UNBOUNDED_SIDE)
-        return false;
-    return true;
-  }
-  bool point_clear(const Vec3d& p) const { return inside(p) && segment_clear(p, p); }
-  double tol() const { return 1e-10 * std::max(1.0, clearance_); }
+  bool point_clear(const Vec3d& p) const { return g_.point_clear(p, clearance_); }
+  double tol() const { return Bcd_geometry::tol(clearance_); }
 
   // ---------------------------------------------------------------- the sweep
   void decompose(Boustrophedon_result& R) {
@@ -338,10 +390,10 @@ private:
     if (!(y1 > y0)) return out;
     const Seg3d line{Vec3d{X, y0, 0}, Vec3d{X, y1, 0}};
     std::vector<std::pair<double, double>> blocked;
-    grid_.candidates(line, 0.0, cand_);
+    g_.grid().candidates(line, 0.0, cand_);
     for (std::uint32_t id : cand_) {
       double t0, t1;
-      if (near_interval(line, edges_[id], lane_clearance_ - 0.5 * tol(), t0, t1)) blocked.emplace_back(t0, t1);
+      if (near_interval(line, g_.edges()[id], lane_clearance_ - 0.5 * tol(), t0, t1)) blocked.emplace_back(t0, t1);
     }
     std::sort(blocked.begin(), blocked.end());
     double t = 0;
@@ -372,7 +424,7 @@ private:
       return in;
     };
     // sample strictly inside, so that a degenerate slice at an event is not used
-    const double eps = 1e-12 * std::max(1.0, ext_);
+    const double eps = 1e-12 * std::max(1.0, g_.extent());
     double prev_x = c.x_open + eps;
     bool prev_f = feasible(prev_x);
     double start = prev_f ? prev_x : 0;
@@ -385,7 +437,7 @@ private:
       prev_f = f;
     }
     if (prev_f) iv.emplace_back(start, prev_x);
-    const double x0 = box_[0] + clearance_;
+    const double x0 = g_.box()[0] + clearance_;
     for (const auto& [a, b] : iv) {
       std::vector<double> here;
       // where the clearance (not the sweep line) ends the cell, a lane at the very
@@ -402,196 +454,207 @@ private:
       std::sort(here.begin(), here.end());
       // drop near-duplicates (a lattice lane on a clearance end)
       for (double X : here)
-        if (xs.empty() || X - xs.back() > 1e-9 * std::max(1.0, ext_)) xs.push_back(X);
+        if (xs.empty() || X - xs.back() > 1e-9 * std::max(1.0, g_.extent())) xs.push_back(X);
     }
     return xs;
   }
 
-  // ------------------------------------------------------------ transfers
-  void build_nodes() {
-    const double c = clearance_ * (1 + 1e-9) + 2 * tol();
-    for (std::size_t r = 0; r < rings_.size(); ++r) {
-      const std::size_t n = rings_[r].size();
-      for (std::size_t i = 0; i < n; ++i) {
-        const P2 &p = pt(r, i + n - 1), &v = pt(r, i), &q = pt(r, i + 1);
-        if (CGAL::orientation(p, v, q) != CGAL::RIGHT_TURN) continue;  // only reflex corners of the free space
-        // inward normals of the two edges (interior on the left of each edge)
-        auto normal = [](const P2& a, const P2& b) {
-          const double dx = b.x() - a.x(), dy = b.y() - a.y(), l = std::hypot(dx, dy);
-          return std::array<double, 2>{-dy / l, dx / l};
-        };
-        const auto n1 = normal(p, v), n2 = normal(v, q);
-        std::array<double, 2> b = {n1[0] + n2[0], n1[1] + n2[1]};
-        const double bl = std::hypot(b[0], b[1]);
-        std::vector<Vec3d> cand = {Vec3d{v.x() + c * n1[0], v.y() + c * n1[1], 0},
-                                   Vec3d{v.x() + c * n2[0], v.y() + c * n2[1], 0}};
-        if (bl > 1e-12) {
-          b = {b[0] / bl, b[1] / bl};
-          const double cos_half = std::max(1e-3, b[0] * n1[0] + b[1] * n1[1]);
-          cand.push_back(Vec3d{v.x() + c / cos_half * b[0], v.y() + c / cos_half * b[1], 0});  // mitred
-          cand.push_back(Vec3d{v.x() + c * b[0], v.y() + c * b[1], 0});                         // on the arc
-        }
-        for (const Vec3d& x : cand)
-          if (point_clear(x)) nodes_.push_back(x);
-      }
-    }
-    vis_.assign(nodes_.size(), std::vector<signed char>(nodes_.size(), -1));
-  }
-
-  bool visible(std::size_t a, std::size_t b) {
-    signed char& v = vis_[std::min(a, b)][std::max(a, b)];
-    if (v < 0) v = segment_clear(nodes_[a], nodes_[b]) ? 1 : 0;
-    return v == 1;
-  }
-
-  /// Clearance-keeping route from p to q (excluding p, including q); false if none.
-  bool route(const Vec3d& p, const Vec3d& q, std::vector<Vec3d>& out) {
-    out.clear();
-    if (segment_clear(p, q)) { out.push_back(q); return true; }
-    const std::size_t N = nodes_.size();
-    // Dijkstra over nodes N (=p) and N+1 (=q) plus the corner nodes
-    auto pos = [&](std::size_t i) -> const Vec3d& { return i < N ? nodes_[i] : (i == N ? p : q); };
-    std::vector<double> dist(N + 2, std::numeric_limits<double>::infinity());
-    std::vector<std::size_t> from(N + 2, std::size_t(-1));
-    std::vector<char> done(N + 2, 0);
-    using QE = std::pair<double, std::size_t>;
-    std::priority_queue<QE, std::vector<QE>, std::greater<QE>> pq;
-    dist[N] = 0;
-    pq.push({0, N});
-    auto sees = [&](std::size_t a, std::size_t b) {
-      if (a < N && b < N) return visible(a, b);
-      return segment_clear(pos(a), pos(b));
-    };
-    while (!pq.empty()) {
-      const auto [d, u] = pq.top();
-      pq.pop();
-      if (done[u]) continue;
-      done[u] = 1;
-      if (u == N + 1) break;
-      for (std::size_t w = 0; w < N + 2; ++w) {
-        if (done[w] || w == N) continue;
-        const double l = norm3(sub3(pos(u), pos(w)));
-        if (d + l >= dist[w]) continue;
-        if (!sees(u, w)) continue;
-        dist[w] = d + l;
-        from[w] = u;
-        pq.push({dist[w], w});
-      }
-    }
-    if (!done[N + 1]) return false;
-    for (std::size_t u = N + 1; u != N; u = from[u]) out.push_back(pos(u));
-    std::reverse(out.begin(), out.end());
-    return true;
-  }
-
-  /// The rings of the inward offset of the domain at the clearance.
-  std::vector<std::vector<Vec3d>> offset_loops() const {
+  // ------------------------------------------------------------ components
+  /// The parts of the free space at the clearance: CGAL's mitred inward offset of
+  /// the domain at c, one polygon with holes a part (mitred, so inside the eroded
+  /// domain). Their rings are the headland loops.
+  void build_components() {
     using Polygon = CGAL::Polygon_2<Kernel>;
-    CGAL::Polygon_with_holes_2<Kernel> pwh(Polygon(rings_[0].begin(), rings_[0].end()));
-    for (std::size_t r = 1; r < rings_.size(); ++r) pwh.add_hole(Polygon(rings_[r].begin(), rings_[r].end()));
     // a hair more than c, so that rounding cannot put the loop inside the clearance
     const double c = clearance_ + tol();
-    std::vector<std::vector<Vec3d>> loops;
-    if (!(c > 0)) {
-      for (const auto& r : rings_) {
-        loops.emplace_back();
-        for (const P2& p : r) loops.back().push_back(Vec3d{p.x(), p.y(), 0});
-      }
-      return loops;
-    }
-    const auto offs = CGAL::create_interior_skeleton_and_offset_polygons_with_holes_2(c, pwh);
-    auto add = [&](const Polygon& poly) {
+    auto to_loop = [&](auto begin, auto end) {
       std::vector<Vec3d> l;
-      for (auto it = poly.vertices_begin(); it != poly.vertices_end(); ++it) {
+      for (auto it = begin; it != end; ++it) {
         const Vec3d v{CGAL::to_double(it->x()), CGAL::to_double(it->y()), 0};
-        if (point_clear(v)) l.push_back(v);
+        if (!(c > 0) || point_clear(v)) l.push_back(v);
       }
-      if (l.size() >= 2) loops.push_back(std::move(l));
+      return l;
     };
-    for (const auto& o : offs) {
-      add(o->outer_boundary());
-      for (auto h = o->holes_begin(); h != o->holes_end(); ++h) add(*h);
+    if (!(c > 0)) {  // no clearance: the domain itself, one part
+      Component k;
+      for (const auto& r : rings_) {
+        k.rings.push_back(r);
+        k.loops.push_back(to_loop(r.begin(), r.end()));
+      }
+      comps_.push_back(std::move(k));
+      return;
     }
-    return loops;
+    CGAL::Polygon_with_holes_2<Kernel> pwh(Polygon(rings_[0].begin(), rings_[0].end()));
+    for (std::size_t r = 1; r < rings_.size(); ++r) pwh.add_hole(Polygon(rings_[r].begin(), rings_[r].end()));
+    for (const auto& o : CGAL::create_interior_skeleton_and_offset_polygons_with_holes_2(c, pwh)) {
+      Component k;
+      k.area = CGAL::to_double(o->outer_boundary().area());
+      auto add = [&](const Polygon& poly) {
+        k.rings.emplace_back();
+        for (auto it = poly.vertices_begin(); it != poly.vertices_end(); ++it)
+          k.rings.back().emplace_back(CGAL::to_double(it->x()), CGAL::to_double(it->y()));
+        std::vector<Vec3d> l = to_loop(poly.vertices_begin(), poly.vertices_end());
+        if (l.size() >= 2) k.loops.push_back(std::move(l));
+      };
+      add(o->outer_boundary());
+      for (auto h = o->holes_begin(); h != o->holes_end(); ++h) {
+        add(*h);
+        k.area += CGAL::to_double(h->area());  // holes are clockwise: negative area
+      }
+      comps_.push_back(std::move(k));
+    }
+  }
+
+  /// The part holding p; a point in none of them (the true erosion is rounder than
+  /// the mitred offset at reflex corners) goes to the part with the nearest ring.
+  std::size_t component_of(const Vec3d& p) const {
+    const P2 q(p[0], p[1]);
+    auto in_ring = [&](const std::vector<P2>& r) {
+      return CGAL::bounded_side_2(r.begin(), r.end(), q, Kernel()) != CGAL::ON_UNBOUNDED_SIDE;
+    };
+    for (std::size_t k = 0; k < comps_.size(); ++k) {
+      const auto& rs = comps_[k].rings;
+      if (rs.empty() || !in_ring(rs[0])) continue;
+      if (std::none_of(rs.begin() + 1, rs.end(), [&](const std::vector<P2>& h) {
+            return CGAL::bounded_side_2(h.begin(), h.end(), q, Kernel()) == CGAL::ON_BOUNDED_SIDE;
+          }))
+        return k;
+    }
+    std::size_t best = 0;
+    double bd = std::numeric_limits<double>::infinity();
+    for (std::size_t k = 0; k < comps_.size(); ++k)
+      for (const auto& r : comps_[k].rings)
+        for (std::size_t i = 0; i < r.size(); ++i) {
+          const Seg3d s{Vec3d{r[i].x(), r[i].y(), 0}, Vec3d{r[(i + 1) % r.size()].x(), r[(i + 1) % r.size()].y(), 0}};
+          const double d = sq_dist_point_segment(p, s);
+          if (d < bd) { bd = d; best = k; }
+        }
+    return best;
   }
 
   // ---------------------------------------------------------------- the path
-  void plan(Boustrophedon_result& R) {
-    build_nodes();
-    // depth-first order over the cell graph, from the first cell
+  std::vector<std::size_t> depth_first_order() const {
     std::vector<std::size_t> order;
-    {
-      std::vector<char> seen(cells_.size(), 0);
-      std::vector<std::size_t> stack;
-      for (std::size_t s = 0; s < cells_.size(); ++s) {
-        if (seen[s]) continue;
-        stack.push_back(s);
-        while (!stack.empty()) {
-          const std::size_t u = stack.back();
-          stack.pop_back();
-          if (seen[u]) continue;
-          seen[u] = 1;
-          order.push_back(u);
-          // push in reverse so that the first-listed (earliest) neighbour is visited first
-          for (auto it = cells_[u].nbrs.rbegin(); it != cells_[u].nbrs.rend(); ++it)
-            if (!seen[*it]) stack.push_back(*it);
-        }
+    std::vector<char> seen(cells_.size(), 0);
+    std::vector<std::size_t> stack;
+    for (std::size_t s = 0; s < cells_.size(); ++s) {
+      if (seen[s]) continue;
+      stack.push_back(s);
+      while (!stack.empty()) {  // every cell is pushed at most once per neighbour
+        const std::size_t u = stack.back();
+        stack.pop_back();
+        if (seen[u]) continue;
+        seen[u] = 1;
+        order.push_back(u);
+        // push in reverse so that the first-listed (earliest) neighbour is visited first
+        for (auto it = cells_[u].nbrs.rbegin(); it != cells_[u].nbrs.rend(); ++it)
+          if (!seen[*it]) stack.push_back(*it);
       }
     }
+    return order;
+  }
+
+  enum class Move { direct, passage, none };
+
+  /// Drives from the robot's position to p, in part `current_`: keeping the
+  /// clearance if any route does (tag `t`, or `t_direct` when the route is one
+  /// straight segment), else through the narrowest necks it must (tagged and
+  /// measured), else not at all. Between two parts no route keeps the clearance, so
+  /// none is searched for.
+  Move move_to(const Vec3d& p, Path_tag t, Path_tag t_direct, Boustrophedon_result& R) {
+    if (pos_comp_ == current_ && router_->route(cur_, p, hop_)) {
+      for (const Vec3d& h : hop_) emit(h, hop_.size() == 1 ? t_direct : t, R);
+      return Move::direct;
+    }
+    Boustrophedon_passage ps;
+    if (!router_->passage(cur_, p, hop_, ps.length_below_clearance, ps.clearance_kept)) return Move::none;
+    pos_comp_ = current_;
+    if (!(ps.length_below_clearance > 0)) {  // the offset split what the clearance does not: a transfer
+      for (const Vec3d& h : hop_) emit(h, Path_tag::transfer, R);
+      return Move::direct;
+    }
+    ps.component = current_;
+    const Vec3d from = cur_;
+    ps.from = Point_2(from[0], from[1]);
+    for (const Vec3d& h : hop_) {
+      ps.length += norm3(sub3(h, cur_));
+      emit(h, Path_tag::passage, R);
+    }
+    ps.to = Point_2(p[0], p[1]);
+    R.passages.push_back(ps);
+    R.components[current_].passage_length += ps.length;
+    return Move::passage;
+  }
+
+  void emit(const Vec3d& p, Path_tag t, Boustrophedon_result& R) {
     Coverage_path& path = R.path;
-    bool have_pos = false;
-    Vec3d cur{0, 0, 0};
-    std::vector<Vec3d> hop;
-    auto emit = [&](const Vec3d& p, Path_tag t) {
-      if (!path.points.empty()) path.tags.back() = t;
-      path.push_back(Point_3(p[0], p[1], 0), Path_tag::lane);
-      cur = p;
-      have_pos = true;
-    };
-    if (perimeter_) {
-      for (const auto& loop : offset_loops()) {
-        // enter the loop at its vertex nearest to the robot, drive around, close it
-        std::size_t first = 0;
-        if (have_pos) {
-          double best = std::numeric_limits<double>::infinity();
-          for (std::size_t i = 0; i < loop.size(); ++i) {
-            const double d = norm3(sub3(loop[i], cur));
-            if (d < best) { best = d; first = i; }
-          }
-          if (!route(cur, loop[first], hop)) { ++R.unreachable_lanes; continue; }
-          for (const Vec3d& h : hop) emit(h, Path_tag::transfer);
-        } else {
-          emit(loop[first], Path_tag::perimeter);
-        }
-        for (std::size_t j = 1; j <= loop.size(); ++j) {
-          const Vec3d& q = loop[(first + j) % loop.size()];
-          if (!route(cur, q, hop)) break;  // cannot happen for a mitred offset; keep the path valid
-          for (const Vec3d& h : hop) emit(h, Path_tag::perimeter);
-        }
-        ++R.lane_count;
-      }
+    if (!path.points.empty()) {
+      path.tags.back() = t;
+      R.components[current_].path_length += norm3(sub3(p, cur_));
     }
-    for (std::size_t k : order) {
-      const std::vector<double> xs = lane_positions(k);
-      std::vector<std::vector<std::pair<double, double>>> lanes;
-      for (double X : xs) lanes.push_back(lane_pieces(k, X));
+    path.push_back(Point_3(p[0], p[1], 0), Path_tag::lane);
+    cur_ = p;
+    have_pos_ = true;
+  }
+
+  struct Piece { double y0, y1; std::size_t comp; };
+  struct Cell_lanes {
+    std::vector<double> xs;
+    std::vector<std::vector<Piece>> pieces;  // per abscissa, bottom to top
+  };
+
+  /// The headland loops of part k, each entered at its vertex nearest the robot.
+  void plan_perimeter(std::size_t k, Boustrophedon_result& R) {
+    for (const auto& loop : comps_[k].loops) {
+      std::size_t first = 0;
+      if (have_pos_) {
+        double best = std::numeric_limits<double>::infinity();
+        for (std::size_t i = 0; i < loop.size(); ++i) {
+          const double d = norm3(sub3(loop[i], cur_));
+          if (d < best) { best = d; first = i; }
+        }
+        if (move_to(loop[first], Path_tag::transfer, Path_tag::transfer, R) == Move::none) {
+          ++R.unreachable_lanes;
+          continue;
+        }
+      } else {
+        emit(loop[first], Path_tag::perimeter, R);
+        pos_comp_ = k;
+      }
+      for (std::size_t j = 1; j <= loop.size(); ++j) {
+        const Vec3d& q = loop[(first + j) % loop.size()];
+        if (!router_->route(cur_, q, hop_)) break;  // cannot happen for a mitred offset; keep the path valid
+        for (const Vec3d& h : hop_) emit(h, Path_tag::perimeter, R);
+      }
+      ++R.lane_count;
+      ++R.components[k].perimeter_loops;
+    }
+  }
+
+  /// The lane pieces of part k, cell by cell in depth-first order.
+  void plan_lanes(std::size_t k, const std::vector<std::size_t>& order, const std::vector<Cell_lanes>& all,
+                  Boustrophedon_result& R) {
+    for (std::size_t ci : order) {
+      const std::vector<double>& xs = all[ci].xs;
+      std::vector<std::vector<std::pair<double, double>>> lanes(xs.size());
       std::size_t pieces = 0;
-      for (const auto& l : lanes) pieces += l.size();
-      R.cells[k].lanes = pieces;
+      for (std::size_t l = 0; l < xs.size(); ++l)
+        for (const Piece& p : all[ci].pieces[l])
+          if (p.comp == k) { lanes[l].emplace_back(p.y0, p.y1); ++pieces; }
       if (pieces == 0) continue;
-      R.visit_order.push_back(k);
+      R.visit_order.push_back(ci);
+      ++R.components[k].cells;
       // choose the sweep direction (left/right) and the first lane's direction
       // (up/down) that start nearest to where the robot is
       bool left_to_right = true, up = true;
-      if (have_pos) {
+      if (have_pos_) {
         double best = std::numeric_limits<double>::infinity();
         for (int lr = 0; lr < 2; ++lr)
           for (int ud = 0; ud < 2; ++ud) {
-            const std::size_t li = lr ? 0 : lanes.size() - 1;
-            std::size_t l = li;
-            while (lanes[l].empty()) l = lr ? l + 1 : l - 1;
+            std::size_t l = lr ? 0 : lanes.size() - 1;
+            while (lanes[l].empty()) l = lr ? l + 1 : l - 1;  // some lane is not empty: bounded
             const double y = ud ? lanes[l].front().first : lanes[l].back().second;
-            const double d = norm3(sub3(Vec3d{xs[l], y, 0}, cur));
+            const double d = norm3(sub3(Vec3d{xs[l], y, 0}, cur_));
             if (d < best) { best = d; left_to_right = lr; up = ud; }
           }
       }
@@ -605,33 +668,122 @@ private:
         }
         for (const auto& [ya, yb] : ps) {
           const Vec3d a{xs[l], ya, 0}, b{xs[l], yb, 0};
-          if (have_pos) {
-            if (!route(cur, a, hop)) { ++R.unreachable_lanes; continue; }
+          if (have_pos_) {
             // a short straight hop to the next lane is a turn; anything else a transfer
-            const Path_tag t = norm3(sub3(a, cur)) <= 2.5 * spacing_ && hop.size() == 1 ? Path_tag::turn
-                                                                                       : Path_tag::transfer;
-            for (const Vec3d& h : hop) emit(h, t);
+            const Path_tag t = norm3(sub3(a, cur_)) <= 2.5 * spacing_ ? Path_tag::turn : Path_tag::transfer;
+            if (move_to(a, Path_tag::transfer, t, R) == Move::none) { ++R.unreachable_lanes; continue; }
           } else {
-            emit(a, Path_tag::lane);
+            emit(a, Path_tag::lane, R);
+            pos_comp_ = k;
           }
-          if (norm3(sub3(b, a)) > 0) emit(b, Path_tag::lane);
+          if (norm3(sub3(b, a)) > 0) emit(b, Path_tag::lane, R);
           ++R.lane_count;
+          ++R.components[k].lane_pieces;
         }
         up = !up;
       }
     }
   }
 
-  std::vector<std::vector<P2>> rings_;
+  void plan(Boustrophedon_result& R) {
+    router_ = std::make_unique<Bcd_passage_router>(g_, clearance_);
+    build_components();
+    const std::vector<std::size_t> order = depth_first_order();
+    // every lane piece, with the part of the free space that holds it
+    std::vector<Cell_lanes> all(cells_.size());
+    std::vector<std::vector<Vec3d>> anchors(comps_.size());  // where a part can be entered
+    std::size_t first = comps_.size();
+    for (std::size_t ci : order) {
+      Cell_lanes& cl = all[ci];
+      cl.xs = lane_positions(ci);
+      for (double X : cl.xs) {
+        cl.pieces.emplace_back();
+        for (const auto& [a, b] : lane_pieces(ci, X)) {
+          const std::size_t k = component_of(Vec3d{X, 0.5 * (a + b), 0});
+          cl.pieces.back().push_back({a, b, k});
+          anchors[k].push_back(Vec3d{X, a, 0});
+          anchors[k].push_back(Vec3d{X, b, 0});
+          if (first == comps_.size()) first = k;
+          ++R.cells[ci].lanes;
+        }
+      }
+    }
+    if (perimeter_)
+      for (std::size_t k = 0; k < comps_.size(); ++k)
+        for (const auto& loop : comps_[k].loops) anchors[k].insert(anchors[k].end(), loop.begin(), loop.end());
+    R.components.assign(comps_.size(), Boustrophedon_component{});
+    for (std::size_t k = 0; k < comps_.size(); ++k) R.components[k].area = comps_[k].area;
+    if (first == comps_.size()) first = 0;
+    // the part of the first cell's first lane first (as before, when the free space
+    // is in one piece), then always the part nearest to the robot
+    std::vector<char> done(comps_.size(), 0);
+    for (std::size_t it = 0; it < comps_.size(); ++it) {
+      std::size_t k = first;
+      if (it > 0) {
+        double best = std::numeric_limits<double>::infinity();
+        k = comps_.size();
+        for (std::size_t j = 0; j < comps_.size(); ++j) {
+          if (done[j]) continue;
+          for (const Vec3d& a : anchors[j]) {
+            const double d = norm3(sub3(a, cur_));
+            if (d < best) { best = d; k = j; }
+          }
+        }
+        if (k == comps_.size()) break;  // the rest hold nothing
+      }
+      done[k] = 1;
+      if (anchors[k].empty()) continue;
+      current_ = k;
+      R.components[k].order = R.component_order.size();
+      R.component_order.push_back(k);
+      if (perimeter_) plan_perimeter(k, R);
+      plan_lanes(k, order, all, R);
+    }
+    // what the user must know: moves below the clearance, and anything left out
+    if (!R.passages.empty()) {
+      double len = 0, below = 0, kept = clearance_;
+      for (const auto& p : R.passages) { len += p.length; below += p.length_below_clearance; kept = std::min(kept, p.clearance_kept); }
+      // unit-free, so that it reads the same whatever the caller's scale
+      double total = 0;
+      for (const auto& c : R.components) total += c.path_length;
+      auto pct = [](double x) {
+        char b[32];
+        std::snprintf(b, sizeof b, "%.1f %%", 100 * x);
+        return std::string(b);
+      };
+      R.warnings.push_back("the free space at the clearance is in " + std::to_string(comps_.size()) + " parts; " +
+                           std::to_string(R.passages.size()) + " narrow passages join them (" +
+                           pct(len / std::max(total, 1e-300)) + " of the path length, " +
+                           pct(below / std::max(total, 1e-300)) + " closer to the boundary than the clearance, down to " +
+                           pct(kept / clearance_) + " of it)");
+    }
+    if (R.unreachable_lanes > 0)
+      R.warnings.push_back(std::to_string(R.unreachable_lanes) +
+                           " lane pieces or headland loops cannot be reached from the rest of the path, not even "
+                           "through a narrow passage; they are not on the path");
+  }
+
+  /// A part of the free space: its rings (the offset polygon with holes), headland
+  /// loops and area.
+  struct Component {
+    std::vector<std::vector<P2>> rings;
+    std::vector<std::vector<Vec3d>> loops;
+    double area = 0;
+  };
+
+  Bcd_geometry g_;
+  const std::vector<std::vector<P2>>& rings_ = g_.rings();
   double delta_;
   bool perimeter_;
-  double clearance_ = 0, lane_clearance_ = 0, spacing_ = 0, ext_ = 1;
-  std::array<double, 6> box_{};
-  std::vector<Seg3d> edges_;
-  Segment_grid grid_;
+  double clearance_ = 0, lane_clearance_ = 0, spacing_ = 0;
   std::vector<Cell> cells_;
-  std::vector<Vec3d> nodes_;
-  std::vector<std::vector<signed char>> vis_;
+  std::vector<Component> comps_;
+  std::unique_ptr<Bcd_passage_router> router_;
+  // the robot while the path is planned: where it is, and the part it covers
+  Vec3d cur_{0, 0, 0};
+  bool have_pos_ = false;
+  std::size_t current_ = 0, pos_comp_ = 0;  // the part being covered, the part the robot is in
+  std::vector<Vec3d> hop_;
   mutable std::vector<std::uint32_t> cand_;
 };
 
@@ -670,9 +822,84 @@ inline Point_2 bcd_rotate(const Point_2& p, double c, double s) {
 
 } // namespace internal
 
+namespace internal {
+
+/// The plan at one sweep direction: rotate the rings into the sweep frame, plan,
+/// rotate the path back.
+inline Boustrophedon_result boustrophedon_at_angle(const std::vector<Point_2>& outer,
+                                                   const std::vector<std::vector<Point_2>>& holes, double radius,
+                                                   const Boustrophedon_options& opt, double angle_deg) {
+  const double a = -angle_deg * 3.14159265358979323846 / 180.0;
+  const double c = std::cos(a), s = std::sin(a);
+  std::vector<std::vector<Point_2>> rings;
+  auto rotated = [&](const std::vector<Point_2>& r) {
+    std::vector<Point_2> o;
+    for (const Point_2& p : r) o.push_back(angle_deg == 0 ? p : bcd_rotate(p, c, s));
+    return o;
+  };
+  rings.push_back(bcd_clean_ring(rotated(outer), true, "outer ring"));
+  for (const auto& h : holes) rings.push_back(bcd_clean_ring(rotated(h), false, "hole"));
+  Boustrophedon_planner planner(std::move(rings), radius, opt);
+  Boustrophedon_result R = planner.run();
+  R.sweep_angle_deg = angle_deg;
+  if (angle_deg != 0) {
+    for (Point_3& p : R.path.points) {
+      const Point_2 q = bcd_rotate(Point_2(p.x(), p.y()), c, -s);
+      p = Point_3(q.x(), q.y(), 0);
+    }
+    for (Boustrophedon_passage& ps : R.passages) {
+      ps.from = bcd_rotate(ps.from, c, -s);
+      ps.to = bcd_rotate(ps.to, c, -s);
+    }
+  }
+  return R;
+}
+
+/// The estimate of `Boustrophedon_planner::estimate()` at one direction.
+inline Boustrophedon_sweep_candidate bcd_estimate(const std::vector<Point_2>& outer,
+                                                  const std::vector<std::vector<Point_2>>& holes, double radius,
+                                                  const Boustrophedon_options& opt, double angle_deg) {
+  const double a = -angle_deg * 3.14159265358979323846 / 180.0;
+  const double c = std::cos(a), s = std::sin(a);
+  std::vector<std::vector<Point_2>> rings;
+  auto rotated = [&](const std::vector<Point_2>& r) {
+    std::vector<Point_2> o;
+    for (const Point_2& p : r) o.push_back(angle_deg == 0 ? p : bcd_rotate(p, c, s));
+    return o;
+  };
+  rings.push_back(bcd_clean_ring(rotated(outer), true, "outer ring"));
+  for (const auto& h : holes) rings.push_back(bcd_clean_ring(rotated(h), false, "hole"));
+  Boustrophedon_sweep_candidate k;
+  k.angle_deg = angle_deg;
+  std::tie(k.estimated_length, k.estimated_turns) = Boustrophedon_planner(std::move(rings), radius, opt).estimate();
+  return k;
+}
+
+/// Length and turns of a plan, as the measures count them (45°, no window).
+inline Boustrophedon_sweep_candidate bcd_score(const Boustrophedon_result& R, double angle_deg,
+                                               Boustrophedon_sweep_candidate c = {}) {
+  c.angle_deg = angle_deg;
+  c.planned = true;
+  c.unreachable = R.unreachable_lanes;
+  std::vector<Vec3d> pts;
+  double ext = 0;
+  for (const Point_3& p : R.path.points) {
+    pts.push_back(Vec3d{p.x(), p.y(), 0});
+    ext = std::max({ext, std::abs(p.x()), std::abs(p.y())});
+  }
+  for (std::size_t i = 0; i + 1 < pts.size(); ++i) c.length += norm3(sub3(pts[i + 1], pts[i]));
+  c.turns = count_turns(pts, 45, 0, 1e-12 * std::max(1.0, ext));
+  return c;
+}
+
+} // namespace internal
+
 /// \brief Boustrophedon cellular decomposition and coverage path of the polygon
 /// with holes (`outer` counter-clockwise, `holes` clockwise; other orientations are
 /// corrected) for a tool of radius `radius`.
+///
+/// With `opt.sweep_angle_deg` empty, every candidate direction is planned (see the
+/// file comment) and the best kept; its `sweep_candidates` lists them all.
 ///
 /// \throws Error `invalid_argument` for a non-positive radius or spacing,
 /// `invalid_input` for degenerate rings or rings that touch or cross.
@@ -683,26 +910,54 @@ inline Boustrophedon_result boustrophedon_coverage(const std::vector<Point_2>& o
     throw invalid_argument("boustrophedon: the tool radius must be a positive finite number");
   if (opt.lane_spacing < 0 || !std::isfinite(opt.lane_spacing))
     throw invalid_argument("boustrophedon: the lane spacing must be positive (or 0 for 2 x radius)");
-  if (!std::isfinite(opt.clearance) || !std::isfinite(opt.sweep_angle_deg))
+  if (!std::isfinite(opt.clearance) || (opt.sweep_angle_deg && !std::isfinite(*opt.sweep_angle_deg)))
     throw invalid_argument("boustrophedon: clearance and sweep angle must be finite");
-  const double a = -opt.sweep_angle_deg * 3.14159265358979323846 / 180.0;
-  const double c = std::cos(a), s = std::sin(a);
-  std::vector<std::vector<Point_2>> rings;
-  auto rotated = [&](const std::vector<Point_2>& r) {
-    std::vector<Point_2> o;
-    for (const Point_2& p : r) o.push_back(opt.sweep_angle_deg == 0 ? p : internal::bcd_rotate(p, c, s));
-    return o;
+  if (!opt.sweep_angle_deg) {  // (planned_sweep_candidates 0 plans one)
+    if (!(opt.sweep_angle_step_deg > 0) || !(opt.sweep_angle_step_deg <= 180))
+      throw invalid_argument("boustrophedon: the sweep angle step must be in (0, 180] degrees");
+    if (opt.max_sweep_candidates == 0)
+      throw invalid_argument("boustrophedon: at least one sweep direction must be tried");
+  }
+  if (opt.sweep_angle_deg) {
+    Boustrophedon_result R = internal::boustrophedon_at_angle(outer, holes, radius, opt, *opt.sweep_angle_deg);
+    R.sweep_candidates.push_back(internal::bcd_score(R, *opt.sweep_angle_deg));
+    return R;
+  }
+  const bool turns = opt.objective == Boustrophedon_objective::turns;
+  const std::vector<double> angles =
+      internal::bcd_sweep_candidates(outer, opt.sweep_angle_step_deg, opt.max_sweep_candidates);
+  // estimate every direction (cheap), plan the best few and 0° in full (a plan can
+  // cost seconds: routing, narrow passages)
+  std::vector<Boustrophedon_sweep_candidate> tried;
+  for (double angle : angles) tried.push_back(internal::bcd_estimate(outer, holes, radius, opt, angle));
+  std::vector<std::size_t> rank(tried.size());
+  for (std::size_t i = 0; i < rank.size(); ++i) rank[i] = i;
+  std::stable_sort(rank.begin(), rank.end(), [&](std::size_t x, std::size_t y) {
+    const auto &a = tried[x], &b = tried[y];
+    if (turns && a.estimated_turns != b.estimated_turns) return a.estimated_turns < b.estimated_turns;
+    return a.estimated_length < b.estimated_length;
+  });
+  std::vector<std::size_t> full(rank.begin(), rank.begin() + std::ptrdiff_t(std::min(
+                                                  rank.size(), std::max<std::size_t>(1, opt.planned_sweep_candidates))));
+  for (std::size_t i = 0; i < tried.size(); ++i)
+    if (tried[i].angle_deg == 0 && std::find(full.begin(), full.end(), i) == full.end()) full.push_back(i);
+  auto better = [&](const Boustrophedon_sweep_candidate& x, const Boustrophedon_sweep_candidate& y) {
+    if (x.unreachable != y.unreachable) return x.unreachable < y.unreachable;
+    if (turns && x.turns != y.turns) return x.turns < y.turns;
+    return x.length < y.length;
   };
-  rings.push_back(internal::bcd_clean_ring(rotated(outer), true, "outer ring"));
-  for (const auto& h : holes) rings.push_back(internal::bcd_clean_ring(rotated(h), false, "hole"));
-  internal::Boustrophedon_planner planner(std::move(rings), radius, opt);
-  Boustrophedon_result R = planner.run();
-  if (opt.sweep_angle_deg != 0)
-    for (Point_3& p : R.path.points) {
-      const Point_2 q = internal::bcd_rotate(Point_2(p.x(), p.y()), c, -s);
-      p = Point_3(q.x(), q.y(), 0);
+  std::optional<Boustrophedon_result> best;
+  std::size_t best_k = 0;
+  for (std::size_t i : full) {  // at most planned_sweep_candidates + 1
+    Boustrophedon_result R = internal::boustrophedon_at_angle(outer, holes, radius, opt, tried[i].angle_deg);
+    tried[i] = internal::bcd_score(R, tried[i].angle_deg, tried[i]);
+    if (!best || better(tried[i], tried[best_k])) {
+      best = std::move(R);
+      best_k = i;
     }
-  return R;
+  }
+  best->sweep_candidates = std::move(tried);
+  return std::move(*best);
 }
 
 } // namespace CGAL_QD

@@ -1,0 +1,309 @@
+// Copyright (c) 2026 CGAL_QD contributors.
+// SPDX-License-Identifier: LGPL-3.0-or-later
+#ifndef CGAL_QD_INTERNAL_BOUSTROPHEDON_ROUTING_H
+#define CGAL_QD_INTERNAL_BOUSTROPHEDON_ROUTING_H
+
+// The moves of the boustrophedon planner between lanes, cells and components of the
+// free space: clearance tests against the polygon's edges and shortest routes in a
+// visibility graph whose nodes sit around the reflex corners of the domain (where
+// shortest paths that keep a clearance bend).
+
+#include <CGAL_QD/default_types.h>
+#include <CGAL_QD/internal/segment_proximity.h>
+
+#include <CGAL/Polygon_2_algorithms.h>
+#include <CGAL/enum.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <limits>
+#include <memory>
+#include <queue>
+#include <utility>
+#include <vector>
+
+namespace CGAL_QD {
+namespace internal {
+
+/// The polygon (outer ring counter-clockwise, holes clockwise, in the sweep frame)
+/// and the distance tests every move is checked with.
+class Bcd_geometry {
+public:
+  using P2 = Kernel::Point_2;
+
+  Bcd_geometry() = default;
+  /// `reach`: the largest clearance any test asks for (the grid lists the edges
+  /// within it of a segment).
+  Bcd_geometry(std::vector<std::vector<P2>> rings, double reach) : rings_(std::move(rings)) {
+    for (const auto& r : rings_)
+      for (std::size_t i = 0; i < r.size(); ++i) {
+        const P2& a = r[i];
+        const P2& b = r[(i + 1) % r.size()];
+        edges_.push_back({Vec3d{a.x(), a.y(), 0.0}, Vec3d{b.x(), b.y(), 0.0}});
+      }
+    std::array<double, 6> box = {rings_[0][0].x(), rings_[0][0].y(), 0, rings_[0][0].x(), rings_[0][0].y(), 0};
+    for (const auto& r : rings_)
+      for (const P2& p : r) {
+        box[0] = std::min(box[0], p.x()); box[1] = std::min(box[1], p.y());
+        box[3] = std::max(box[3], p.x()); box[4] = std::max(box[4], p.y());
+      }
+    box_ = box;
+    ext_ = std::max(box[3] - box[0], box[4] - box[1]);
+    cell_ = std::max({2 * reach, ext_ / 512});
+    grid_ = Segment_grid(edges_, cell_, reach + 1e-9 * ext_, box);
+  }
+
+  const std::vector<std::vector<P2>>& rings() const { return rings_; }
+  const std::vector<Seg3d>& edges() const { return edges_; }
+  const Segment_grid& grid() const { return grid_; }
+  const std::array<double, 6>& box() const { return box_; }
+  double extent() const { return ext_; }
+  const P2& pt(std::size_t r, std::size_t i) const { return rings_[r][i % rings_[r].size()]; }
+
+  /// Rounding slack of the clearance tests (rotated or offset coordinates).
+  static double tol(double c) { return 1e-10 * std::max(1.0, c); }
+
+  /// Segment pq crosses no edge and stays at least c − tol(c) from every edge
+  /// (c at most the `reach` of the constructor).
+  ///
+  /// Walked from p in pieces of one grid cell, each piece's edges tested against the
+  /// whole segment, so that a long segment that an obstacle blocks stops there: the
+  /// visibility graph asks mostly about such segments, and gathering (and sorting)
+  /// all the edges along them first cost most of the planning time.
+  bool segment_clear(const Vec3d& p, const Vec3d& q, double c) const {
+    const Seg3d s{p, q};
+    const double lim = c - tol(c);
+    const double lim2 = lim > 0 ? lim * lim : 0;
+    if (seen_.size() != edges_.size() || stamp_ == std::numeric_limits<std::uint32_t>::max()) {
+      seen_.assign(edges_.size(), 0);
+      stamp_ = 0;
+    }
+    ++stamp_;
+    const double len = norm3(sub3(q, p));
+    const std::size_t m = std::min<std::size_t>(1u << 20, std::max<std::size_t>(1, std::size_t(std::ceil(len / cell_))));
+    for (std::size_t k = 0; k < m; ++k) {
+      const Seg3d piece{lerp3(p, q, double(k) / double(m)), lerp3(p, q, double(k + 1) / double(m))};
+      grid_.candidates(piece, 0.0, cand_);
+      for (std::uint32_t id : cand_) {
+        if (seen_[id] == stamp_) continue;
+        seen_[id] = stamp_;
+        const Seg3d& e = edges_[id];
+        if (segments_cross_2(s, e)) return false;
+        const double d2 = std::min({sq_dist_point_segment(s.a, e), sq_dist_point_segment(s.b, e),
+                                    sq_dist_point_segment(e.a, s), sq_dist_point_segment(e.b, s)});
+        if (d2 < lim2) return false;
+      }
+    }
+    return true;
+  }
+  /// Distance from segment pq to the boundary, capped at `cap` (at most `reach`).
+  double segment_distance(const Vec3d& p, const Vec3d& q, double cap) const {
+    const Seg3d s{p, q};
+    grid_.candidates(s, 0.0, cand_);
+    double best = cap * cap;
+    for (std::uint32_t id : cand_) {
+      const Seg3d& e = edges_[id];
+      if (segments_cross_2(s, e)) return 0;
+      best = std::min({best, sq_dist_point_segment(s.a, e), sq_dist_point_segment(s.b, e),
+                       sq_dist_point_segment(e.a, s), sq_dist_point_segment(e.b, s)});
+    }
+    return std::sqrt(best);
+  }
+
+  bool inside(const Vec3d& p) const {
+    const P2 q(p[0], p[1]);
+    if (CGAL::bounded_side_2(rings_[0].begin(), rings_[0].end(), q, Kernel()) != CGAL::ON_BOUNDED_SIDE) return false;
+    for (std::size_t r = 1; r < rings_.size(); ++r)
+      if (CGAL::bounded_side_2(rings_[r].begin(), rings_[r].end(), q, Kernel()) != CGAL::ON_UNBOUNDED_SIDE)
+        return false;
+    return true;
+  }
+  bool point_clear(const Vec3d& p, double c) const { return inside(p) && segment_clear(p, p, c); }
+
+private:
+  static bool segments_cross_2(const Seg3d& s, const Seg3d& e) {
+    auto orient = [](const Vec3d& a, const Vec3d& b, const Vec3d& c) {
+      const double v = (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]);
+      return (v > 0) - (v < 0);
+    };
+    const int o1 = orient(s.a, s.b, e.a), o2 = orient(s.a, s.b, e.b);
+    const int o3 = orient(e.a, e.b, s.a), o4 = orient(e.a, e.b, s.b);
+    return o1 * o2 < 0 && o3 * o4 < 0;
+  }
+
+  std::vector<std::vector<P2>> rings_;
+  std::vector<Seg3d> edges_;
+  Segment_grid grid_;
+  std::array<double, 6> box_{};
+  double ext_ = 1, cell_ = 1;
+  mutable std::vector<std::uint32_t> cand_;
+  mutable std::vector<std::uint32_t> seen_;  // stamp_ where an edge was tested for the current segment
+  mutable std::uint32_t stamp_ = 0;
+};
+
+/// Shortest routes between two points that keep a clearance, in the visibility graph
+/// of nodes at that clearance around the reflex corners (mitred, on the clearance
+/// arc, and on both edge normals).
+///
+/// With a `relaxed` clearance below `clearance`, the router also finds routes through
+/// necks narrower than twice the clearance: a segment that keeps only the relaxed
+/// clearance costs `penalty` times its length, so a route drops below the clearance
+/// only where it must (the narrow passage) and keeps it elsewhere.
+class Bcd_router {
+public:
+  Bcd_router(const Bcd_geometry& g, double clearance, double relaxed = -1, double penalty = 10)
+    : g_(&g), c_(clearance), r_(relaxed < 0 ? clearance : relaxed), penalty_(penalty) {
+    add_nodes(c_);
+    if (r_ < c_) add_nodes(r_);
+    vis_.assign(nodes_.size(), std::vector<signed char>(nodes_.size(), -1));
+  }
+
+  double clearance() const { return c_; }
+  double relaxed_clearance() const { return r_; }
+
+  /// Route from p to q (excluding p, including q); false if none keeps the relaxed
+  /// clearance. `below` (if given) receives the length of the route's segments that
+  /// keep only the relaxed clearance, `kept` their smallest distance to the boundary.
+  bool route(const Vec3d& p, const Vec3d& q, std::vector<Vec3d>& out, double* below = nullptr,
+             double* kept = nullptr) {
+    out.clear();
+    if (below) *below = 0;
+    if (kept) *kept = c_;
+    if (g_->segment_clear(p, q, c_)) { out.push_back(q); return true; }
+    const std::size_t N = nodes_.size();
+    // A* over the corner nodes plus N (= p) and N+1 (= q); every cost is at least
+    // the length, so the distance to q is an admissible, consistent estimate
+    auto pos = [&](std::size_t i) -> const Vec3d& { return i < N ? nodes_[i] : (i == N ? p : q); };
+    std::vector<double> dist(N + 2, std::numeric_limits<double>::infinity());
+    std::vector<std::size_t> from(N + 2, std::size_t(-1));
+    std::vector<char> done(N + 2, 0), weak(N + 2, 0);  // weak: the edge into w keeps only r_
+    using QE = std::pair<double, std::size_t>;
+    std::priority_queue<QE, std::vector<QE>, std::greater<QE>> pq;
+    auto est = [&](std::size_t w) { return norm3(sub3(pos(w), q)); };
+    dist[N] = 0;
+    pq.push({est(N), N});
+    // 2: keeps c_; 1: keeps only r_; 0: blocked
+    auto sees = [&](std::size_t a, std::size_t b) -> int {
+      if (a < N && b < N) {
+        signed char& v = vis_[std::min(a, b)][std::max(a, b)];
+        if (v < 0) v = level(nodes_[a], nodes_[b]);
+        return v;
+      }
+      return level(pos(a), pos(b));
+    };
+    // every node is settled once: the loop runs at most N + 2 times
+    while (!pq.empty()) {
+      const std::size_t u = pq.top().second;
+      pq.pop();
+      if (done[u]) continue;
+      const double d = dist[u];
+      done[u] = 1;
+      if (u == N + 1) break;
+      for (std::size_t w = 0; w < N + 2; ++w) {
+        if (done[w] || w == N) continue;
+        const double l = norm3(sub3(pos(u), pos(w)));
+        if (d + l >= dist[w]) continue;
+        const int s = sees(u, w);
+        if (s == 0) continue;
+        const double cost = s == 2 ? l : penalty_ * l;
+        if (d + cost >= dist[w]) continue;
+        dist[w] = d + cost;
+        from[w] = u;
+        weak[w] = s == 1;
+        pq.push({dist[w] + est(w), w});
+      }
+    }
+    if (!done[N + 1]) return false;
+    for (std::size_t u = N + 1; u != N; u = from[u]) {
+      out.push_back(pos(u));
+      if (weak[u]) {
+        if (below) *below += norm3(sub3(pos(u), pos(from[u])));
+        if (kept) *kept = std::min(*kept, g_->segment_distance(pos(from[u]), pos(u), c_));
+      }
+    }
+    std::reverse(out.begin(), out.end());
+    return true;
+  }
+
+private:
+  int level(const Vec3d& a, const Vec3d& b) const {
+    if (g_->segment_clear(a, b, c_)) return 2;
+    if (r_ < c_ && g_->segment_clear(a, b, r_)) return 1;
+    return 0;
+  }
+
+  void add_nodes(double clearance) {
+    const double c = clearance * (1 + 1e-9) + 2 * Bcd_geometry::tol(clearance);
+    const auto& rings = g_->rings();
+    for (std::size_t r = 0; r < rings.size(); ++r) {
+      const std::size_t n = rings[r].size();
+      for (std::size_t i = 0; i < n; ++i) {
+        const Kernel::Point_2 &p = g_->pt(r, i + n - 1), &v = g_->pt(r, i), &q = g_->pt(r, i + 1);
+        if (CGAL::orientation(p, v, q) != CGAL::RIGHT_TURN) continue;  // only reflex corners of the free space
+        // inward normals of the two edges (interior on the left of each edge)
+        auto normal = [](const Kernel::Point_2& a, const Kernel::Point_2& b) {
+          const double dx = b.x() - a.x(), dy = b.y() - a.y(), l = std::hypot(dx, dy);
+          return std::array<double, 2>{-dy / l, dx / l};
+        };
+        const auto n1 = normal(p, v), n2 = normal(v, q);
+        std::array<double, 2> b = {n1[0] + n2[0], n1[1] + n2[1]};
+        const double bl = std::hypot(b[0], b[1]);
+        std::vector<Vec3d> cand = {Vec3d{v.x() + c * n1[0], v.y() + c * n1[1], 0},
+                                   Vec3d{v.x() + c * n2[0], v.y() + c * n2[1], 0}};
+        if (bl > 1e-12) {
+          b = {b[0] / bl, b[1] / bl};
+          const double cos_half = std::max(1e-3, b[0] * n1[0] + b[1] * n1[1]);
+          cand.push_back(Vec3d{v.x() + c / cos_half * b[0], v.y() + c / cos_half * b[1], 0});  // mitred
+          cand.push_back(Vec3d{v.x() + c * b[0], v.y() + c * b[1], 0});                         // on the arc
+        }
+        for (const Vec3d& x : cand)
+          if (g_->point_clear(x, clearance)) nodes_.push_back(x);
+      }
+    }
+  }
+
+  const Bcd_geometry* g_;
+  double c_, r_, penalty_;
+  std::vector<Vec3d> nodes_;
+  std::vector<std::vector<signed char>> vis_;
+};
+
+/// Routes that keep the clearance where they can: the plain router first, then
+/// routers whose relaxed clearance is a shrinking fraction of it, built when first
+/// needed, so that a route through a neck narrower than twice the clearance keeps a
+/// good part of it where the neck allows. Only two fractions: a search that fails
+/// explores all the free space it can reach, and on sample_2.dat (δ = 1.5) each
+/// level tried cost about five seconds.
+class Bcd_passage_router {
+public:
+  Bcd_passage_router(const Bcd_geometry& g, double clearance) : g_(&g), c_(clearance), plain_(g, clearance) {}
+
+  /// Keeping the clearance all the way (a normal transfer).
+  bool route(const Vec3d& p, const Vec3d& q, std::vector<Vec3d>& out) { return plain_.route(p, q, out); }
+
+  /// Through a neck: true with the route, the length of its part below the
+  /// clearance and the least distance to the boundary it keeps; false if not even the smallest
+  /// fraction leaves a way (the points are in different parts of the domain).
+  bool passage(const Vec3d& p, const Vec3d& q, std::vector<Vec3d>& out, double& below, double& kept) {
+    static constexpr double fractions[] = {0.25, 1e-3};
+    for (std::size_t k = 0; k < std::size(fractions); ++k) {
+      if (k >= relaxed_.size()) relaxed_.push_back(std::make_unique<Bcd_router>(*g_, c_, fractions[k] * c_));
+      if (relaxed_[k]->route(p, q, out, &below, &kept)) return true;
+    }
+    return false;
+  }
+
+private:
+  const Bcd_geometry* g_;
+  double c_;
+  Bcd_router plain_;
+  std::vector<std::unique_ptr<Bcd_router>> relaxed_;
+};
+
+} // namespace internal
+} // namespace CGAL_QD
+
+#endif // CGAL_QD_INTERNAL_BOUSTROPHEDON_ROUTING_H
