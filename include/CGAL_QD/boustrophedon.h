@@ -824,13 +824,14 @@ inline Point_2 bcd_rotate(const Point_2& p, double c, double s) {
 
 namespace internal {
 
-/// The plan at one sweep direction: rotate the rings into the sweep frame, plan,
-/// rotate the path back.
-inline Boustrophedon_result boustrophedon_at_angle(const std::vector<Point_2>& outer,
-                                                   const std::vector<std::vector<Point_2>>& holes, double radius,
-                                                   const Boustrophedon_options& opt, double angle_deg) {
+/// The cleaned rings in the frame where the sweep moves along +x (cos, sin of the
+/// rotation in `c`, `s`).
+inline std::vector<std::vector<Point_2>> bcd_rings_at_angle(const std::vector<Point_2>& outer,
+                                                            const std::vector<std::vector<Point_2>>& holes,
+                                                            double angle_deg, double& c, double& s) {
   const double a = -angle_deg * 3.14159265358979323846 / 180.0;
-  const double c = std::cos(a), s = std::sin(a);
+  c = std::cos(a);
+  s = std::sin(a);
   std::vector<std::vector<Point_2>> rings;
   auto rotated = [&](const std::vector<Point_2>& r) {
     std::vector<Point_2> o;
@@ -839,7 +840,16 @@ inline Boustrophedon_result boustrophedon_at_angle(const std::vector<Point_2>& o
   };
   rings.push_back(bcd_clean_ring(rotated(outer), true, "outer ring"));
   for (const auto& h : holes) rings.push_back(bcd_clean_ring(rotated(h), false, "hole"));
-  Boustrophedon_planner planner(std::move(rings), radius, opt);
+  return rings;
+}
+
+/// The plan at one sweep direction: rotate the rings into the sweep frame, plan,
+/// rotate the path back.
+inline Boustrophedon_result boustrophedon_at_angle(const std::vector<Point_2>& outer,
+                                                   const std::vector<std::vector<Point_2>>& holes, double radius,
+                                                   const Boustrophedon_options& opt, double angle_deg) {
+  double c = 1, s = 0;
+  Boustrophedon_planner planner(bcd_rings_at_angle(outer, holes, angle_deg, c, s), radius, opt);
   Boustrophedon_result R = planner.run();
   R.sweep_angle_deg = angle_deg;
   if (angle_deg != 0) {
@@ -859,19 +869,11 @@ inline Boustrophedon_result boustrophedon_at_angle(const std::vector<Point_2>& o
 inline Boustrophedon_sweep_candidate bcd_estimate(const std::vector<Point_2>& outer,
                                                   const std::vector<std::vector<Point_2>>& holes, double radius,
                                                   const Boustrophedon_options& opt, double angle_deg) {
-  const double a = -angle_deg * 3.14159265358979323846 / 180.0;
-  const double c = std::cos(a), s = std::sin(a);
-  std::vector<std::vector<Point_2>> rings;
-  auto rotated = [&](const std::vector<Point_2>& r) {
-    std::vector<Point_2> o;
-    for (const Point_2& p : r) o.push_back(angle_deg == 0 ? p : bcd_rotate(p, c, s));
-    return o;
-  };
-  rings.push_back(bcd_clean_ring(rotated(outer), true, "outer ring"));
-  for (const auto& h : holes) rings.push_back(bcd_clean_ring(rotated(h), false, "hole"));
+  double c = 1, s = 0;
   Boustrophedon_sweep_candidate k;
   k.angle_deg = angle_deg;
-  std::tie(k.estimated_length, k.estimated_turns) = Boustrophedon_planner(std::move(rings), radius, opt).estimate();
+  std::tie(k.estimated_length, k.estimated_turns) =
+      Boustrophedon_planner(bcd_rings_at_angle(outer, holes, angle_deg, c, s), radius, opt).estimate();
   return k;
 }
 
