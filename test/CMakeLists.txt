@@ -41,6 +41,13 @@ add_test(NAME cli_evaluate COMMAND ${CMAKE_COMMAND}
   -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_evaluate.cmake)
 set_tests_properties(cli_evaluate PROPERTIES TIMEOUT 300)
 
+# `cgal_qd plan --method boustrophedon`: warnings, sweep angle, parts and passages in
+# the report (issue 12).
+add_test(NAME cli_boustrophedon COMMAND ${CMAKE_COMMAND}
+  -DCGAL_QD=$<TARGET_FILE:cgal_qd> -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli_boustrophedon
+  -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_boustrophedon.cmake)
+set_tests_properties(cli_boustrophedon PROPERTIES TIMEOUT 600)
+
 # A downstream project finds the installed package with find_package(CGAL_QD).
 add_test(NAME install_and_consume COMMAND ${CMAKE_COMMAND}
   -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/consumer
