@@ -179,6 +179,13 @@ int main(int argc, char** argv) {
   bool no_remesh = false;
   plan->add_flag("--no-remesh", no_remesh, "polygon domains: mesh uniformly (--max-edge, --target-faces) instead of "
                                           "from the tool (edges of R/2 near the boundary, graded coarser inside)");
+  std::string sweep_angle_text = "auto", objective = "length";
+  plan->add_option("--sweep-angle", sweep_angle_text, "boustrophedon: direction of the sweep in degrees (lanes "
+                                                      "perpendicular to it), or auto: the best of the outer ring's "
+                                                      "edge directions and every 15 degrees");
+  plan->add_option("--objective", objective, "boustrophedon, --sweep-angle auto: keep the direction with the "
+                                             "shortest path (length) or the fewest turns (turns)")
+      ->check(CLI::IsMember({"length", "turns"}));
   plan->add_option("--method", method, "qd (quadratic differential) or boustrophedon (baseline, polygons only)")
       ->check(CLI::IsMember({"qd", "boustrophedon"}));
   plan->add_option("-o,--output", output, "path file: .csv, .geojson (input coordinates), .obj");
@@ -207,8 +214,13 @@ int main(int argc, char** argv) {
         if (!(in_opt.island_size >= 0) || !std::isfinite(in_opt.island_size))
           throw CGAL_QD::invalid_argument("--island-size must be a finite number >= 0 (0: no islands) or auto");
       }
+      Boustrophedon_cli_options bcd;
+      if (sweep_angle_text != "auto") bcd.sweep_angle_deg = parse_number(sweep_angle_text, "--sweep-angle");
+      bcd.fewest_turns = objective == "turns";
       if (method == "boustrophedon")
-        return run_plan_boustrophedon(input, in_opt, copt.radius, copt.clearance, output, svg, report, check);
+        return run_plan_boustrophedon(input, in_opt, copt.radius, copt.clearance, bcd, output, svg, report, check);
+      if (bcd.sweep_angle_deg || bcd.fewest_turns)
+        throw CGAL_QD::invalid_argument("--sweep-angle and --objective go with --method boustrophedon");
       return run_plan_qd(input, in_opt, copt, output, svg, report, check);
     }
   } catch (const CGAL_QD::Error& e) {

@@ -113,7 +113,8 @@ struct Coverage_plan {
   std::size_t islands = 0; ///< islands the path went round (`Coverage_options::islands`)
   /// Moves between parts of the free space that no route keeping the clearance joins
   /// (necks narrower than twice the clearance), and their total length: they go
-  /// through the neck along its middle, inside the domain but closer than the clearance.
+  /// through the neck along its middle, inside the domain but closer than the
+  /// clearance, tagged `Path_tag::passage`.
   std::size_t narrow_passages = 0;
   double narrow_passage_length = 0;
   /// The mesh the path runs in: the decomposed mesh without the faces inside the
@@ -909,7 +910,8 @@ Coverage_plan plan_coverage_path_with(const Surface_decomposition<TriangleMesh>&
       for (std::size_t i = 1; i < n.size(); ++i) length += (P.position[n[i]] - P.position[n[i - 1]]).norm();
       ++plan.narrow_passages;
       plan.narrow_passage_length += length;
-      for (int v : n) emit(P.position[v], tag);
+      retag_last(Path_tag::passage);
+      for (int v : n) emit(P.position[v], Path_tag::passage);
       return;
     }
     if (!planar) {
@@ -1037,7 +1039,7 @@ Coverage_plan plan_coverage_path_with(const Surface_decomposition<TriangleMesh>&
   if (plan.narrow_passages > 0)
     plan.warnings.push_back(std::to_string(plan.narrow_passages) + " moves pass necks narrower than twice the "
                             "clearance (" + std::to_string(plan.narrow_passage_length) + " long in all): the path "
-                            "comes closer than the clearance to the boundary there (tagged as turns or transfers)");
+                            "comes closer than the clearance to the boundary there (tagged as passages)");
   // the tag of the last point has no segment; keep it a lane
 
   // ---- robots: contiguous parts of nearly equal length
