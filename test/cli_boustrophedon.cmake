@@ -12,16 +12,7 @@ file(WRITE ${WORK}/square_hole.wkt "POLYGON((0 0, 10 0, 10 10, 0 10, 0 0), (4 4,
 file(WRITE ${WORK}/rooms.wkt
   "POLYGON((0 0, 4 0, 4 1.8, 6 1.8, 6 0, 10 0, 10 4, 6 4, 6 2.2, 4 2.2, 4 4, 0 4, 0 0))\n")
 
-set(failures 0)
-function(check what)
-  if(${ARGN})
-    message(STATUS "ok   ${what}")
-  else()
-    message(STATUS "FAIL ${what}")
-    math(EXPR failures "${failures}+1")
-    set(failures ${failures} PARENT_SCOPE)
-  endif()
-endfunction()
+include(${CMAKE_CURRENT_LIST_DIR}/cli_check.cmake)
 
 execute_process(COMMAND ${CGAL_QD} plan ${WORK}/square_hole.wkt --radius 0.25 --method boustrophedon --geographic no
                         --report ${WORK}/auto.json

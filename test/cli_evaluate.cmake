@@ -22,17 +22,7 @@ file(WRITE ${WORK}/square.wkt "POLYGON((0 0, 10 0, 10 10, 0 10, 0 0))\n")
 file(WRITE ${WORK}/path.csv
   "x,y\n0.5,0.5\n0.5,9.5\n2.5,9.5\n2.5,0.5\n4.5,0.5\n4.5,9.5\n6.5,9.5\n6.5,0.5\n8.5,0.5\n8.5,9.5\n")
 
-set(failures 0)
-# check(<description> <condition...>): the condition as for if().
-function(check what)
-  if(${ARGN})
-    message(STATUS "ok   ${what}")
-  else()
-    message(STATUS "FAIL ${what}")
-    math(EXPR failures "${failures}+1")
-    set(failures ${failures} PARENT_SCOPE)
-  endif()
-endfunction()
+include(${CMAKE_CURRENT_LIST_DIR}/cli_check.cmake)
 
 # CMake has no floating point: a decimal number (as nlohmann::json writes it, e.g.
 # 0.53356, 53.0, 4.29e-03) becomes an integer count of 1e-12 units in `out`

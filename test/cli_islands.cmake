@@ -8,16 +8,7 @@ cmake_minimum_required(VERSION 3.19)  # string(JSON)
 #
 # Usage: cmake -DCGAL_QD=<cgal_qd> -DFIELD=<wkt> -DWORK=<scratch dir> -P cli_islands.cmake
 file(MAKE_DIRECTORY ${WORK})
-set(failures 0)
-function(check what)
-  if(${ARGN})
-    message(STATUS "ok   ${what}")
-  else()
-    message(STATUS "FAIL ${what}")
-    math(EXPR failures "${failures}+1")
-    set(failures ${failures} PARENT_SCOPE)
-  endif()
-endfunction()
+include(${CMAKE_CURRENT_LIST_DIR}/cli_check.cmake)
 
 execute_process(COMMAND ${CGAL_QD} plan ${FIELD} --radius 1.5 --report ${WORK}/islands.json
                 RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)

@@ -794,19 +794,6 @@ Coverage_plan plan_coverage_path_with(const Surface_decomposition<TriangleMesh>&
   for (std::size_t ci = 0; ci < nc; ++ci) {
     if (on_graph[ci]) continue;
     const int n = int(lanes[ci].size());
-    // A strip off the graph (a disk) whose lanes were thinned is crossed twice as on the
-    // graph: out on the even lanes, back on the odd ones, which the need-based
-    // density shortens most (they are the first thinned). Taken in order, the path
-    // would drive the dropped parts anyway, from one lane's end to the next one's.
-    if (S.cells.cells[ci].kind == Cell_kind::strip && plan.cells[ci].lane_length_kept < 0.95 && n >= 3) {
-      Visit out{int(ci), 0, {}}, back{int(ci), 1, {}};
-      for (int k = 0; k < n; k += 2) out.lanes.push_back(k);
-      for (int k = n - 1; k >= 0; --k)
-        if (k % 2 == 1) back.lanes.push_back(k);
-      visits.push_back(std::move(out));
-      visits.push_back(std::move(back));
-      continue;
-    }
     Visit v{int(ci), -1, {}};
     for (int k = 0; k < n; ++k) v.lanes.push_back(k);
     visits.push_back(std::move(v));
