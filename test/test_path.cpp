@@ -270,7 +270,8 @@ TEST(CoveragePath, LaneDirections) {
 // The domain without the faces inside the islands: the same triangulation as the
 // decomposed mesh, so that the path's steps can be checked face by face.
 Surface_mesh without_islands(const Surface_mesh& filled, const std::vector<std::vector<Point_2>>& islands) {
-  std::vector<Point_3> points(filled.points().begin(), filled.points().end());
+  std::vector<Point_3> points;
+  std::vector<std::size_t> index(filled.number_of_vertices(), std::size_t(-1)); // only the vertices of kept faces
   std::vector<std::array<std::size_t, 3>> triangles;
   for (auto f : filled.faces()) {
     std::array<std::size_t, 3> t;
@@ -284,7 +285,15 @@ Surface_mesh without_islands(const Surface_mesh& filled, const std::vector<std::
     bool inside = false;
     for (const auto& ring : islands)
       inside = inside || CGAL::bounded_side_2(ring.begin(), ring.end(), Point_2(x, y), Kernel()) == CGAL::ON_BOUNDED_SIDE;
-    if (!inside) triangles.push_back(t);
+    if (inside) continue;
+    for (std::size_t& v : t) {
+      if (index[v] == std::size_t(-1)) {
+        index[v] = points.size();
+        points.push_back(filled.point(Surface_mesh::Vertex_index(Surface_mesh::size_type(v))));
+      }
+      v = index[v];
+    }
+    triangles.push_back(t);
   }
   Surface_mesh m;
   CGAL::Polygon_mesh_processing::polygon_soup_to_polygon_mesh(points, triangles, m);
@@ -451,7 +460,9 @@ TEST(CoveragePath, CoarseMeshIsReported) {
 }
 
 TEST(CoveragePath, BadRadiusIsRefused) {
-  Surface_mesh m = mesh_polygon_domain(three_hole_donut(), Polygon_meshing_options{0, 4000});
+  Polygon_meshing_options coarse;
+  coarse.target_faces = 4000;
+  Surface_mesh m = mesh_polygon_domain(three_hole_donut(), coarse);
   auto S = decompose_surface(m);
   Coverage_options o;
   for (double r : {0.0, -1.0, std::nan(""), 100.0}) {

@@ -297,7 +297,7 @@ TEST(PolygonMeshing, ToolRadiusGradesTheMesh)
   for (const Point_2& q : donut.holes.front()) EXPECT_TRUE(vertices.count({q.x(), q.y()})) << q;
   Polygon_meshing_options bad;
   bad.tool_radius = -1;
-  EXPECT_THROW(mesh_polygon_domain(donut, bad), invalid_argument);
+  EXPECT_THROW(mesh_polygon_domain(donut, bad), Error);
 }
 
 TEST(PolygonMeshing, TargetFaceCount)
