@@ -110,7 +110,6 @@ struct Coverage_plan {
   /// to (0 or 1, the two interlaced passes), or -1 for turns, transfers, perimeter
   /// passes and cells swept once. Same length as `path.points`.
   std::vector<int> segment_pass;
-  std::size_t islands = 0; ///< islands the path went round (`Coverage_options::islands`)
   /// Moves between parts of the free space that no route keeping the clearance joins
   /// (necks narrower than twice the clearance), and their total length: they go
   /// through the neck along its middle, inside the domain but closer than the
@@ -543,7 +542,6 @@ Coverage_plan plan_coverage_path_with(const Surface_decomposition<TriangleMesh>&
   if (free_space.has_islands() && !S.topology.planar)
     throw invalid_argument("islands are planar polygons: they apply to planar domains only");
   plan.free_space = free_space.arrays;
-  plan.islands = opt.islands.size();
   Boundary_distance dist(P, std::max(c, delta) * 2 + P.mean_edge_length);
   {
     // The clearance curves and the lane ends need edges of about delta / 2 near the
