@@ -183,8 +183,9 @@ int main(int argc, char** argv) {
   plan->add_option("--sweep-angle", sweep_angle_text, "boustrophedon: direction of the sweep in degrees (lanes "
                                                       "perpendicular to it), or auto: the best of the outer ring's "
                                                       "edge directions and every 15 degrees");
-  plan->add_option("--objective", objective, "boustrophedon, --sweep-angle auto: keep the direction with the "
-                                             "shortest path (length) or the fewest turns (turns)")
+  plan->add_option("--objective", objective, "what the automatic choices keep: the shortest path (length) or the "
+                                             "fewest turns (turns); qd: the lane direction (--lanes auto), "
+                                             "boustrophedon: the sweep direction (--sweep-angle auto)")
       ->check(CLI::IsMember({"length", "turns"}));
   plan->add_option("--method", method, "qd (quadratic differential) or boustrophedon (baseline, polygons only)")
       ->check(CLI::IsMember({"qd", "boustrophedon"}));
@@ -219,8 +220,8 @@ int main(int argc, char** argv) {
       bcd.fewest_turns = objective == "turns";
       if (method == "boustrophedon")
         return run_plan_boustrophedon(input, in_opt, copt.radius, copt.clearance, bcd, output, svg, report, check);
-      if (bcd.sweep_angle_deg || bcd.fewest_turns)
-        throw CGAL_QD::invalid_argument("--sweep-angle and --objective go with --method boustrophedon");
+      if (bcd.sweep_angle_deg) throw CGAL_QD::invalid_argument("--sweep-angle goes with --method boustrophedon");
+      copt.objective = bcd.fewest_turns ? CGAL_QD::Path_objective::turns : CGAL_QD::Path_objective::length;
       return run_plan_qd(input, in_opt, copt, output, svg, report, check);
     }
   } catch (const CGAL_QD::Error& e) {

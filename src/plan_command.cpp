@@ -112,6 +112,7 @@ int run_plan_qd(const std::string& input, const Input_options& in_opt, const CGA
   j["spacing"] = plan.spacing;
   if (opt.step > 0) j["step"] = opt.step;
   j["lane_direction"] = plan.lane_direction;
+  j["objective"] = opt.objective == CGAL_QD::Path_objective::turns ? "turns" : "length";
   j["lane_density"] = opt.lane_density == CGAL_QD::Lane_density::need ? "need" : "full";
   if (d.polygon) {
     nlohmann::json isl = nlohmann::json::array();

@@ -146,6 +146,32 @@ struct Coverage_path {
   }
 };
 
+/// \brief Splits a one-robot path into `robots` contiguous parts of nearly equal
+/// length; robot r starts where robot r - 1 ends (the shared point is repeated).
+/// `per_point`, if given, is a per-point attribute kept in step with the points.
+inline void split_among_robots(Coverage_path& path, std::size_t robots, std::vector<int>* per_point = nullptr) {
+  if (robots < 1) throw invalid_argument("the number of robots must be at least 1");
+  if (robots == 1 || path.points.size() < 2) return;
+  std::vector<double> cum(path.points.size(), 0.0);
+  for (std::size_t i = 1; i < cum.size(); ++i)
+    cum[i] = cum[i - 1] + std::sqrt(CGAL::to_double(CGAL::squared_distance(path.points[i - 1], path.points[i])));
+  Coverage_path split;
+  std::vector<int> split_attribute;
+  auto take = [&](std::size_t i) {
+    split.push_back(path.points[i], path.tags[i]);
+    if (per_point) split_attribute.push_back((*per_point)[i]);
+  };
+  std::size_t i = 0;
+  for (std::size_t r = 0; r < robots; ++r) {
+    const double end = cum.back() * double(r + 1) / double(robots);
+    split.start_robot();
+    take(i);
+    while (i + 1 < cum.size() && (cum[i + 1] <= end || r + 1 == robots)) take(++i);
+  }
+  path = std::move(split);
+  if (per_point) *per_point = std::move(split_attribute);
+}
+
 /// \brief Throws `invalid_input` unless `path` is well formed: one tag per point,
 /// `robot_begin` starting at 0 and strictly increasing, every robot with at least
 /// two points, every coordinate finite. Readers and measures call it so that a bad

@@ -182,17 +182,24 @@ inline int face_towards(const Mesh_arrays& A, int f, const Vec3& p, const Vec3& 
 /// Planar meshes: the points where the straight segment from p (in face f) to q
 /// crosses mesh edges, appended to `out`; false if it leaves the mesh or does not
 /// reach q within a bound. With them every point shares a face with the next.
-inline bool walk_segment(const Mesh_arrays& A, int f, const Vec3& p, const Vec3& q, std::vector<Vec3>& out) {
+/// `keep(a, b)` is asked of every piece a -> b between crossings as the walk goes;
+/// false ends the walk (false), so that a segment that fails a test early (say the
+/// clearance) is not walked to its end.
+template <class Keep_piece>
+bool walk_segment(const Mesh_arrays& A, int f, const Vec3& p, const Vec3& q, std::vector<Vec3>& out, Keep_piece&& keep) {
   f = face_towards(A, f, p, q);
   if (f < 0) return false;
   auto cross = [](Complex a, Complex b) { return a.real() * b.imag() - a.imag() * b.real(); };
-  double t_now = 0;
-  int entry = -1;
+  // The next crossing lies beyond t_now + t_min: past the start point itself, which may
+  // sit on an edge or a vertex of the start face, and past a vertex just gone through.
+  double t_now = 0, t_min = 1e-9;
+  int entry = -1, stalled = 0;
+  Vec3 last = p;
   for (int step = 0; step < A.num_faces() + 1; ++step) {
-    if (point_in_face(A, f, q)) return true;
+    if (point_in_face(A, f, q)) return keep(last, q);
     const Vec3& o = A.position[A.corner[f][0]];
     const Complex P = A.in_frame(f, p - o), D = A.in_frame(f, q - p);
-    double best_t = 1e300;
+    double best_t = 1e300, best_u = 0;
     int best_j = -1;
     for (int j = 0; j < 3; ++j) {
       if (j == entry) continue;
@@ -200,17 +207,39 @@ inline bool walk_segment(const Mesh_arrays& A, int f, const Vec3& p, const Vec3&
       const double den = cross(D, e);
       if (std::abs(den) < 1e-300) continue;
       const double t = cross(a - P, e) / den, u = cross(a - P, D) / den;
-      if (t > t_now - 1e-12 && u >= -1e-9 && u <= 1 + 1e-9 && t < best_t) { best_t = t; best_j = j; }
+      if (t > t_now + t_min && u >= -1e-9 && u <= 1 + 1e-9 && t < best_t) { best_t = t; best_u = u; best_j = j; }
     }
     if (best_j < 0 || best_t > 1 + 1e-9) return false;
+    // a crossing that makes no headway, many times over, goes round a vertex
+    stalled = best_t - t_now < 1e-12 ? stalled + 1 : 0;
+    if (stalled > 64) return false;
+    const Vec3 x = p + best_t * (q - p);
     const int nb = A.neighbor[f][best_j];
-    if (nb < 0) return false; // the segment leaves the mesh
-    out.push_back(p + best_t * (q - p));
-    entry = A.neighbor_edge[f][best_j];
-    f = nb;
+    const bool at_vertex = best_u < 1e-7 || best_u > 1 - 1e-7;
+    int next = nb;
+    if (at_vertex) {
+      // Through a vertex: the next face is the one round it that holds the way ahead
+      // (stepping edge to edge round the vertex would circle it without progress).
+      const int v = A.corner[f][best_u < 0.5 ? best_j : (best_j + 1) % 3];
+      const Vec3 ahead = x + 1e-7 * (q - p);
+      next = -1;
+      for (int g : A.vertex_faces[v])
+        if (g != f && point_in_face(A, g, ahead)) { next = g; break; }
+    }
+    if (next < 0) return false; // the segment leaves the mesh
+    out.push_back(x);
+    if (!keep(last, out.back())) return false;
+    last = out.back();
+    entry = at_vertex ? -1 : A.neighbor_edge[f][best_j];
+    t_min = at_vertex ? 1e-9 : -1e-12;
+    f = next;
     t_now = best_t;
   }
   return false;
+}
+
+inline bool walk_segment(const Mesh_arrays& A, int f, const Vec3& p, const Vec3& q, std::vector<Vec3>& out) {
+  return walk_segment(A, f, p, q, out, [](const Vec3&, const Vec3&) { return true; });
 }
 
 } // namespace internal

@@ -133,13 +133,31 @@ public:
         for_cells(p, q, margin, [&](std::uint64_t key) { entries.emplace_back(key, std::uint32_t(id)); });
       }
     }
-    std::sort(entries.begin(), entries.end());
-    entries.erase(std::unique(entries.begin(), entries.end()), entries.end());
     keys_.reserve(entries.size());
     ids_.reserve(entries.size());
-    for (const auto& [k, id] : entries) {
-      if (keys_.empty() || keys_.back() != k) { keys_.push_back(k); offsets_.push_back(ids_.size()); }
-      ids_.push_back(id);
+    const std::uint64_t cells = std::uint64_t(n_[0]) * std::uint64_t(n_[1]) * std::uint64_t(n_[2]);
+    if (cells <= std::max<std::uint64_t>(4096, 4 * entries.size())) {
+      // Few cells (a lane, a cell's boundary): a counting sort by cell. It keeps the
+      // entries' order, in which one segment's repeated entries are adjacent.
+      std::vector<std::uint32_t> start(cells + 1, 0);
+      for (const auto& e : entries) ++start[e.first + 1];
+      for (std::uint64_t c = 0; c < cells; ++c) start[c + 1] += start[c];
+      std::vector<std::uint32_t> sorted(entries.size()), next(start.begin(), start.end() - 1);
+      for (const auto& [k, id] : entries) sorted[next[k]++] = id;
+      for (std::uint64_t c = 0; c < cells; ++c) {
+        if (start[c] == start[c + 1]) continue;
+        keys_.push_back(c);
+        offsets_.push_back(ids_.size());
+        for (std::uint32_t j = start[c]; j < start[c + 1]; ++j)
+          if (ids_.size() == offsets_.back() || ids_.back() != sorted[j]) ids_.push_back(sorted[j]);
+      }
+    } else {
+      std::sort(entries.begin(), entries.end());
+      entries.erase(std::unique(entries.begin(), entries.end()), entries.end());
+      for (const auto& [k, id] : entries) {
+        if (keys_.empty() || keys_.back() != k) { keys_.push_back(k); offsets_.push_back(ids_.size()); }
+        ids_.push_back(id);
+      }
     }
     offsets_.push_back(ids_.size());
   }

@@ -1,0 +1,168 @@
+// Copyright (c) 2026 CGAL_QD contributors.
+// SPDX-License-Identifier: LGPL-3.0-or-later
+#ifndef CGAL_QD_INTERNAL_LANE_SPACING_H
+#define CGAL_QD_INTERNAL_LANE_SPACING_H
+
+// Where the lanes of a cell go along one guide (a transversal, or a leaf for vertical
+// lanes): every `step` of guide length (the paper's epsilon mode), or, in guaranteed
+// mode, each next lane as far along the guide as its gap to the previous one allows.
+
+#include <CGAL_QD/internal/lanes.h>
+
+#include <algorithm>
+#include <string>
+#include <vector>
+
+namespace CGAL_QD {
+namespace internal {
+
+struct Lane_spacing_rule {
+  double delta = 0;       ///< tool radius
+  double clearance = 0;   ///< distance kept from the boundary
+  double target = 0;      ///< largest gap between neighbouring lanes: 2 delta (1 - margin)
+  double side_target = 0; ///< largest gap to a critical side of the cell: delta (1 - margin)
+  double step = 0;        ///< > 0: lanes every `step` of guide length instead
+  /// The path sweeps every clearance curve once (perimeter pass), so the first and last
+  /// lanes may keep farther from the boundary; false: they run along the clearance.
+  bool perimeter_pass = true;
+  std::size_t max_lanes = 200000;
+};
+
+class Lane_spacer {
+public:
+  Lane_spacer(const Lane_builder& builder, const Lane_spacing_rule& rule, std::vector<std::string>& warnings)
+      : builder_(builder), rule_(rule), warnings_(warnings) {}
+
+  /// Lanes of `cell` across the guide T, in order along it, appended to `raw`.
+  /// `vertical`: the lanes are gradient lines of h through the guide (T is then a
+  /// leaf) instead of leaves through it (T a transversal).
+  void space(int cell, const Transversal& T, std::vector<Lane>& raw, bool vertical = false) const {
+    const Guide g{cell, T, vertical};
+    if (rule_.step > 0) {
+      for (double s = 0.5 * rule_.step; s < T.length() && raw.size() < rule_.max_lanes; s += rule_.step)
+        raw.push_back(lane_at(g, s));
+      return;
+    }
+    space_guaranteed(g, raw);
+  }
+
+private:
+  struct Guide {
+    int cell;
+    const Transversal& T;
+    bool vertical;
+  };
+
+  Lane lane_at(const Guide& g, double s) const {
+    const double Lt = g.T.length();
+    const Surface_point sp = g.T.at(std::clamp(s, 1e-9 * Lt, Lt * (1 - 1e-9)));
+    return g.vertical ? as_lane(builder_.transversal_through(g.cell, sp.face, sp.p)) : builder_.leaf_through(sp);
+  }
+
+  // The leaf along a side of the cell: at the guide's end, or where that gives none (an
+  // end on the boundary, where the level set is the boundary edge itself) the nearest
+  // leaf inside. Without it no lane could be compared with the side.
+  Lane side_lane(const Guide& g, bool far_end) const {
+    const double Lt = g.T.length();
+    for (double f : {0.0, 1e-6, 1e-4, 1e-3, 1e-2}) {
+      Lane l = lane_at(g, far_end ? Lt * (1 - f) : Lt * f);
+      if (l.points.size() >= 2) return l;
+    }
+    return Lane{};
+  }
+
+  // A side that is a critical leaf is covered from the neighbouring cell too: the first
+  // lane comes within delta (1 - m) of it. A side on the boundary is swept by the
+  // perimeter pass, whose disk reaches c + delta from it: the first lane need only come
+  // within c + 2 delta (1 - m) of it for the band between them to be covered.
+  void space_guaranteed(const Guide& g, std::vector<Lane>& raw) const {
+    const Transversal& T = g.T;
+    const double Lt = T.length(), cap = 2 * rule_.target;
+    const double boundary_target = rule_.perimeter_pass ? rule_.clearance + rule_.target : rule_.clearance * 1.01;
+    const double start_target = T.zero_at_start < 0 ? boundary_target : rule_.side_target;
+    const double end_target = T.zero_at_end < 0 ? boundary_target : rule_.side_target;
+    const Lane side = side_lane(g, false);
+    const Lane far_side = T.closed ? Lane{} : side_lane(g, true);
+    const Lane_distance far_distance(far_side, cap);
+    Lane prev = side;
+    Lane_distance prev_distance(prev, cap);
+    double s = 0, ds = rule_.delta, prev_target = T.closed ? rule_.target : start_target;
+    bool left_first = false;
+    const Lane_distance* first_distance = nullptr;
+    Lane_distance first_kept;
+    for (std::size_t guard = 0; guard < rule_.max_lanes; ++guard) {
+      Lane lane;
+      const double next = next_lane(g, s, ds, prev, prev_distance, prev_target, lane);
+      ds = std::max(next - s, 0.05 * rule_.delta);
+      s = next;
+      raw.push_back(std::move(lane));
+      prev = raw.back();
+      prev_distance = Lane_distance(prev, cap);
+      prev_target = rule_.target;
+      if (s >= Lt) break;
+      if (T.closed) {
+        // once round: the lanes have moved away from the first one and come back to it
+        if (!first_distance) { first_kept = Lane_distance(raw.front(), 4 * rule_.target); first_distance = &first_kept; }
+        const double gap = std::max(first_distance->farthest(prev), Lane_distance(prev, 4 * rule_.target).farthest(raw.front()));
+        if (gap > 2 * rule_.target) left_first = true;
+        if (left_first && gap <= rule_.target) break;
+      } else if (lane_gap(prev, prev_distance, far_side, far_distance) <= end_target) {
+        break;
+      }
+    }
+  }
+
+  // The farthest s' > s whose lane is within `target` of the previous lane, found by
+  // regula falsi on the gap (nearly linear in s' - s): about three traced leaves per
+  // lane where bisection to 0.02 delta took eight to ten. A lane whose gap is within
+  // 1.5 % of the target is taken at once.
+  double next_lane(const Guide& g, double s, double ds, const Lane& prev, const Lane_distance& prev_distance,
+                   double target, Lane& out) const {
+    const double Lt = g.T.length(), cap = 2 * rule_.target;
+    double ok = s, ok_gap = 0, bad = -1, bad_gap = 0, trial = s + ds;
+    bool found = false;
+    for (int it = 0; it < 40; ++it) {
+      trial = std::min(trial, Lt);
+      Lane cand = lane_at(g, trial);
+      const double gap = cand.points.empty() ? 1e300 : lane_gap(cand, Lane_distance(cand, cap), prev, prev_distance);
+      if (gap <= target) {
+        ok = trial;
+        ok_gap = gap;
+        out = std::move(cand);
+        found = true;
+        if (trial >= Lt || gap >= 0.985 * target) break;
+      } else {
+        bad = trial;
+        bad_gap = std::min(gap, cap);
+      }
+      if (bad >= 0 && bad - ok < 0.02 * rule_.delta) break;
+      const double aim = 0.995 * target;
+      if (bad < 0) {
+        // extrapolate from (s, 0) and the last good lane, at most tripling the step
+        const double slope = ok > s && ok_gap > 0 ? ok_gap / (ok - s) : 0;
+        trial = slope > 0 ? s + aim / slope : ok + 1.6 * (ok - s + 1e-12);
+        trial = std::clamp(trial, ok + 0.02 * rule_.delta, ok + 3 * (ok - s) + rule_.delta);
+      } else {
+        // interpolate between the good and the bad lane, keeping away from both ends
+        const double w = bad_gap > ok_gap ? (aim - ok_gap) / (bad_gap - ok_gap) : 0.5;
+        trial = ok + std::clamp(w, 0.1, 0.9) * (bad - ok);
+      }
+    }
+    if (!found) { // even a tiny step fails: take a small one and move on
+      ok = std::min(Lt, s + 0.25 * rule_.delta);
+      out = lane_at(g, ok);
+      warnings_.push_back("cell " + std::to_string(g.cell) + ": lane spacing could not be kept at s = " +
+                          std::to_string(s));
+    }
+    return ok;
+  }
+
+  const Lane_builder& builder_;
+  Lane_spacing_rule rule_;
+  std::vector<std::string>& warnings_;
+};
+
+} // namespace internal
+} // namespace CGAL_QD
+
+#endif // CGAL_QD_INTERNAL_LANE_SPACING_H
