@@ -121,6 +121,11 @@ int run_plan_boustrophedon(const std::string& domain_path, const Input_options& 
   j["lanes"] = R.lane_count;
   j["unreachable_lanes"] = R.unreachable_lanes;
   j["visit_order"] = R.visit_order;
+  // the moves into the cells: routed, as straight lines, and a bound no order beats
+  j["cell_order"] = {{"method", "tour"},
+                     {"transfer_length", n.to_input(R.cell_transfer_length)},
+                     {"straight_length", n.to_input(R.cell_tour_length)},
+                     {"lower_bound", n.to_input(R.cell_tour_lower_bound)}};
   j["sweep_angle_deg"] = R.sweep_angle_deg;
   j["sweep_objective"] = bcd.fewest_turns ? "turns" : "length";
   j["sweep_angle_chosen"] = !bcd.sweep_angle_deg.has_value();

@@ -295,16 +295,13 @@ void check_issue_domain(const std::string& name) {
   double squeezed = 0;
   for (const auto& p : R.passages) squeezed += p.length_below_clearance;
   EXPECT_LE(m.length_tool_outside, 1e-3 * m.length + squeezed) << name;
-  // every reachable part covered: of the points a disk of radius δ inside the
-  // domain reaches, at most 0.5 % are missed (lanes 2δ apart still leave slivers
-  // where a lane ends: the spacing margin of QD mode is not in this planner yet)
-  const double reachable = double(pc.points - pc.unreachable);
-  EXPECT_LE(double(pc.uncovered_reachable), 0.005 * reachable) << name << ": worst gap " << pc.worst_reachable_gap;
+  // every reachable part covered: no point that a disk of radius δ inside the
+  // domain reaches is missed (end lanes at the clearance ends, lanes that run
+  // deeper into the headland where they end on slanted edges)
+  EXPECT_EQ(pc.uncovered_reachable, 0u) << name << ": worst gap " << pc.worst_reachable_gap;
   // by area: sample_2.dat has 3 % of its area in tips narrower than 2δ that no tool
-  // disk reaches. The issue asks 99.5 % everywhere; with lanes exactly 2δ apart the
-  // donut stays at 98.9 % (as before) and nl_field_188 at 99.50 %: that needs the
-  // spacing margin of QD mode, not done yet, so the floor here is what is met.
-  EXPECT_GE(m.coverage_rate, name == "sample_2" ? 0.975 : 0.985) << name;
+  // disk reaches (the points there are counted unreachable above)
+  EXPECT_GE(m.coverage_rate, name == "sample_2" ? 0.975 : 0.995) << name;
   EXPECT_GE(m.coverage_rate, m0.coverage_rate - 0.005) << name;  // the angle costs at most half a point
   std::cout << "[" << name << "] angle " << R.sweep_angle_deg << " (" << R.sweep_candidates.size()
             << " tried), parts " << R.components.size() << ", passages " << R.passages.size() << "\n"
@@ -314,6 +311,8 @@ void check_issue_domain(const std::string& name) {
             << "  | " << name << " | after | " << 100 * m.coverage_rate << " | " << 100 * m.overlap_rate << " | "
             << m.length_ratio << " | " << m.turns << " | " << R.sweep_angle_deg << " | "
             << std::chrono::duration<double>(t2 - t1).count() << " |\n"
+            << "  cell transfers " << R.cell_transfer_length << " (straight " << R.cell_tour_length << ", bound "
+            << R.cell_tour_lower_bound << ")\n"
             << "  point check: missed " << pc.uncovered_reachable << ", unreachable " << pc.unreachable << " of "
             << pc.points << "; tool outside " << m.length_tool_outside << " of " << m.length << "\n";
 }
@@ -380,4 +379,65 @@ TEST(Boustrophedon, SweepCandidates) {
   const Boustrophedon_result across = boustrophedon_coverage(r, {}, 0.1, opt);
   EXPECT_LT(2 * internal::bcd_score(R, R.sweep_angle_deg).turns, internal::bcd_score(across, 30).turns);
   EXPECT_EQ(across.sweep_candidates.size(), 1u);
+}
+
+// The cell order: at one sweep direction, the tour over the cells' corners (and the
+// loops round the holes) moves less between them than the depth-first order of old,
+// and its straight-line length is at least the bound it reports.
+namespace {
+
+void check_cell_order(const std::string& name, bool strictly_shorter) {
+  const Issue_domain D = issue_domain(name);
+  Boustrophedon_options tour, dfs;
+  // the direction the automatic choice keeps
+  const double angle = boustrophedon_coverage(D.d.outer, D.d.holes, D.radius).sweep_angle_deg;
+  tour.sweep_angle_deg = dfs.sweep_angle_deg = angle;
+  dfs.cell_order = Boustrophedon_cell_order::depth_first;
+  const Boustrophedon_result T = boustrophedon_coverage(D.d.outer, D.d.holes, D.radius, tour);
+  const Boustrophedon_result F = boustrophedon_coverage(D.d.outer, D.d.holes, D.radius, dfs);
+  const Surface_mesh dom = mesh_of(D.d.outer, D.d.holes);
+  const Coverage_measures mt = measure_coverage(dom, T.path, D.radius, report_measure_options(D.radius));
+  const Coverage_measures mf = measure_coverage(dom, F.path, D.radius, report_measure_options(D.radius));
+  std::cout << "[" << name << " order] angle " << angle << ": transfers (tag) " << mf.length_transfer << " -> "
+            << mt.length_transfer << ", into cells " << F.cell_transfer_length << " -> " << T.cell_transfer_length
+            << " (straight " << T.cell_tour_length << ", bound " << T.cell_tour_lower_bound << "), length "
+            << mf.length << " -> " << mt.length << "\n";
+  EXPECT_GE(T.cell_tour_length, T.cell_tour_lower_bound * (1 - 1e-12)) << name;
+  EXPECT_GE(T.cell_transfer_length, T.cell_tour_length * (1 - 1e-9)) << name;  // routes are never shorter than straight
+  if (strictly_shorter) {
+    EXPECT_LT(mt.length_transfer, mf.length_transfer) << name;
+    EXPECT_LT(mt.length, mf.length) << name;
+  } else {
+    EXPECT_LE(mt.length_transfer, mf.length_transfer * 1.05 + 1e-9) << name;
+  }
+  EXPECT_EQ(T.lane_count, F.lane_count) << name;  // the same lanes and loops, in another order
+  EXPECT_EQ(T.unreachable_lanes, 0u) << name;
+}
+
+} // namespace
+
+TEST(BoustrophedonCellOrder, NlField) { check_cell_order("nl_field", true); }
+TEST(BoustrophedonCellOrder, EeField) { check_cell_order("ee_field", true); }
+TEST(BoustrophedonCellOrder, ThreeHoleDonut) { check_cell_order("donut", false); }
+TEST(BoustrophedonCellOrder, FourHoleDomain) { check_cell_order("four_hole", false); }
+
+// The tour solver alone: cells on a line, entered at either end, are visited in
+// line order and the tour meets the bound (each cell entered from its neighbour).
+TEST(BoustrophedonCellOrder, SolverOnALine) {
+  std::vector<internal::Bcd_tour_cell> cells;
+  for (int k : {3, 0, 4, 1, 2}) {
+    internal::Bcd_tour_cell c;
+    const Vec3d a{10.0 * k, 0, 0}, b{10.0 * k + 8, 0, 0};
+    c.entry = {a, b, a, b};
+    c.exit = {b, a, b, a};
+    c.valid = {true, true, false, false};
+    cells.push_back(c);
+  }
+  internal::Bcd_tour_solver S(cells, Vec3d{-1, 0, 0});
+  const internal::Bcd_tour t = S.solve();
+  ASSERT_EQ(t.order.size(), 5u);
+  EXPECT_EQ(t.order, (std::vector<std::size_t>{1, 3, 4, 0, 2}));
+  EXPECT_NEAR(t.length, 1 + 4 * 2, 1e-12);
+  EXPECT_NEAR(S.lower_bound(), 1 + 4 * 2, 1e-12);
+  EXPECT_GE(S.length(t), S.lower_bound() - 1e-12);
 }

@@ -61,6 +61,7 @@
 #include <CGAL_QD/default_types.h>
 #include <CGAL_QD/exceptions.h>
 #include <CGAL_QD/coverage_measures.h>
+#include <CGAL_QD/internal/boustrophedon_cell_order.h>
 #include <CGAL_QD/internal/boustrophedon_routing.h>
 #include <CGAL_QD/internal/boustrophedon_sweep_angle.h>
 #include <CGAL_QD/internal/segment_proximity.h>
@@ -93,6 +94,12 @@ enum class Boustrophedon_objective {
   turns    ///< the heading changes above 45° (as `Coverage_measures::turns` counts them)
 };
 
+/// \brief The order in which the cells of a part of the free space are swept.
+enum class Boustrophedon_cell_order {
+  tour,        ///< a short tour over the cells' entry and exit corners (greedy, 2-opt, Or-opt)
+  depth_first  ///< depth first over the adjacency graph, each cell entered at its corner nearest the robot
+};
+
 /// \brief Options of `boustrophedon_coverage()`.
 struct Boustrophedon_options {
   /// Distance the path keeps from the boundary; negative means the tool radius δ
@@ -120,6 +127,8 @@ struct Boustrophedon_options {
   /// every other pair of lane ends (the ends are joined alternately at the two
   /// sides); this pass sweeps them, as field robots and mowers do.
   bool perimeter_pass = true;
+  /// How the cells are ordered (internal/boustrophedon_cell_order.h).
+  Boustrophedon_cell_order cell_order = Boustrophedon_cell_order::tour;
 };
 
 /// \brief One cell of the boustrophedon decomposition (in the sweep frame: x along
@@ -182,6 +191,12 @@ struct Boustrophedon_result {
   std::vector<std::size_t> component_order;                 ///< the parts in the order the path covers them
   std::vector<Boustrophedon_passage> passages;              ///< the narrow passages on the path
   std::vector<std::string> warnings;                        ///< for the user: passages, pieces left out
+  /// The moves into the cells (from the previous cell, the headland or the start
+  /// of a part), as routed: what the cell order decides.
+  double cell_transfer_length = 0;
+  /// The same moves as straight lines (the length the cell order minimises), and a
+  /// lower bound on it for any order (each cell entered from the nearest other exit).
+  double cell_tour_length = 0, cell_tour_lower_bound = 0;
 };
 
 namespace internal {
@@ -196,13 +211,22 @@ public:
   using P2 = Kernel::Point_2;
 
   Boustrophedon_planner(std::vector<std::vector<P2>> rings, double radius, const Boustrophedon_options& opt)
-    : delta_(radius), perimeter_(opt.perimeter_pass) {
+    : delta_(radius), perimeter_(opt.perimeter_pass), order_(opt.cell_order) {
     clearance_ = opt.clearance < 0 ? radius : opt.clearance;
     // the headland pass sweeps everything within c + δ of the boundary, so the
     // lanes need to come only that close (less overlap, same coverage)
     lane_clearance_ = perimeter_ ? clearance_ + radius : clearance_;
     spacing_ = opt.lane_spacing > 0 ? opt.lane_spacing : 2 * radius;
     g_ = Bcd_geometry(std::move(rings), std::max(lane_clearance_, radius));
+    // A lane that ends on an edge slanted against it (normal n, n_x its part along
+    // the sweep) leaves, between its end and the next lane's, a sliver that the
+    // headland (which sweeps up to c + δ from the edge) misses unless the lane runs
+    // δ·n_x deeper: so each edge holds the lanes off by c + δ(1 − n_x − margin).
+    for (const Seg3d& e : g_.edges()) {
+      const double dx = e.b[0] - e.a[0], dy = e.b[1] - e.a[1], l = std::hypot(dx, dy);
+      const double nx = l > 0 ? std::abs(dy) / l : 1;
+      edge_clearance_.push_back(perimeter_ ? clearance_ + radius * std::max(0.0, 1 - nx - end_margin_) : clearance_);
+    }
   }
 
   /// A cheap stand-in for the path at this sweep direction: the decomposition and
@@ -378,9 +402,10 @@ private:
   }
 
   // ---------------------------------------------------------------- the lanes
-  /// The pieces [y0, y1] of the line x = X inside cell `k` at distance ≥ c from
-  /// the boundary.
-  std::vector<std::pair<double, double>> lane_pieces(std::size_t k, double X) const {
+  /// The pieces [y0, y1] of the line x = X inside cell `k` at distance ≥ the lane
+  /// clearance from the boundary: each edge's own (`edge_clearance_`), or with
+  /// `uniform` the largest, c_l (where the lanes are placed across the sweep).
+  std::vector<std::pair<double, double>> lane_pieces(std::size_t k, double X, bool uniform = false) const {
     const Cell& c = cells_[k];
     std::size_t j = 0;
     for (std::size_t i = 0; i < c.slices.size(); ++i)
@@ -392,18 +417,46 @@ private:
     std::vector<std::pair<double, double>> blocked;
     g_.grid().candidates(line, 0.0, cand_);
     for (std::uint32_t id : cand_) {
-      double t0, t1;
-      if (near_interval(line, g_.edges()[id], lane_clearance_ - 0.5 * tol(), t0, t1)) blocked.emplace_back(t0, t1);
+      double lo, hi;
+      const double r = (uniform ? lane_clearance_ : edge_clearance_[id]) - 0.5 * tol();
+      if (bcd_stadium_on_vertical(X, g_.edges()[id], r, lo, hi) && hi > y0 && lo < y1)
+        blocked.emplace_back(std::max(lo, y0), std::min(hi, y1));
     }
     std::sort(blocked.begin(), blocked.end());
-    double t = 0;
-    const double H = y1 - y0;
+    double y = y0;
     for (const auto& [a, b] : blocked) {
-      if (a > t) out.emplace_back(y0 + t * H, y0 + a * H);
-      t = std::max(t, b);
+      if (a > y) out.emplace_back(y, a);
+      y = std::max(y, b);
     }
-    if (t < 1) out.emplace_back(y0 + t * H, y1);
+    if (y < y1) out.emplace_back(y, y1);
     return out;
+  }
+
+  /// The lanes at the ends [a, b] of a feasible interval where the clearance (not
+  /// the sweep line: there the next cell's lattice lanes go on) ends it. Without the
+  /// headland, a lane at the very end lets the tool reach the boundary. With it, the
+  /// headland sweeps up to the end, and a lane within δ(1 − margin) of it closes the
+  /// strip the lattice leaves there (the donut's east side, 98.9 % before).
+  void add_end_lanes(bool clear_left, bool clear_right, double a, double b, std::vector<double>& here) const {
+    if (!perimeter_) {
+      if (clear_left) here.push_back(a);
+      if (clear_right) here.push_back(b);
+      if (here.empty()) here.push_back(0.5 * (a + b));
+      return;
+    }
+    const double side = delta_ * (1 - end_margin_);
+    if (here.empty()) {
+      if (!(clear_left && clear_right) || b - a <= 2 * side) {
+        here.push_back(0.5 * (a + b));
+        return;
+      }
+      here.push_back(a + side);
+      here.push_back(b - side);
+      return;
+    }
+    const double lo = *std::min_element(here.begin(), here.end()), hi = *std::max_element(here.begin(), here.end());
+    if (clear_left && lo - a > side) here.push_back(a + side);
+    if (clear_right && b - hi > side) here.push_back(b - side);
   }
 
   /// Lane abscissae in cell k: the global lattice inside the cell's feasible
@@ -413,7 +466,7 @@ private:
     std::vector<double> xs;
     const double w = c.x_close - c.x_open;
     if (!(w > 0)) return xs;
-    auto feasible = [&](double X) { return !lane_pieces(k, X).empty(); };
+    auto feasible = [&](double X) { return !lane_pieces(k, X, true).empty(); };
     const int steps = std::max(16, int(std::ceil(w / (delta_ / 8))));
     std::vector<std::pair<double, double>> iv;
     auto refine = [&](double in, double out) {
@@ -440,17 +493,11 @@ private:
     const double x0 = g_.box()[0] + clearance_;
     for (const auto& [a, b] : iv) {
       std::vector<double> here;
-      // where the clearance (not the sweep line) ends the cell, a lane at the very
-      // end lets the tool reach the boundary; the headland pass does that instead
-      const bool clear_left = !perimeter_ && a > c.x_open + 1e3 * eps;
-      const bool clear_right = !perimeter_ && b < c.x_close - 1e3 * eps;
-      if (clear_left) here.push_back(a);
       for (double k0 = std::ceil((a - x0) / spacing_); x0 + k0 * spacing_ <= b; k0 += 1) {
         const double X = x0 + k0 * spacing_;
         if (X >= a && X <= b) here.push_back(X);
       }
-      if (clear_right) here.push_back(b);
-      if (here.empty()) here.push_back(0.5 * (a + b));
+      add_end_lanes(a > c.x_open + 1e3 * eps, b < c.x_close - 1e3 * eps, a, b, here);
       std::sort(here.begin(), here.end());
       // drop near-duplicates (a lattice lane on a clearance end)
       for (double X : here)
@@ -603,84 +650,187 @@ private:
     std::vector<std::vector<Piece>> pieces;  // per abscissa, bottom to top
   };
 
-  /// The headland loops of part k, each entered at its vertex nearest the robot.
-  void plan_perimeter(std::size_t k, Boustrophedon_result& R) {
-    for (const auto& loop : comps_[k].loops) {
-      std::size_t first = 0;
-      if (have_pos_) {
-        double best = std::numeric_limits<double>::infinity();
-        for (std::size_t i = 0; i < loop.size(); ++i) {
-          const double d = norm3(sub3(loop[i], cur_));
-          if (d < best) { best = d; first = i; }
-        }
-        if (move_to(loop[first], Path_tag::transfer, Path_tag::transfer, R) == Move::none) {
-          ++R.unreachable_lanes;
-          continue;
-        }
-      } else {
-        emit(loop[first], Path_tag::perimeter, R);
-        pos_comp_ = k;
+  /// Drives headland loop `loop` of part k once around from its vertex `first`;
+  /// the length of the move to it.
+  double drive_loop(std::size_t k, const std::vector<Vec3d>& loop, std::size_t first, Boustrophedon_result& R) {
+    double move = 0;
+    if (have_pos_) {
+      const double before = R.components[k].path_length;
+      if (move_to(loop[first], Path_tag::transfer, Path_tag::transfer, R) == Move::none) {
+        ++R.unreachable_lanes;
+        return 0;
       }
-      for (std::size_t j = 1; j <= loop.size(); ++j) {
-        const Vec3d& q = loop[(first + j) % loop.size()];
-        if (!router_->route(cur_, q, hop_)) break;  // cannot happen for a mitred offset; keep the path valid
-        for (const Vec3d& h : hop_) emit(h, Path_tag::perimeter, R);
-      }
-      ++R.lane_count;
-      ++R.components[k].perimeter_loops;
+      move = R.components[k].path_length - before;
+    } else {
+      emit(loop[first], Path_tag::perimeter, R);
+      pos_comp_ = k;
     }
+    for (std::size_t j = 1; j <= loop.size(); ++j) {
+      const Vec3d& q = loop[(first + j) % loop.size()];
+      if (!router_->route(cur_, q, hop_)) break;  // cannot happen for a mitred offset; keep the path valid
+      for (const Vec3d& h : hop_) emit(h, Path_tag::perimeter, R);
+    }
+    ++R.lane_count;
+    ++R.components[k].perimeter_loops;
+    return move;
   }
 
-  /// The lane pieces of part k, cell by cell in depth-first order.
+  /// The vertex of a loop nearest the robot (0 before the path begins).
+  std::size_t nearest_vertex(const std::vector<Vec3d>& loop) const {
+    std::size_t first = 0;
+    double best = std::numeric_limits<double>::infinity();
+    for (std::size_t i = 0; i < loop.size() && have_pos_; ++i) {
+      const double d = norm3(sub3(loop[i], cur_));
+      if (d < best) { best = d; first = i; }
+    }
+    return first;
+  }
+
+  /// The headland loops of part k from `from` on, each entered at its vertex
+  /// nearest the robot (the depth-first order drives them all before the lanes).
+  void plan_perimeter(std::size_t k, std::size_t from, std::size_t to, Boustrophedon_result& R) {
+    for (std::size_t i = from; i < to && i < comps_[k].loops.size(); ++i)
+      drive_loop(k, comps_[k].loops[i], nearest_vertex(comps_[k].loops[i]), R);
+  }
+
+  /// The lanes of one cell in one part, as (abscissa, pieces bottom to top).
+  using Cell_sweep = std::vector<std::pair<double, std::vector<std::pair<double, double>>>>;
+
+  /// The lanes of part k in cell ci (empty lanes left out).
+  static Cell_sweep sweep_of(std::size_t k, const Cell_lanes& cl) {
+    Cell_sweep s;
+    for (std::size_t l = 0; l < cl.xs.size(); ++l) {
+      std::vector<std::pair<double, double>> ps;
+      for (const Piece& p : cl.pieces[l])
+        if (p.comp == k) ps.emplace_back(p.y0, p.y1);
+      if (!ps.empty()) s.emplace_back(cl.xs[l], std::move(ps));
+    }
+    return s;
+  }
+
+  /// The pieces of a cell in the order variant v drives them: v & 1 sweeps right to
+  /// left, v & 2 starts downwards; the direction alternates from lane to lane.
+  static std::vector<std::pair<Vec3d, Vec3d>> driven(const Cell_sweep& s, int v) {
+    std::vector<std::pair<Vec3d, Vec3d>> out;
+    bool up = !(v & 2);
+    for (std::size_t i = 0; i < s.size(); ++i) {
+      const auto& [x, ps] = s[(v & 1) ? s.size() - 1 - i : i];
+      for (std::size_t j = 0; j < ps.size(); ++j) {
+        const auto& pr = ps[up ? j : ps.size() - 1 - j];
+        out.push_back(up ? std::pair{Vec3d{x, pr.first, 0}, Vec3d{x, pr.second, 0}}
+                         : std::pair{Vec3d{x, pr.second, 0}, Vec3d{x, pr.first, 0}});
+      }
+      up = !up;
+    }
+    return out;
+  }
+
+  /// The order of the cells of part k and the variant of each: depth first, each
+  /// entered at its corner nearest the robot (the old order), or a short tour.
+  std::vector<std::pair<std::size_t, int>> cell_order(const std::vector<Bcd_tour_cell>& tc,
+                                                      Boustrophedon_result& R) const {
+    Bcd_tour_solver solver(tc, have_pos_ ? std::optional<Vec3d>(cur_) : std::nullopt);
+    R.cell_tour_lower_bound += solver.lower_bound();
+    Bcd_tour t;
+    if (order_ == Boustrophedon_cell_order::tour) {
+      t = solver.solve();
+    } else {
+      bool placed = have_pos_;  // (a plain flag: GCC warns on an optional here)
+      Vec3d at = cur_;
+      for (std::size_t i = 0; i < tc.size(); ++i) {
+        int best_v = -1;
+        double best = std::numeric_limits<double>::infinity();
+        for (int v = 0; v < 4; ++v) {
+          const double d = !tc[i].valid[v] ? best : placed ? norm3(sub3(tc[i].entry[v], at)) : 0.0;
+          if (d < best) { best = d; best_v = v; }
+        }
+        if (best_v < 0) continue;
+        t.order.push_back(i);
+        t.variant.push_back(best_v);
+        at = tc[i].exit[best_v];
+        placed = true;
+      }
+    }
+    R.cell_tour_length += solver.length(t);
+    std::vector<std::pair<std::size_t, int>> out;
+    for (std::size_t i = 0; i < t.order.size(); ++i) out.emplace_back(t.order[i], t.variant[i]);
+    return out;
+  }
+
+  /// The ways through a cell (its four corners) and round a headland loop (entered
+  /// and left at one of its four extreme vertices), for the tour.
+  static Bcd_tour_cell tour_cell(const Cell_sweep& s) {
+    Bcd_tour_cell c;
+    for (int v = 0; v < 4; ++v) {
+      const auto d = driven(s, v);
+      c.valid[v] = !d.empty();
+      if (d.empty()) continue;
+      c.entry[v] = d.front().first;
+      c.exit[v] = d.back().second;
+    }
+    return c;
+  }
+  static std::array<std::size_t, 4> loop_vertices(const std::vector<Vec3d>& loop) {
+    std::array<std::size_t, 4> e = {0, 0, 0, 0};
+    for (std::size_t i = 0; i < loop.size(); ++i) {
+      if (loop[i][0] < loop[e[0]][0]) e[0] = i;
+      if (loop[i][0] > loop[e[1]][0]) e[1] = i;
+      if (loop[i][1] < loop[e[2]][1]) e[2] = i;
+      if (loop[i][1] > loop[e[3]][1]) e[3] = i;
+    }
+    return e;
+  }
+  static Bcd_tour_cell tour_loop(const std::vector<Vec3d>& loop) {
+    Bcd_tour_cell c;
+    const auto e = loop_vertices(loop);
+    for (int v = 0; v < 4; ++v) {
+      c.valid[v] = !loop.empty();
+      if (!loop.empty()) c.entry[v] = c.exit[v] = loop[e[std::size_t(v)]];
+    }
+    return c;
+  }
+
+  /// The lane pieces of part k, cell by cell in the order of `cell_order`, and in a
+  /// tour also its headland loops round the holes.
   void plan_lanes(std::size_t k, const std::vector<std::size_t>& order, const std::vector<Cell_lanes>& all,
                   Boustrophedon_result& R) {
+    std::vector<std::size_t> cells;
+    std::vector<Cell_sweep> sweeps;
+    std::vector<Bcd_tour_cell> tc;
     for (std::size_t ci : order) {
-      const std::vector<double>& xs = all[ci].xs;
-      std::vector<std::vector<std::pair<double, double>>> lanes(xs.size());
-      std::size_t pieces = 0;
-      for (std::size_t l = 0; l < xs.size(); ++l)
-        for (const Piece& p : all[ci].pieces[l])
-          if (p.comp == k) { lanes[l].emplace_back(p.y0, p.y1); ++pieces; }
-      if (pieces == 0) continue;
-      R.visit_order.push_back(ci);
-      ++R.components[k].cells;
-      // choose the sweep direction (left/right) and the first lane's direction
-      // (up/down) that start nearest to where the robot is
-      bool left_to_right = true, up = true;
-      if (have_pos_) {
-        double best = std::numeric_limits<double>::infinity();
-        for (int lr = 0; lr < 2; ++lr)
-          for (int ud = 0; ud < 2; ++ud) {
-            std::size_t l = lr ? 0 : lanes.size() - 1;
-            while (lanes[l].empty()) l = lr ? l + 1 : l - 1;  // some lane is not empty: bounded
-            const double y = ud ? lanes[l].front().first : lanes[l].back().second;
-            const double d = norm3(sub3(Vec3d{xs[l], y, 0}, cur_));
-            if (d < best) { best = d; left_to_right = lr; up = ud; }
-          }
+      Cell_sweep s = sweep_of(k, all[ci]);
+      if (s.empty()) continue;
+      cells.push_back(ci);
+      tc.push_back(tour_cell(s));
+      sweeps.push_back(std::move(s));
+    }
+    const auto& loops = comps_[k].loops;
+    const bool with_loops = perimeter_ && order_ == Boustrophedon_cell_order::tour;
+    for (std::size_t j = 1; j < loops.size() && with_loops; ++j) tc.push_back(tour_loop(loops[j]));
+    for (const auto& [i, v] : cell_order(tc, R)) {
+      const double before = R.components[k].path_length;
+      if (i >= sweeps.size()) {  // a headland loop
+        const auto& loop = loops[i - sweeps.size() + 1];
+        R.cell_transfer_length += drive_loop(k, loop, loop_vertices(loop)[std::size_t(v)], R);
+        continue;
       }
-      for (std::size_t s = 0; s < lanes.size(); ++s) {
-        const std::size_t l = left_to_right ? s : lanes.size() - 1 - s;
-        if (lanes[l].empty()) continue;
-        std::vector<std::pair<double, double>> ps = lanes[l];
-        if (!up) {
-          std::reverse(ps.begin(), ps.end());
-          for (auto& pr : ps) std::swap(pr.first, pr.second);
+      R.visit_order.push_back(cells[i]);
+      ++R.components[k].cells;
+      bool first_piece = true;
+      for (const auto& [a, b] : driven(sweeps[i], v)) {
+        if (have_pos_) {
+          // a short straight hop to the next lane is a turn; anything else a transfer
+          const Path_tag t = norm3(sub3(a, cur_)) <= 2.5 * spacing_ ? Path_tag::turn : Path_tag::transfer;
+          if (move_to(a, Path_tag::transfer, t, R) == Move::none) { ++R.unreachable_lanes; continue; }
+          if (first_piece) R.cell_transfer_length += R.components[k].path_length - before;
+        } else {
+          emit(a, Path_tag::lane, R);
+          pos_comp_ = k;
         }
-        for (const auto& [ya, yb] : ps) {
-          const Vec3d a{xs[l], ya, 0}, b{xs[l], yb, 0};
-          if (have_pos_) {
-            // a short straight hop to the next lane is a turn; anything else a transfer
-            const Path_tag t = norm3(sub3(a, cur_)) <= 2.5 * spacing_ ? Path_tag::turn : Path_tag::transfer;
-            if (move_to(a, Path_tag::transfer, t, R) == Move::none) { ++R.unreachable_lanes; continue; }
-          } else {
-            emit(a, Path_tag::lane, R);
-            pos_comp_ = k;
-          }
-          if (norm3(sub3(b, a)) > 0) emit(b, Path_tag::lane, R);
-          ++R.lane_count;
-          ++R.components[k].lane_pieces;
-        }
-        up = !up;
+        first_piece = false;
+        if (norm3(sub3(b, a)) > 0) emit(b, Path_tag::lane, R);
+        ++R.lane_count;
+        ++R.components[k].lane_pieces;
       }
     }
   }
@@ -736,7 +886,10 @@ private:
       current_ = k;
       R.components[k].order = R.component_order.size();
       R.component_order.push_back(k);
-      if (perimeter_) plan_perimeter(k, R);
+      // the outer headland first; in a tour, the loops round the holes are stops of
+      // the tour (driven where the path passes them), else all of them first
+      const bool tour = order_ == Boustrophedon_cell_order::tour;
+      if (perimeter_) plan_perimeter(k, 0, tour ? 1 : comps_[k].loops.size(), R);
       plan_lanes(k, order, all, R);
     }
     // what the user must know: moves below the clearance, and anything left out
@@ -775,7 +928,10 @@ private:
   const std::vector<std::vector<P2>>& rings_ = g_.rings();
   double delta_;
   bool perimeter_;
+  Boustrophedon_cell_order order_;
   double clearance_ = 0, lane_clearance_ = 0, spacing_ = 0;
+  double end_margin_ = 0.05;  // the end lanes sit δ(1 − end_margin_) from the clearance end
+  std::vector<double> edge_clearance_;  // per edge of g_: how near the lanes come
   std::vector<Cell> cells_;
   std::vector<Component> comps_;
   std::unique_ptr<Bcd_passage_router> router_;

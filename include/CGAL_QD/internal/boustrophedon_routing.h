@@ -28,6 +28,46 @@
 namespace CGAL_QD {
 namespace internal {
 
+/// The interval [lo, hi] of y where the point (X, y) is closer than r to segment e
+/// (the stadium of e cut by the vertical line x = X; convex, so one interval). In
+/// closed form: the lanes ask this for every edge near every lane, and the numeric
+/// search of `near_interval` cost a tenth of the planning time.
+inline bool bcd_stadium_on_vertical(double X, const Seg3d& e, double r, double& lo, double& hi) {
+  lo = std::numeric_limits<double>::infinity();
+  hi = -lo;
+  auto cap = [&](const Vec3d& p) {
+    const double dx = X - p[0];
+    if (!(std::abs(dx) < r)) return;
+    const double h = std::sqrt(r * r - dx * dx);
+    lo = std::min(lo, p[1] - h);
+    hi = std::max(hi, p[1] + h);
+  };
+  cap(e.a);
+  cap(e.b);
+  const double ux = e.b[0] - e.a[0], uy = e.b[1] - e.a[1], L = std::hypot(ux, uy);
+  if (L > 0) {
+    // along the edge s(y) = s0 + uy·t in [0, L]; across it d(y) = d0 + ux·t in (−r, r); t = y − a_y
+    const double cx = ux / L, cy = uy / L, px = X - e.a[0];
+    double t_lo = -std::numeric_limits<double>::infinity(), t_hi = -t_lo;
+    auto keep = [&](double f0, double k, double a, double b) {  // a <= f0 + k t <= b
+      if (k == 0) {
+        if (f0 < a || f0 > b) t_hi = -std::numeric_limits<double>::infinity();
+        return;
+      }
+      const double x = (a - f0) / k, y = (b - f0) / k;
+      t_lo = std::max(t_lo, std::min(x, y));
+      t_hi = std::min(t_hi, std::max(x, y));
+    };
+    keep(px * cx, cy, 0, L);
+    keep(-px * cy, cx, -r, r);
+    if (t_lo < t_hi) {
+      lo = std::min(lo, e.a[1] + t_lo);
+      hi = std::max(hi, e.a[1] + t_hi);
+    }
+  }
+  return lo < hi;
+}
+
 /// The polygon (outer ring counter-clockwise, holes clockwise, in the sweep frame)
 /// and the distance tests every move is checked with.
 class Bcd_geometry {
