@@ -31,6 +31,15 @@ if(rc EQUAL 0)
   string(JSON nparts ERROR_VARIABLE jerr LENGTH "${report}" components)
   check("one part of the free space (${nparts})" NOT jerr AND nparts EQUAL 1)
   check("stdout names the angle" out MATCHES "sweep angle")
+  # the cell tour: its moves as routed, as straight lines, and a bound no order beats
+  string(JSON routed ERROR_VARIABLE jerr GET "${report}" cell_order transfer_length)
+  string(JSON straight ERROR_VARIABLE jerr2 GET "${report}" cell_order straight_length)
+  string(JSON bound ERROR_VARIABLE jerr3 GET "${report}" cell_order lower_bound)
+  check("cell_order has transfer_length, straight_length, lower_bound (${routed} ${straight} ${bound})"
+        NOT jerr AND NOT jerr2 AND NOT jerr3)
+  if(NOT jerr AND NOT jerr2 AND NOT jerr3)  # (their order is tested in test_boustrophedon, with a tolerance)
+    check("cell_order lengths are not negative" routed GREATER_EQUAL 0 AND straight GREATER_EQUAL 0 AND bound GREATER_EQUAL 0)
+  endif()
 endif()
 
 execute_process(COMMAND ${CGAL_QD} plan ${WORK}/square_hole.wkt --radius 0.25 --method boustrophedon --geographic no

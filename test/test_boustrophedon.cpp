@@ -18,6 +18,7 @@
 #include <fstream>
 #include <map>
 #include <set>
+#include <string>
 
 using namespace CGAL_QD;
 
@@ -298,7 +299,10 @@ void check_issue_domain(const std::string& name) {
   // every reachable part covered: no point that a disk of radius δ inside the
   // domain reaches is missed (end lanes at the clearance ends, lanes that run
   // deeper into the headland where they end on slanted edges)
-  EXPECT_EQ(pc.uncovered_reachable, 0u) << name << ": worst gap " << pc.worst_reachable_gap;
+  std::string where;  // the first few, to find them on the picture
+  for (std::size_t i = 0; i < pc.missed.size() && i < 8; ++i)
+    where += " (" + std::to_string(pc.missed[i].x()) + ", " + std::to_string(pc.missed[i].y()) + ")";
+  EXPECT_EQ(pc.uncovered_reachable, 0u) << name << ": worst gap " << pc.worst_reachable_gap << ", at" << where;
   // by area: sample_2.dat has 3 % of its area in tips narrower than 2δ that no tool
   // disk reaches (the points there are counted unreachable above)
   EXPECT_GE(m.coverage_rate, name == "sample_2" ? 0.975 : 0.995) << name;
@@ -427,13 +431,13 @@ TEST(BoustrophedonCellOrder, SolverOnALine) {
   std::vector<internal::Bcd_tour_cell> cells;
   for (int k : {3, 0, 4, 1, 2}) {
     internal::Bcd_tour_cell c;
-    const Vec3d a{10.0 * k, 0, 0}, b{10.0 * k + 8, 0, 0};
+    const internal::Vec3d a{10.0 * k, 0, 0}, b{10.0 * k + 8, 0, 0};
     c.entry = {a, b, a, b};
     c.exit = {b, a, b, a};
     c.valid = {true, true, false, false};
     cells.push_back(c);
   }
-  internal::Bcd_tour_solver S(cells, Vec3d{-1, 0, 0});
+  internal::Bcd_tour_solver S(cells, internal::Vec3d{-1, 0, 0});
   const internal::Bcd_tour t = S.solve();
   ASSERT_EQ(t.order.size(), 5u);
   EXPECT_EQ(t.order, (std::vector<std::size_t>{1, 3, 4, 0, 2}));

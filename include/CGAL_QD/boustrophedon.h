@@ -6,7 +6,7 @@
 /// \file boustrophedon.h
 /// The baseline the QD planner is compared with: Choset's boustrophedon cellular
 /// decomposition (BCD) of a planar polygon with holes, straight parallel lanes in
-/// every cell, cells visited depth first, transfers that keep the tool clearance.
+/// every cell, cells visited along a short tour, transfers that keep the tool clearance.
 ///
 /// Decomposition. A line perpendicular to the sweep direction (after rotating by
 /// `sweep_angle_deg`, the line is vertical and sweeps in +x) passes over the domain.
@@ -29,6 +29,20 @@
 /// that line leave no cusp outside it. Without it c_l = c, and a lane is added at
 /// each end of a cell that the clearance (not the sweep line) limits, so that the
 /// tool reaches the boundary there.
+///
+/// With the headland, a lane that ends on an edge slanted against it runs deeper
+/// into the headland's swath (up to δ·n_x, n_x the edge normal's part along the
+/// sweep), and where the clearance ends a cell across the sweep, a lane sits
+/// δ(1 − margin) from that end: so no point between lane ends is missed.
+///
+/// Cell order. The cells of each part of the free space, and the headland loops
+/// round its holes, are stops of a short open tour from where the robot is: each
+/// cell can be entered at any of its four corners (the exit follows from the lane
+/// count's parity), each loop at one of four extreme vertices; greedy nearest
+/// entry, then 2-opt and Or-opt with the corners re-chosen by a dynamic programme
+/// (internal/boustrophedon_cell_order.h). `Boustrophedon_cell_order::depth_first`
+/// gives the order of old. The result reports the moves into the cells as routed,
+/// as straight lines, and a lower bound on the latter.
 ///
 /// Headland. With `perimeter_pass` the path first follows the inward offset of
 /// every ring at distance c (CGAL's straight-skeleton offset: mitred, so it lies
@@ -156,7 +170,7 @@ struct Boustrophedon_passage {
   std::size_t component = 0;         ///< the part it leads into
   Point_2 from, to;                  ///< its ends (input coordinates)
   double length = 0;                 ///< its length
-  double length_below_clearance = 0; ///< the length of its segments closer than the clearance to the boundary
+  double length_below_clearance = 0; ///< the length of its part closer than the clearance to the boundary
   double clearance_kept = 0;         ///< the clearance it keeps there (at least)
 };
 
@@ -210,8 +224,12 @@ class Boustrophedon_planner {
 public:
   using P2 = Kernel::Point_2;
 
-  Boustrophedon_planner(std::vector<std::vector<P2>> rings, double radius, const Boustrophedon_options& opt)
-    : delta_(radius), perimeter_(opt.perimeter_pass), order_(opt.cell_order) {
+  /// `shared`: a router in the input frame, from which the rings are rotated by
+  /// (cos_a, sin_a); none: the planner builds its own in the sweep frame.
+  Boustrophedon_planner(std::vector<std::vector<P2>> rings, double radius, const Boustrophedon_options& opt,
+                        Bcd_passage_router* shared = nullptr, double cos_a = 1, double sin_a = 0)
+    : delta_(radius), perimeter_(opt.perimeter_pass), order_(opt.cell_order), shared_(shared),
+      cos_a_(cos_a), sin_a_(sin_a) {
     clearance_ = opt.clearance < 0 ? radius : opt.clearance;
     // the headland pass sweeps everything within c + δ of the boundary, so the
     // lanes need to come only that close (less overlap, same coverage)
@@ -836,7 +854,12 @@ private:
   }
 
   void plan(Boustrophedon_result& R) {
-    router_ = std::make_unique<Bcd_passage_router>(g_, clearance_);
+    if (!shared_) {
+      own_router_ = std::make_unique<Bcd_passage_router>(g_, clearance_);
+      cos_a_ = 1;
+      sin_a_ = 0;
+    }
+    router_ = std::make_unique<Bcd_frame_router>(shared_ ? *shared_ : *own_router_, cos_a_, sin_a_);
     build_components();
     const std::vector<std::size_t> order = depth_first_order();
     // every lane piece, with the part of the free space that holds it
@@ -934,7 +957,10 @@ private:
   std::vector<double> edge_clearance_;  // per edge of g_: how near the lanes come
   std::vector<Cell> cells_;
   std::vector<Component> comps_;
-  std::unique_ptr<Bcd_passage_router> router_;
+  Bcd_passage_router* shared_;
+  double cos_a_, sin_a_;
+  std::unique_ptr<Bcd_passage_router> own_router_;
+  std::unique_ptr<Bcd_frame_router> router_;
   // the robot while the path is planned: where it is, and the part it covers
   Vec3d cur_{0, 0, 0};
   bool have_pos_ = false;
@@ -1003,9 +1029,11 @@ inline std::vector<std::vector<Point_2>> bcd_rings_at_angle(const std::vector<Po
 /// rotate the path back.
 inline Boustrophedon_result boustrophedon_at_angle(const std::vector<Point_2>& outer,
                                                    const std::vector<std::vector<Point_2>>& holes, double radius,
-                                                   const Boustrophedon_options& opt, double angle_deg) {
+                                                   const Boustrophedon_options& opt, double angle_deg,
+                                                   Bcd_passage_router* shared = nullptr) {
   double c = 1, s = 0;
-  Boustrophedon_planner planner(bcd_rings_at_angle(outer, holes, angle_deg, c, s), radius, opt);
+  auto rings = bcd_rings_at_angle(outer, holes, angle_deg, c, s);  // sets c, s: before they are passed on
+  Boustrophedon_planner planner(std::move(rings), radius, opt, shared, c, s);
   Boustrophedon_result R = planner.run();
   R.sweep_angle_deg = angle_deg;
   if (angle_deg != 0) {
@@ -1020,6 +1048,23 @@ inline Boustrophedon_result boustrophedon_at_angle(const std::vector<Point_2>& o
   }
   return R;
 }
+
+/// The routes every candidate direction shares: the domain in the input frame and
+/// its router at the clearance (see `Bcd_frame_router`).
+struct Bcd_shared_routing {
+  Bcd_geometry g;
+  Bcd_passage_router router;
+  Bcd_shared_routing(const std::vector<Point_2>& outer, const std::vector<std::vector<Point_2>>& holes, double radius,
+                     const Boustrophedon_options& opt, double c = 1, double s = 0)
+    : g(bcd_rings_at_angle(outer, holes, 0, c, s), reach(radius, opt)), router(g, clearance(radius, opt)) {}
+  static double clearance(double radius, const Boustrophedon_options& opt) {
+    return opt.clearance < 0 ? radius : opt.clearance;
+  }
+  /// As the planner's own geometry (its grid cells are as large).
+  static double reach(double radius, const Boustrophedon_options& opt) {
+    return std::max(clearance(radius, opt) + (opt.perimeter_pass ? radius : 0.0), radius);
+  }
+};
 
 /// The estimate of `Boustrophedon_planner::estimate()` at one direction.
 inline Boustrophedon_sweep_candidate bcd_estimate(const std::vector<Point_2>& outer,
@@ -1106,8 +1151,10 @@ inline Boustrophedon_result boustrophedon_coverage(const std::vector<Point_2>& o
   };
   std::optional<Boustrophedon_result> best;
   std::size_t best_k = 0;
+  internal::Bcd_shared_routing shared(outer, holes, radius, opt);
   for (std::size_t i : full) {  // at most planned_sweep_candidates + 1
-    Boustrophedon_result R = internal::boustrophedon_at_angle(outer, holes, radius, opt, tried[i].angle_deg);
+    Boustrophedon_result R =
+        internal::boustrophedon_at_angle(outer, holes, radius, opt, tried[i].angle_deg, &shared.router);
     tried[i] = internal::bcd_score(R, tried[i].angle_deg, tried[i]);
     if (!best || better(tried[i], tried[best_k])) {
       best = std::move(R);

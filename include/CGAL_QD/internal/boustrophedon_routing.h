@@ -153,6 +153,33 @@ public:
     return std::sqrt(best);
   }
 
+  /// Length of the part of segment pq closer than c to the boundary (c at most
+  /// `reach`): each edge's stadium cut in the frame where pq runs up the y axis.
+  double length_within(const Vec3d& p, const Vec3d& q, double c) const {
+    const double dx = q[0] - p[0], dy = q[1] - p[1], len = std::hypot(dx, dy);
+    if (!(len > 0)) return 0;
+    const double ux = dx / len, uy = dy / len;  // along pq; (uy, -ux) across it
+    auto to_frame = [&](const Vec3d& v) {
+      const double x = v[0] - p[0], y = v[1] - p[1];
+      return Vec3d{x * uy - y * ux, x * ux + y * uy, 0};
+    };
+    grid_.candidates(Seg3d{p, q}, 0.0, cand_);
+    std::vector<std::pair<double, double>> iv;
+    for (std::uint32_t id : cand_) {
+      double lo, hi;
+      const Seg3d e{to_frame(edges_[id].a), to_frame(edges_[id].b)};
+      if (bcd_stadium_on_vertical(0, e, c, lo, hi) && hi > 0 && lo < len)
+        iv.emplace_back(std::max(lo, 0.0), std::min(hi, len));
+    }
+    std::sort(iv.begin(), iv.end());
+    double total = 0, reach = 0;
+    for (const auto& [a, b] : iv) {
+      if (b > std::max(a, reach)) total += b - std::max(a, reach);
+      reach = std::max(reach, b);
+    }
+    return total;
+  }
+
   bool inside(const Vec3d& p) const {
     const P2 q(p[0], p[1]);
     if (CGAL::bounded_side_2(rings_[0].begin(), rings_[0].end(), q, Kernel()) != CGAL::ON_BOUNDED_SIDE) return false;
@@ -189,7 +216,7 @@ private:
 /// arc, and on both edge normals).
 ///
 /// With a `relaxed` clearance below `clearance`, the router also finds routes through
-/// necks narrower than twice the clearance: a segment that keeps only the relaxed
+/// necks narrower than twice the clearance: the part of a segment closer than the
 /// clearance costs `penalty` times its length, so a route drops below the clearance
 /// only where it must (the narrow passage) and keeps it elsewhere.
 class Bcd_router {
@@ -248,7 +275,10 @@ public:
         if (d + l >= dist[w]) continue;
         const int s = sees(u, w);
         if (s == 0) continue;
-        const double cost = s == 2 ? l : penalty_ * l;
+        // a segment that keeps only the relaxed clearance pays the penalty on its
+        // part closer than the clearance: on all of it, a long segment through a
+        // short neck cost so much that the search explored nearly the whole domain
+        const double cost = s == 2 ? l : l + (penalty_ - 1) * g_->length_within(pos(u), pos(w), c_);
         if (d + cost >= dist[w]) continue;
         dist[w] = d + cost;
         from[w] = u;
@@ -260,7 +290,7 @@ public:
     for (std::size_t u = N + 1; u != N; u = from[u]) {
       out.push_back(pos(u));
       if (weak[u]) {
-        if (below) *below += norm3(sub3(pos(u), pos(from[u])));
+        if (below) *below += g_->length_within(pos(from[u]), pos(u), c_);
         if (kept) *kept = std::min(*kept, g_->segment_distance(pos(from[u]), pos(u), c_));
       }
     }
@@ -341,6 +371,37 @@ private:
   double c_;
   Bcd_router plain_;
   std::vector<std::unique_ptr<Bcd_router>> relaxed_;
+};
+
+/// The routes of a `Bcd_passage_router` built in the input frame, asked in a sweep
+/// frame rotated from it by (cos, sin): routes do not depend on the frame, so the
+/// plans at every candidate direction share one router and its visibility cache
+/// (on sample_2.dat, filling that cache was most of each plan's time).
+class Bcd_frame_router {
+public:
+  Bcd_frame_router(Bcd_passage_router& r, double cos_a, double sin_a) : r_(&r), c_(cos_a), s_(sin_a) {}
+
+  bool route(const Vec3d& p, const Vec3d& q, std::vector<Vec3d>& out) {
+    const bool ok = r_->route(to_input(p), to_input(q), out);
+    back(out, q);
+    return ok;
+  }
+  bool passage(const Vec3d& p, const Vec3d& q, std::vector<Vec3d>& out, double& below, double& kept) {
+    const bool ok = r_->passage(to_input(p), to_input(q), out, below, kept);
+    back(out, q);
+    return ok;
+  }
+
+private:
+  Vec3d to_input(const Vec3d& v) const { return Vec3d{c_ * v[0] + s_ * v[1], -s_ * v[0] + c_ * v[1], 0}; }
+  Vec3d to_sweep(const Vec3d& v) const { return Vec3d{c_ * v[0] - s_ * v[1], s_ * v[0] + c_ * v[1], 0}; }
+  /// The route in the sweep frame, ending exactly at q (not at q rotated twice).
+  void back(std::vector<Vec3d>& out, const Vec3d& q) const {
+    for (Vec3d& v : out) v = to_sweep(v);
+    if (!out.empty()) out.back() = q;
+  }
+  Bcd_passage_router* r_;
+  double c_, s_;
 };
 
 } // namespace internal
