@@ -44,10 +44,10 @@
 /// gives the order of old. The result reports the moves into the cells as routed,
 /// as straight lines, and a lower bound on the latter.
 ///
-/// Headland. With `perimeter_pass` the path first follows the inward offset of
-/// every ring at distance c (CGAL's straight-skeleton offset: mitred, so it lies
-/// inside the eroded domain), which sweeps the cusps that straight lanes leave
-/// along slanted boundaries.
+/// Headland. With `perimeter_pass` the path follows the inward offset of every
+/// ring at distance c (CGAL's straight-skeleton offset: mitred, so it lies inside
+/// the eroded domain), which sweeps the cusps that straight lanes leave along
+/// slanted boundaries: the outer ring's first, the holes' as stops of the tour.
 ///
 /// Transfers. Between lanes and between cells the robot drives straight when the
 /// straight segment keeps the clearance, and otherwise along the shortest path in
