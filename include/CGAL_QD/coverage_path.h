@@ -188,10 +188,9 @@ inline Cell_lane_options cell_lane_options(const Coverage_options& opt, bool pla
   o.spacing.side_target = delta * (1 - opt.margin);
   o.spacing.step = opt.step;
   o.spacing.max_lanes = opt.max_lanes;
-  // Planar domains only: on a curved surface the distances are chordal, and with the
-  // first lane farther from the boundary one point of the shark came 1.01 delta from
-  // the path.
+  // Planar domains only: on a curved surface the distances are chordal.
   o.spacing.perimeter_pass = planar;
+  o.spacing.regula_falsi = planar;
   // missed: farther than the side target from all lanes, or in step mode (sparse on
   // purpose) farther than the step
   o.miss.miss_distance = opt.step > 0 ? std::max(opt.step, 1.05 * o.spacing.side_target) : 1.05 * o.spacing.side_target;

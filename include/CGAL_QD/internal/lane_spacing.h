@@ -25,6 +25,10 @@ struct Lane_spacing_rule {
   /// The path sweeps every clearance curve once (perimeter pass), so the first and last
   /// lanes may keep farther from the boundary; false: they run along the clearance.
   bool perimeter_pass = true;
+  /// Find each next lane by regula falsi (planar domains; about three traced leaves per
+  /// lane) or by galloping and bisection to 0.02 delta (curved surfaces: the lanes
+  /// regula falsi chose on the shark left one point 1.01 delta from the path).
+  bool regula_falsi = true;
   std::size_t max_lanes = 200000;
 };
 
@@ -59,18 +63,6 @@ private:
     return g.vertical ? as_lane(builder_.transversal_through(g.cell, sp.face, sp.p)) : builder_.leaf_through(sp);
   }
 
-  // The leaf along a side of the cell: at the guide's end, or where that gives none (an
-  // end on the boundary, where the level set is the boundary edge itself) the nearest
-  // leaf inside. Without it no lane could be compared with the side.
-  Lane side_lane(const Guide& g, bool far_end) const {
-    const double Lt = g.T.length();
-    for (double f : {0.0, 1e-6, 1e-4, 1e-3, 1e-2}) {
-      Lane l = lane_at(g, far_end ? Lt * (1 - f) : Lt * f);
-      if (l.points.size() >= 2) return l;
-    }
-    return Lane{};
-  }
-
   // A side that is a critical leaf is covered from the neighbouring cell too: the first
   // lane comes within delta (1 - m) of it. A side on the boundary is swept by the
   // perimeter pass, whose disk reaches c + delta from it: the first lane need only come
@@ -81,8 +73,8 @@ private:
     const double boundary_target = rule_.perimeter_pass ? rule_.clearance + rule_.target : rule_.clearance * 1.01;
     const double start_target = T.zero_at_start < 0 ? boundary_target : rule_.side_target;
     const double end_target = T.zero_at_end < 0 ? boundary_target : rule_.side_target;
-    const Lane side = side_lane(g, false);
-    const Lane far_side = T.closed ? Lane{} : side_lane(g, true);
+    const Lane side = lane_at(g, 0);
+    const Lane far_side = T.closed ? Lane{} : lane_at(g, Lt);
     const Lane_distance far_distance(far_side, cap);
     Lane prev = side;
     Lane_distance prev_distance(prev, cap);
@@ -130,14 +122,16 @@ private:
         ok_gap = gap;
         out = std::move(cand);
         found = true;
-        if (trial >= Lt || gap >= 0.985 * target) break;
+        if (trial >= Lt || (rule_.regula_falsi && gap >= 0.985 * target)) break;
       } else {
         bad = trial;
         bad_gap = std::min(gap, cap);
       }
       if (bad >= 0 && bad - ok < 0.02 * rule_.delta) break;
       const double aim = 0.995 * target;
-      if (bad < 0) {
+      if (!rule_.regula_falsi) {
+        trial = bad < 0 ? ok + 1.6 * (ok - s + 1e-12) : 0.5 * (ok + bad);
+      } else if (bad < 0) {
         // extrapolate from (s, 0) and the last good lane, at most tripling the step
         const double slope = ok > s && ok_gap > 0 ? ok_gap / (ok - s) : 0;
         trial = slope > 0 ? s + aim / slope : ok + 1.6 * (ok - s + 1e-12);
