@@ -10,6 +10,7 @@
 #include <CGAL_QD/internal/lanes.h>
 
 #include <algorithm>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -80,8 +81,7 @@ private:
     Lane_distance prev_distance(prev, cap);
     double s = 0, ds = rule_.delta, prev_target = T.closed ? rule_.target : start_target;
     bool left_first = false;
-    const Lane_distance* first_distance = nullptr;
-    Lane_distance first_kept;
+    std::optional<Lane_distance> first_distance; // closed guides: the first lane's, to tell when we are round
     for (std::size_t guard = 0; guard < rule_.max_lanes; ++guard) {
       Lane lane;
       const double next = next_lane(g, s, ds, prev, prev_distance, prev_target, lane);
@@ -94,7 +94,7 @@ private:
       if (s >= Lt) break;
       if (T.closed) {
         // once round: the lanes have moved away from the first one and come back to it
-        if (!first_distance) { first_kept = Lane_distance(raw.front(), 4 * rule_.target); first_distance = &first_kept; }
+        if (!first_distance) first_distance.emplace(raw.front(), 4 * rule_.target);
         const double gap = std::max(first_distance->farthest(prev), Lane_distance(prev, 4 * rule_.target).farthest(raw.front()));
         if (gap > 2 * rule_.target) left_first = true;
         if (left_first && gap <= rule_.target) break;

@@ -70,7 +70,6 @@ public:
     // points outside the lane's box grown by cap are farther than cap: not registered
     grid_ = Segment_grid(segs_, cap, cap, box);
   }
-  bool empty() const { return segs_.empty(); }
   double operator()(const Vec3& p) const {
     double best = cap_ * cap_;
     const Vec3d q = {p.x(), p.y(), p.z()};
@@ -99,10 +98,6 @@ private:
 /// other, capped at `cap`. `db` and `da` are the lanes' distances (same cap).
 inline double lane_gap(const Lane& a, const Lane_distance& da, const Lane& b, const Lane_distance& db) {
   return std::max(db.farthest(a), da.farthest(b));
-}
-
-inline double lane_gap(const Lane& a, const Lane& b, double cap) {
-  return lane_gap(a, Lane_distance(a, cap), b, Lane_distance(b, cap));
 }
 
 /// Gradient line of h across one cell: the polyline, the face of each segment, and
