@@ -52,6 +52,13 @@ add_test(NAME cli_boustrophedon COMMAND ${CMAKE_COMMAND}
   -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_boustrophedon.cmake)
 set_tests_properties(cli_boustrophedon PROPERTIES TIMEOUT 600)
 
+# Determinism (issue 13): two runs of `cgal_qd plan` on five small domains write
+# byte-identical path, picture and report (less its timings).
+add_test(NAME cli_determinism COMMAND ${CMAKE_COMMAND}
+  -DCGAL_QD=$<TARGET_FILE:cgal_qd> -DDATA=${CGAL_QD_TEST_DATA_DIR} -DEXAMPLES=${PROJECT_SOURCE_DIR}/examples/data
+  -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli_determinism -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_determinism.cmake)
+set_tests_properties(cli_determinism PROPERTIES TIMEOUT 600)
+
 # A downstream project finds the installed package with find_package(CGAL_QD).
 add_test(NAME install_and_consume COMMAND ${CMAKE_COMMAND}
   -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/consumer
@@ -64,3 +71,4 @@ set_tests_properties(install_and_consume PROPERTIES TIMEOUT 600)
 # runs it. CTest runs a quick slice of the same generator in test_decomposition.
 add_executable(robustness_suite EXCLUDE_FROM_ALL robustness/robustness_suite.cpp)
 target_link_libraries(robustness_suite PRIVATE CGAL_QD::CGAL_QD cgal_qd_warnings)
+target_compile_definitions(robustness_suite PRIVATE CGAL_QD_TEST_DATA_DIR="${CGAL_QD_TEST_DATA_DIR}")

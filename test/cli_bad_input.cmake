@@ -166,6 +166,37 @@ file(CHMOD ${ro} DIRECTORY_PERMISSIONS OWNER_READ OWNER_WRITE OWNER_EXECUTE)
 
 # ---- inputs that used to hang (issue 13) are planned, within the time bound
 file(WRITE ${WORK}/sq_1e-30.wkt "POLYGON((0 0, 1e-29 0, 1e-29 1e-29, 0 1e-29, 0 0))\n")
+# The quad mesh of the ASan finding: a 10 x 10 square of unit quads (OBJ) less the
+# 2 x 2 quads in its middle, planned with radius 0.2.
+set(obj "")
+foreach(j RANGE 10)
+  foreach(i RANGE 10)
+    string(APPEND obj "v ${i} ${j} 0\n")
+  endforeach()
+endforeach()
+foreach(j RANGE 9)
+  foreach(i RANGE 9)
+    if(NOT (i GREATER_EQUAL 4 AND i LESS_EQUAL 5 AND j GREATER_EQUAL 4 AND j LESS_EQUAL 5))
+      math(EXPR a "${j} * 11 + ${i} + 1")  # OBJ indices start at 1
+      math(EXPR b "${a} + 1")
+      math(EXPR c "${a} + 12")
+      math(EXPR d "${a} + 11")
+      string(APPEND obj "f ${a} ${b} ${c} ${d}\n")
+    endif()
+  endforeach()
+endforeach()
+file(WRITE ${WORK}/quad_hole.obj "${obj}")
+# 40 tiny holes (0.4 x 0.4) in a 100 x 100 square: took 50 s (issue 13); they are
+# islands by default, gone round by the path.
+set(wkt "POLYGON((0 0, 100 0, 100 100, 0 100, 0 0)")
+foreach(k RANGE 39)
+  math(EXPR row "${k} / 8")
+  math(EXPR col "${k} % 8")
+  math(EXPR x "10 + ${col} * 11")
+  math(EXPR y "12 + ${row} * 17")
+  string(APPEND wkt ", (${x} ${y}, ${x} ${y}.4, ${x}.4 ${y}.4, ${x}.4 ${y}, ${x} ${y})")
+endforeach()
+file(WRITE ${WORK}/forty_holes.wkt "${wkt})\n")
 set(good_runs
   "sq|plan|${sq}|--radius|1|--target-faces|2000"
   "tiny|plan|${WORK}/sq_1e-30.wkt|--radius|1e-30|--target-faces|2000"
@@ -174,7 +205,10 @@ set(good_runs
   "antimeridian|plan|${DATA}/antimeridian.geojson|--radius|5|--target-faces|2000"
   "rational|plan|${DATA}/rational_pwh.dat|--radius|0.05|--target-faces|2000"
   "tiny_mesh|mesh|${WORK}/sq_1e-30.wkt|--target-faces|2000|-o|${WORK}/sq_1e-30.off"
-  "tiny_off|plan|${WORK}/sq_1e-30.off|--radius|1e-30")
+  "tiny_off|plan|${WORK}/sq_1e-30.off|--radius|1e-30"
+  "sample_2|plan|${DATA}/sample_2.dat|--radius|4"
+  "quad_hole|plan|${WORK}/quad_hole.obj|--radius|0.2"
+  "forty_holes|plan|${WORK}/forty_holes.wkt|--radius|1|--target-faces|5000")
 foreach(g ${good_runs})
   string(REPLACE "|" ";" parts "${g}")
   list(GET parts 0 tag)

@@ -13,6 +13,7 @@
 
 #include <gtest/gtest.h>
 
+#include "robustness/robustness_cases.h"
 #include "test_data.h"
 
 #include <random>
@@ -219,26 +220,20 @@ TEST(Decomposition, RandomCoefficientsTerminate) {
 }
 
 // The quick slice of the robustness suite (test/robustness/robustness_suite.cpp runs
-// 200 cases): seeded random domains with 1-12 holes (circles, convex polygons, thin
-// rectangles, some nearly touching). Theory with an SPD C: zeros of total order
-// 2h - 2 and 3h - 3 strips for h >= 2 holes; one closed-leaf cell for h = 1.
+// 200 cases): the first 20 cases of robustness_cases.h, seeded random domains with
+// 1-12 holes (circles, convex polygons, thin rectangles, some nearly touching, four
+// with vertex noise) and two perturbed, shuffled shared meshes. Theory with an SPD C:
+// zeros of total order 2h - 2 and 3h - 3 strips for h >= 2 holes, one closed-leaf cell
+// for h = 1; a perturbed mesh has the zeros and cells of the clean one.
 TEST(Decomposition, RandomDomainsMatchTheory) {
-  for (std::uint64_t seed = 0; seed < 16; ++seed) {
-    const Polygon_domain d = random_holed_domain(seed);
-    const int h = int(d.holes.size());
-    const auto S = decompose_surface(mesh_polygon_domain(d));
-    std::size_t strips = 0;
-    for (const Cell& c : S.cells.cells) strips += c.kind == Cell_kind::strip;
-    if (h >= 2) {
-      EXPECT_EQ(S.zeros.total_order(), 2 * h - 2) << "seed " << seed << ", " << h << " holes";
-      EXPECT_EQ(strips, std::size_t(3 * h - 3)) << "seed " << seed << ", " << h << " holes";
-      EXPECT_EQ(S.cells.cells.size(), strips) << "seed " << seed;
-    } else {
-      EXPECT_EQ(S.zeros.total_order(), 0) << "seed " << seed;
-      EXPECT_EQ(S.cells.cells.size(), 1u) << "seed " << seed;
-    }
+  for (std::uint64_t seed = 0; seed < 20; ++seed) {
+    const CGAL_QD_robustness::Case c = CGAL_QD_robustness::make_case(seed, CGAL_QD_TEST_DATA_DIR);
+    const auto S = decompose_surface(c.mesh);
+    EXPECT_TRUE(CGAL_QD_robustness::matches_theory(c, S))
+        << "seed " << seed << " (" << c.kind << ", " << c.holes << " holes): " << S.zeros.total_order() << " zeros, "
+        << S.cells.cells.size() << " cells, theory " << c.expected_order << "/" << c.expected_cells;
     double area = 0, mesh_area = 0;
-    for (const Cell& c : S.cells.cells) area += c.area;
+    for (const Cell& cell : S.cells.cells) area += cell.area;
     for (double a : S.arrays().area) mesh_area += a;
     EXPECT_NEAR(area, mesh_area, 1e-9 * mesh_area) << "seed " << seed; // the cells partition the domain
   }

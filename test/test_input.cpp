@@ -255,6 +255,29 @@ TEST(BadInput, DuplicatedAndDegenerateFacesAreRefused) {
             std::string::npos);
 }
 
+TEST(BadInput, VerticesOfNoFaceAreDropped) {
+  // A 3 x 3 grid of unit quads less the middle one, written with all 16 grid points:
+  // none is isolated here, but the quad-mesh finding of issue 13 (a 10 x 10 grid less
+  // 2 x 2 quads) keeps the point in the middle of the hole, used by no face; left in,
+  // the Laplacian could not be factored.
+  std::string off = "OFF\n17 8 0\n";
+  for (int j = 0; j < 4; ++j)
+    for (int i = 0; i < 4; ++i) off += std::to_string(i) + " " + std::to_string(j) + " 0\n";
+  off += "1.5 1.5 0\n"; // vertex 16: in the hole, in no face
+  for (int j = 0; j < 3; ++j)
+    for (int i = 0; i < 3; ++i) {
+      if (i == 1 && j == 1) continue;
+      const int a = 4 * j + i;
+      off += "4 " + std::to_string(a) + " " + std::to_string(a + 1) + " " + std::to_string(a + 5) + " " +
+             std::to_string(a + 4) + "\n";
+    }
+  Surface_mesh m;
+  read_triangle_mesh(write_temp("isolated.off", off), m);
+  EXPECT_EQ(num_vertices(m), 16u);
+  EXPECT_EQ(num_faces(m), 16u);
+  EXPECT_EQ(compute_topology(m).surface_class, Surface_class::annulus);
+}
+
 TEST(BadInput, SpikesAreRefused) {
   // plane.off (in the plane y = 0) with three vertices pulled 1e6 away from it.
   Surface_mesh m;

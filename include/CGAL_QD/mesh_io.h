@@ -236,6 +236,11 @@ void read_triangle_mesh_from_bytes(const std::string& bytes, const std::string& 
     }
   }
 
+  // A vertex that no face uses (a stray point, or the middle of a hole cut out of a
+  // grid) carries no surface; left in, it is a Laplacian row of zeros that no solver
+  // can factor (issue 13: "could not be factored" on a quad grid with a hole).
+  PMP::remove_isolated_points_in_polygon_soup(points, polygons);
+
   if (!PMP::is_polygon_soup_a_polygon_mesh(polygons)) {
     // Inconsistent orientation can be fixed; non-manifold or non-orientable cannot
     // without changing the surface (orient_polygon_soup would duplicate vertices).

@@ -175,6 +175,11 @@ struct Random_domain_options {
   std::size_t min_holes = 1, max_holes = 12;
   double min_size = 0.1, max_size = 2000; ///< the outer ring's size, log-uniform
   double star_probability = 0.4;          ///< a star-shaped outer ring instead of a square
+  /// Vertex noise: every vertex moves by up to this fraction of the size in x and
+  /// in y, but by no more than a tenth of its shorter edge, so that rings stay
+  /// simple (the narrowest gap drawn is 0.004 of the size: keep this well below).
+  /// 0: none. The holes drawn are the same with and without noise.
+  double vertex_noise = 0;
 };
 
 /// \brief A seeded random planar domain for robustness tests: a square or a
@@ -251,6 +256,21 @@ inline Polygon_domain random_holed_domain(std::uint64_t seed, const Random_domai
         hole.emplace_back(cx + c * x - s * y, cy + s * x + c * y);
     }
     d.holes.push_back(std::move(hole));
+  }
+  if (opt.vertex_noise > 0) {
+    // Drawn after every hole, so the noise-free domain of a seed is the same.
+    auto jitter = [&](std::vector<Point_2>& ring) {
+      const std::vector<Point_2> old = ring;
+      const std::size_t n = old.size();
+      for (std::size_t i = 0; i < n; ++i) {
+        const double shorter = std::min(std::sqrt(CGAL::squared_distance(old[i], old[(i + 1) % n])),
+                                        std::sqrt(CGAL::squared_distance(old[i], old[(i + n - 1) % n])));
+        const double e = std::min(opt.vertex_noise * S, 0.1 * shorter);
+        ring[i] = Point_2(old[i].x() + uniform(-e, e), old[i].y() + uniform(-e, e));
+      }
+    };
+    jitter(d.outer);
+    for (auto& hole : d.holes) jitter(hole);
   }
   return internal::validated(std::move(d));
 }
