@@ -25,8 +25,12 @@ foreach(d ${domains})
   list(GET parts 0 tag)
   list(SUBLIST parts 1 -1 args)
   foreach(run 1 2)
-    set(base ${WORK}/${tag}_${run})
-    execute_process(COMMAND ${CGAL_QD} plan ${args} -o ${base}.csv --svg ${base}.svg --report ${base}.json
+    # Each run in its own directory with the same relative names: the report names
+    # its output files.
+    file(MAKE_DIRECTORY ${WORK}/run${run})
+    set(base ${WORK}/run${run}/${tag})
+    execute_process(COMMAND ${CGAL_QD} plan ${args} -o ${tag}.csv --svg ${tag}.svg --report ${tag}.json
+                    WORKING_DIRECTORY ${WORK}/run${run}
                     RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err TIMEOUT 120)
     check("${tag}: run ${run} exits 0 (${rc})" rc EQUAL 0)
     if(EXISTS ${base}.json)
@@ -36,8 +40,8 @@ foreach(d ${domains})
     endif()
   endforeach()
   foreach(ext csv svg untimed.json)
-    set(a ${WORK}/${tag}_1.${ext})
-    set(b ${WORK}/${tag}_2.${ext})
+    set(a ${WORK}/run1/${tag}.${ext})
+    set(b ${WORK}/run2/${tag}.${ext})
     set(same FALSE)
     if(EXISTS ${a} AND EXISTS ${b})
       execute_process(COMMAND ${CMAKE_COMMAND} -E compare_files ${a} ${b} RESULT_VARIABLE differ)

@@ -8,6 +8,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdint>
 #include <fstream>
 
 using namespace CGAL_QD;
@@ -234,6 +235,27 @@ TEST(BadInput, AbsurdHeaderCountsAreRefusedAtOnce) {
             std::string::npos);
   // ... and dereferences a null pointer on a vertex coordinate that is not float or double.
   EXPECT_NE(expect_refused(data("bad/integer_coordinate.ply")).find("property 'y' of element 'vertex' has type 'uint8'"),
+            std::string::npos);
+  // Found by fuzz_mesh (session 6): a binary OFF's counts are big-endian int32 after
+  // the BINARY line ("BINARY?" counts as BINARY); CGAL reads a negative vertex count
+  // as 2^64 - |n| and doubles the edge count in an int.
+  auto be32 = [](std::int32_t v) {
+    const auto u = std::uint32_t(v);
+    return std::string{char(u >> 24), char(u >> 16), char(u >> 8), char(u)};
+  };
+  const std::string bin = "OFF BINARY\n";
+  EXPECT_NE(expect_refused(write_temp("bin.off", bin + be32(1000000000) + be32(1) + be32(0) + std::string(40, '\0')))
+                .find("claims 1000000000 vertices"),
+            std::string::npos);
+  EXPECT_NE(expect_refused(write_temp("bin_neg.off", bin + be32(-5) + be32(1) + be32(0) + std::string(40, '\0')))
+                .find("claims -5 vertices"),
+            std::string::npos);
+  EXPECT_NE(expect_refused(write_temp("bin_kw.off", "OFF\nBINARY??junk\n" + be32(3) + be32(1) + be32(2000000000) +
+                                                        std::string(40, '\0')))
+                .find("claims 2000000000 edges"),
+            std::string::npos);
+  EXPECT_NE(expect_refused(write_temp("edges.off", "OFF\n3 1 2000000000\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n"))
+                .find("claims 2000000000 edges"),
             std::string::npos);
   // An honest header passes the check.
   Surface_mesh m;

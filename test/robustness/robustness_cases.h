@@ -40,6 +40,7 @@ struct Case {
   std::uint64_t seed = 0;
   std::string kind;        ///< "domain", "noisy domain" or the mesh file's name
   Surface_mesh mesh;       ///< what the suite decomposes and plans on
+  CGAL_QD::Polygon_domain domain; ///< planar cases: the domain meshed
   int holes = -1;          ///< planar domains: the holes; meshes: boundary loops - 1
   double size = 0;         ///< the bounding box's largest extent
   double radius = 0;       ///< the tool radius the suite plans with
@@ -110,9 +111,12 @@ inline double largest_extent(const Surface_mesh& m) {
 }
 
 /// Case `seed` (see the file comment). `data_dir` holds the shared meshes; `faces`
-/// is the target face count of the planar domains' meshes. Throws what the readers,
-/// the generator and the mesher throw.
-inline Case make_case(std::uint64_t seed, const std::string& data_dir, std::size_t faces = 20000) {
+/// is the target face count of the planar domains' meshes; `tool_mesh`: the planar
+/// domains are meshed for the tool as `cgal_qd plan` does (edges of radius/2 near the
+/// rings, `Polygon_meshing_options::tool_radius`), else uniformly. Throws what the
+/// readers, the generator and the mesher throw.
+inline Case make_case(std::uint64_t seed, const std::string& data_dir, std::size_t faces = 20000,
+                      bool tool_mesh = false) {
   using namespace CGAL_QD;
   Case c;
   c.seed = seed;
@@ -142,13 +146,15 @@ inline Case make_case(std::uint64_t seed, const std::string& data_dir, std::size
   const bool noisy = seed % 10 == 4 || seed % 10 == 7;
   c.kind = noisy ? "noisy domain" : "domain";
   if (noisy) ro.vertex_noise = 0.0005;
-  const Polygon_domain d = random_holed_domain(seed, ro);
+  c.domain = random_holed_domain(seed, ro);
+  const Polygon_domain& d = c.domain;
   c.holes = int(d.holes.size());
   const auto box = CGAL::bbox_2(d.outer.begin(), d.outer.end());
   c.size = std::max(box.xmax() - box.xmin(), box.ymax() - box.ymin());
   c.radius = 0.01 * std::hypot(box.xmax() - box.xmin(), box.ymax() - box.ymin());
   Polygon_meshing_options mo;
   mo.target_faces = faces;
+  if (tool_mesh) mo.tool_radius = c.radius;
   c.mesh = mesh_polygon_domain(d, mo);
   const int h = c.holes;
   c.expected_order = h >= 2 ? 2 * h - 2 : 0;

@@ -4,7 +4,11 @@
 // shared meshes perturbed and shuffled), decomposed and optionally planned; prints
 // one row per case and a summary against theory.
 //
-//   robustness_suite [FIRST [COUNT]] [--plan] [--faces N] [--data DIR] [--cpu-seconds S]
+//   robustness_suite [FIRST [COUNT]] [--plan] [--tool-mesh] [--wkt DIR] [--faces N] [--data DIR] [--cpu-seconds S]
+//
+// --wkt DIR writes each planar case's domain to DIR/case_<seed>.wkt (to replay a case
+// with `cgal_qd plan`). --tool-mesh meshes the planar domains for the tool, as `cgal_qd plan` does (the
+// path planner's guarantee assumes edges of about radius/2 along the rings).
 //
 // Each case runs in a child process, so that a crash is a row of the table (the
 // signal named) rather than the end of the suite, and a case that takes more than
@@ -47,11 +51,14 @@ struct Row {
   char outcome[200] = "ok";
 };
 
-Row run_case(std::uint64_t seed, bool plan, std::size_t faces, const std::string& data) {
+Row run_case(std::uint64_t seed, bool plan, bool tool_mesh, std::size_t faces, const std::string& data,
+             const std::string& wkt_dir) {
   using namespace CGAL_QD;
   Row r;
   try {
-    const CGAL_QD_robustness::Case c = CGAL_QD_robustness::make_case(seed, data, faces);
+    const CGAL_QD_robustness::Case c = CGAL_QD_robustness::make_case(seed, data, faces, tool_mesh);
+    if (!wkt_dir.empty() && !c.domain.outer.empty())
+      write_polygon_domain(c.domain, wkt_dir + "/case_" + std::to_string(seed) + ".wkt");
     std::snprintf(r.kind, sizeof r.kind, "%s", c.kind.c_str());
     std::snprintf(r.expected, sizeof r.expected, "%d/%zu", c.expected_order, c.expected_cells);
     r.holes = c.holes;
@@ -60,6 +67,11 @@ Row run_case(std::uint64_t seed, bool plan, std::size_t faces, const std::string
     r.order = S.zeros.total_order();
     r.cells = S.cells.cells.size();
     r.theory = CGAL_QD_robustness::matches_theory(c, S);
+    std::size_t strips = 0;
+    for (const Cell& cell : S.cells.cells) strips += cell.kind == Cell_kind::strip;
+    if (!r.theory)
+      std::snprintf(r.outcome, sizeof r.outcome, "differs from theory: %zu strips (%zu expected)", strips,
+                    c.expected_strips);
     if (plan) {
       Coverage_options co;
       co.radius = c.radius;
@@ -71,8 +83,9 @@ Row run_case(std::uint64_t seed, bool plan, std::size_t faces, const std::string
   } catch (const std::exception& e) {
     std::snprintf(r.outcome, sizeof r.outcome, "error: %s", e.what());
   }
-  if (!std::strcmp(r.outcome, "ok") && !r.theory) std::snprintf(r.outcome, sizeof r.outcome, "differs from theory");
-  if (!std::strcmp(r.outcome, "ok") && r.missed > 0) std::snprintf(r.outcome, sizeof r.outcome, "missed points");
+  if (r.missed > 0 && !std::strcmp(r.outcome, "ok")) std::snprintf(r.outcome, sizeof r.outcome, "missed points");
+  else if (r.missed > 0 && std::strncmp(r.outcome, "error", 5))
+    std::snprintf(r.outcome + std::strlen(r.outcome), sizeof r.outcome - std::strlen(r.outcome), "; missed points");
   return r;
 }
 
@@ -80,15 +93,17 @@ Row run_case(std::uint64_t seed, bool plan, std::size_t faces, const std::string
 
 int main(int argc, char** argv) {
   std::uint64_t first = 0, count = 200;
-  bool plan = false;
+  bool plan = false, tool_mesh = false;
   std::size_t faces = 20000;
-  std::string data = CGAL_QD_TEST_DATA_DIR;
+  std::string data = CGAL_QD_TEST_DATA_DIR, wkt_dir;
   long cpu_seconds = 60;
   int positional = 0;
   for (int i = 1; i < argc; ++i) {
     if (!std::strcmp(argv[i], "--plan")) plan = true;
+    else if (!std::strcmp(argv[i], "--tool-mesh")) tool_mesh = true;
     else if (!std::strcmp(argv[i], "--faces") && i + 1 < argc) faces = std::strtoul(argv[++i], nullptr, 10);
     else if (!std::strcmp(argv[i], "--data") && i + 1 < argc) data = argv[++i];
+    else if (!std::strcmp(argv[i], "--wkt") && i + 1 < argc) wkt_dir = argv[++i];
     else if (!std::strcmp(argv[i], "--cpu-seconds") && i + 1 < argc) cpu_seconds = std::strtol(argv[++i], nullptr, 10);
     else if (positional++ == 0) first = std::strtoull(argv[i], nullptr, 10);
     else count = std::strtoull(argv[i], nullptr, 10);
@@ -109,7 +124,7 @@ int main(int argc, char** argv) {
       // The hang bound: SIGXCPU after the soft limit, SIGKILL a little later.
       struct rlimit lim = {rlim_t(cpu_seconds), rlim_t(cpu_seconds + 5)};
       setrlimit(RLIMIT_CPU, &lim);
-      const Row r = run_case(seed, plan, faces, data);
+      const Row r = run_case(seed, plan, tool_mesh, faces, data, wkt_dir);
       const ssize_t w = write(fds[1], &r, sizeof r);
       _exit(w == ssize_t(sizeof r) ? 0 : 3);
     }

@@ -108,6 +108,35 @@ inline bool parse_count(const std::string& tok, unsigned long long& n, bool& ove
 /// least two coordinates of two bytes (a digit and a separator, or half a
 /// float), each face at least two bytes. Headers this does not understand are
 /// left to CGAL's reader.
+/// Binary OFF: after the keyword "BINARY" (and the rest of its line, as CGAL
+/// reads it), big-endian int32 counts: [dim] nv nf ne. Each vertex takes at least
+/// 12 bytes (three floats), each face 4 (its corner count). CGAL takes a negative
+/// vertex count for 2^64 - |n| and doubles the edge count in an int, so both are
+/// refused here (fuzz_mesh).
+inline void check_binary_off_counts(const std::string& text, std::size_t pos, bool dimension, const std::string& name)
+{
+  while (pos < text.size() && text[pos] != '\n') ++pos; // CGAL skips the rest of the BINARY line
+  ++pos;
+  auto int32 = [&](long long& v) {
+    if (pos + 4 > text.size()) return false;
+    const auto b = [&](std::size_t k) { return std::uint32_t(static_cast<unsigned char>(text[pos + k])); };
+    v = static_cast<std::int32_t>((b(0) << 24) | (b(1) << 16) | (b(2) << 8) | b(3));
+    pos += 4;
+    return true;
+  };
+  long long nv = 0, nf = 0, ne = 0;
+  if (dimension && !int32(nv)) return;
+  if (!int32(nv) || !int32(nf)) return; // too short: CGAL's reader fails on its own
+  const bool have_ne = int32(ne);
+  const std::size_t body = text.size() - (std::min)(pos, text.size());
+  if (nv < 0 || count_exceeds(static_cast<unsigned long long>(nv), 12, body))
+    throw invalid_input(absurd_count_message(name, "binary OFF", "vertices", std::to_string(nv), body));
+  if (nf < 0 || count_exceeds(static_cast<unsigned long long>(nf), 4, body))
+    throw invalid_input(absurd_count_message(name, "binary OFF", "faces", std::to_string(nf), body));
+  if (have_ne && (ne < -(1ll << 30) || ne >= (1ll << 30)))
+    throw invalid_input(absurd_count_message(name, "binary OFF", "edges", std::to_string(ne), body));
+}
+
 inline void check_off_counts(const std::string& text, const std::string& name)
 {
   Header_scanner sc{text};
@@ -117,7 +146,14 @@ inline void check_off_counts(const std::string& text, const std::string& name)
   if (tok.size() >= 3 && tok.compare(tok.size() - 3, 3, "OFF") == 0) {
     dimension = tok.find('n') != std::string::npos;
     const std::size_t save = sc.pos;
-    if (sc.next(tok) && tok != "BINARY") sc.pos = save;
+    if (sc.next(tok) && tok.compare(0, 6, "BINARY") == 0) {
+      // CGAL reads the keyword as a run of letters and digits ("BINARY?" is BINARY).
+      const std::size_t start = sc.pos - tok.size();
+      std::size_t end = start;
+      while (end < text.size() && std::isalnum(static_cast<unsigned char>(text[end]))) ++end;
+      if (end - start == 6) return check_binary_off_counts(text, end, dimension, name);
+    }
+    sc.pos = save;
     if (!sc.next(tok)) return;
   }
   if (dimension && !sc.next(tok)) return;
@@ -133,6 +169,17 @@ inline void check_off_counts(const std::string& text, const std::string& name)
     throw invalid_input(absurd_count_message(name, "OFF", "faces", tok_f, body));
   if (count_exceeds(nv, 4, body - (std::min<std::size_t>)(body, 2 * nf)))
     throw invalid_input(absurd_count_message(name, "OFF", "vertices and " + tok_f + " faces", tok, body));
+  // CGAL doubles the edge count in an int: refuse one that overflows it (fuzz_mesh).
+  std::string tok_e;
+  long long ne = 0;
+  const std::size_t save = sc.pos;
+  if (sc.next(tok_e)) {
+    const auto r = std::from_chars(tok_e.data(), tok_e.data() + tok_e.size(), ne);
+    if ((r.ec == std::errc::result_out_of_range || (r.ec == std::errc() && (ne < -(1ll << 30) || ne >= (1ll << 30)))) &&
+        r.ptr == tok_e.data() + tok_e.size())
+      throw invalid_input(absurd_count_message(name, "OFF", "edges", tok_e, body));
+  }
+  sc.pos = save;
 }
 
 /// PLY: the header, line by line as CGAL reads it, up to the line that starts
