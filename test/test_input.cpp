@@ -254,6 +254,11 @@ TEST(BadInput, AbsurdHeaderCountsAreRefusedAtOnce) {
                                                         std::string(40, '\0')))
                 .find("claims 2000000000 edges"),
             std::string::npos);
+  // The byte that ends CGAL's keyword is dropped, whatever it is: "OFF\x8aBINARY" is binary.
+  EXPECT_NE(expect_refused(write_temp("bin_byte.off", "OFF\x8a" "BINARY\n" + be32(1000000000) + be32(1) + be32(0) +
+                                                          std::string(40, '\0')))
+                .find("claims 1000000000 vertices"),
+            std::string::npos);
   EXPECT_NE(expect_refused(write_temp("edges.off", "OFF\n3 1 2000000000\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n"))
                 .find("claims 2000000000 edges"),
             std::string::npos);

@@ -139,6 +139,34 @@ inline void check_binary_off_counts(const std::string& text, std::size_t pos, bo
 
 inline void check_off_counts(const std::string& text, const std::string& name)
 {
+  {
+    // CGAL's OFF header: the keyword is a run of letters and digits, the character
+    // that ends it is dropped, then (after blanks and comments) a digit starts the
+    // counts, or another such run must be BINARY. Followed here so that every header
+    // CGAL reads as binary is checked ("OFF\x8aBINARY" is one: fuzz_mesh).
+    const auto alnum = [&](std::size_t i) { return std::isalnum(static_cast<unsigned char>(text[i])) != 0; };
+    std::size_t p = 0;
+    const auto skip_blank = [&] {
+      for (;;) { // bounded: p only grows
+        while (p < text.size() && std::isspace(static_cast<unsigned char>(text[p]))) ++p;
+        if (p >= text.size() || text[p] != '#') return;
+        while (p < text.size() && text[p] != '\n') ++p;
+      }
+    };
+    skip_blank();
+    std::size_t k = p;
+    while (k < text.size() && alnum(k)) ++k;
+    if (k - p >= 3 && text.compare(k - 3, 3, "OFF") == 0) {
+      const bool dimension = text.find('n', p) < k;
+      p = (std::min)(k + 1, text.size());
+      skip_blank();
+      if (p < text.size() && !std::isdigit(static_cast<unsigned char>(text[p]))) {
+        std::size_t e = p + 1;
+        while (e < text.size() && alnum(e)) ++e;
+        if (e - p == 6 && text.compare(p, 6, "BINARY") == 0) return check_binary_off_counts(text, e, dimension, name);
+      }
+    }
+  }
   Header_scanner sc{text};
   std::string tok;
   if (!sc.next(tok)) return;
