@@ -170,6 +170,23 @@ inline Polygon_domain rectangle(double a, double b)
   return internal::validated(std::move(d));
 }
 
+namespace internal {
+/// splitmix64: the same numbers on every platform (std::uniform_real_distribution's
+/// output is left to the implementation).
+struct Splitmix64 {
+  std::uint64_t state;
+  double uniform(double a, double b)
+  {
+    state += 0x9E3779B97F4A7C15ull;
+    std::uint64_t z = state;
+    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+    z ^= z >> 31;
+    return a + (b - a) * double(z >> 11) * (1.0 / 9007199254740992.0);
+  }
+};
+} // namespace internal
+
 /// \brief Options of `random_holed_domain()`.
 struct Random_domain_options {
   std::size_t min_holes = 1, max_holes = 12;
@@ -191,15 +208,8 @@ struct Random_domain_options {
 /// fewer than drawn when the domain is crowded.
 inline Polygon_domain random_holed_domain(std::uint64_t seed, const Random_domain_options& opt = {})
 {
-  std::uint64_t state = seed * 0x9E3779B97F4A7C15ull + 0x2545F4914F6CDD1Dull;
-  auto uniform = [&](double a, double b) { // splitmix64
-    state += 0x9E3779B97F4A7C15ull;
-    std::uint64_t z = state;
-    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-    z ^= z >> 31;
-    return a + (b - a) * double(z >> 11) * (1.0 / 9007199254740992.0);
-  };
+  internal::Splitmix64 rng{seed * 0x9E3779B97F4A7C15ull + 0x2545F4914F6CDD1Dull};
+  auto uniform = [&](double a, double b) { return rng.uniform(a, b); };
   auto pick = [&](std::size_t lo, std::size_t hi) { return lo + std::size_t(uniform(0, 1) * double(hi - lo + 1)) % (hi - lo + 1); };
   const double pi = std::acos(-1.0);
   const double S = std::exp(uniform(std::log(opt.min_size), std::log(opt.max_size)));

@@ -50,18 +50,10 @@ struct Case {
   bool strips_known = true; ///< h = 1: a ring or a cylinder, either is right
 };
 
-/// The splitmix64 generator of random_holed_domain(): the same numbers on every platform.
-struct Splitmix {
-  std::uint64_t state;
-  explicit Splitmix(std::uint64_t seed) : state(seed * 0xD1B54A32D192ED03ull + 1) {}
-  double uniform(double a, double b) {
-    state += 0x9E3779B97F4A7C15ull;
-    std::uint64_t z = state;
-    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-    z ^= z >> 31;
-    return a + (b - a) * double(z >> 11) * (1.0 / 9007199254740992.0);
-  }
+/// The generator of random_holed_domain(), on its own stream: the same numbers on
+/// every platform.
+struct Splitmix : CGAL_QD::internal::Splitmix64 {
+  explicit Splitmix(std::uint64_t seed) : Splitmix64{seed * 0xD1B54A32D192ED03ull + 1} {}
   std::size_t below(std::size_t n) { return std::min(n - 1, std::size_t(uniform(0, 1) * double(n))); }
 };
 
