@@ -262,6 +262,11 @@ TEST(BadInput, AbsurdHeaderCountsAreRefusedAtOnce) {
   EXPECT_NE(expect_refused(write_temp("edges.off", "OFF\n3 1 2000000000\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n"))
                 .find("claims 2000000000 edges"),
             std::string::npos);
+  // ... and likewise on a coordinate given as a list (fuzz_mesh, session 6).
+  EXPECT_NE(expect_refused(write_temp("list.ply", "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\n"
+                                                   "property list uchar float y\nproperty float z\nend_header\n0 1 0 0\n"))
+                .find("has type 'list uchar float'"),
+            std::string::npos);
   // An honest header passes the check.
   Surface_mesh m;
   read_triangle_mesh(write_temp("ok.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n"), m);

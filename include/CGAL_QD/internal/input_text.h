@@ -250,6 +250,12 @@ inline void check_ply_counts(const std::string& text, const std::string& name)
       // dereferences the null result of a wrong type (found by fuzz_mesh).
       std::string type, prop;
       if (!sc.next(type) || !sc.next(prop)) continue;
+      if (type == "list") { // "list COUNT_TYPE ITEM_TYPE NAME": a list where a number is read crashes too
+        std::string item;
+        if (!sc.next(item)) continue;
+        type += " " + prop + " " + item;
+        if (!sc.next(prop)) continue;
+      }
       const std::string& element = elements.back().name;
       auto refuse = [&](const char* wanted) {
         throw invalid_input("'" + name + "': the PLY property '" + prop + "' of element '" + element + "' has type '" +
