@@ -8,6 +8,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdint>
 #include <fstream>
 
 using namespace CGAL_QD;
@@ -235,6 +236,37 @@ TEST(BadInput, AbsurdHeaderCountsAreRefusedAtOnce) {
   // ... and dereferences a null pointer on a vertex coordinate that is not float or double.
   EXPECT_NE(expect_refused(data("bad/integer_coordinate.ply")).find("property 'y' of element 'vertex' has type 'uint8'"),
             std::string::npos);
+  // Found by fuzz_mesh (session 6): a binary OFF's counts are big-endian int32 after
+  // the BINARY line ("BINARY?" counts as BINARY); CGAL reads a negative vertex count
+  // as 2^64 - |n| and doubles the edge count in an int.
+  auto be32 = [](std::int32_t v) {
+    const auto u = std::uint32_t(v);
+    return std::string{char(u >> 24), char(u >> 16), char(u >> 8), char(u)};
+  };
+  const std::string bin = "OFF BINARY\n";
+  EXPECT_NE(expect_refused(write_temp("bin.off", bin + be32(1000000000) + be32(1) + be32(0) + std::string(40, '\0')))
+                .find("claims 1000000000 vertices"),
+            std::string::npos);
+  EXPECT_NE(expect_refused(write_temp("bin_neg.off", bin + be32(-5) + be32(1) + be32(0) + std::string(40, '\0')))
+                .find("claims -5 vertices"),
+            std::string::npos);
+  EXPECT_NE(expect_refused(write_temp("bin_kw.off", "OFF\nBINARY??junk\n" + be32(3) + be32(1) + be32(2000000000) +
+                                                        std::string(40, '\0')))
+                .find("claims 2000000000 edges"),
+            std::string::npos);
+  // The byte that ends CGAL's keyword is dropped, whatever it is: "OFF\x8aBINARY" is binary.
+  EXPECT_NE(expect_refused(write_temp("bin_byte.off", "OFF\x8a" "BINARY\n" + be32(1000000000) + be32(1) + be32(0) +
+                                                          std::string(40, '\0')))
+                .find("claims 1000000000 vertices"),
+            std::string::npos);
+  EXPECT_NE(expect_refused(write_temp("edges.off", "OFF\n3 1 2000000000\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n"))
+                .find("claims 2000000000 edges"),
+            std::string::npos);
+  // ... and likewise on a coordinate given as a list (fuzz_mesh, session 6).
+  EXPECT_NE(expect_refused(write_temp("list.ply", "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\n"
+                                                   "property list uchar float y\nproperty float z\nend_header\n0 1 0 0\n"))
+                .find("has type 'list uchar float'"),
+            std::string::npos);
   // An honest header passes the check.
   Surface_mesh m;
   read_triangle_mesh(write_temp("ok.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n"), m);
@@ -253,6 +285,29 @@ TEST(BadInput, DuplicatedAndDegenerateFacesAreRefused) {
   // A needle: height 1e-12 of a unit edge.
   EXPECT_NE(expect_refused(write_temp("needle.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0.5 1e-12 0\n3 0 1 2\n")).find("needle"),
             std::string::npos);
+}
+
+TEST(BadInput, VerticesOfNoFaceAreDropped) {
+  // A 3 x 3 grid of unit quads less the middle one, written with all 16 grid points:
+  // none is isolated here, but the quad-mesh finding of issue 13 (a 10 x 10 grid less
+  // 2 x 2 quads) keeps the point in the middle of the hole, used by no face; left in,
+  // the Laplacian could not be factored.
+  std::string off = "OFF\n17 8 0\n";
+  for (int j = 0; j < 4; ++j)
+    for (int i = 0; i < 4; ++i) off += std::to_string(i) + " " + std::to_string(j) + " 0\n";
+  off += "1.5 1.5 0\n"; // vertex 16: in the hole, in no face
+  for (int j = 0; j < 3; ++j)
+    for (int i = 0; i < 3; ++i) {
+      if (i == 1 && j == 1) continue;
+      const int a = 4 * j + i;
+      off += "4 " + std::to_string(a) + " " + std::to_string(a + 1) + " " + std::to_string(a + 5) + " " +
+             std::to_string(a + 4) + "\n";
+    }
+  Surface_mesh m;
+  read_triangle_mesh(write_temp("isolated.off", off), m);
+  EXPECT_EQ(num_vertices(m), 16u);
+  EXPECT_EQ(num_faces(m), 16u);
+  EXPECT_EQ(compute_topology(m).surface_class, Surface_class::annulus);
 }
 
 TEST(BadInput, SpikesAreRefused) {

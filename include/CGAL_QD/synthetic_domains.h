@@ -170,11 +170,33 @@ inline Polygon_domain rectangle(double a, double b)
   return internal::validated(std::move(d));
 }
 
+namespace internal {
+/// splitmix64: the same numbers on every platform (std::uniform_real_distribution's
+/// output is left to the implementation).
+struct Splitmix64 {
+  std::uint64_t state;
+  double uniform(double a, double b)
+  {
+    state += 0x9E3779B97F4A7C15ull;
+    std::uint64_t z = state;
+    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+    z ^= z >> 31;
+    return a + (b - a) * double(z >> 11) * (1.0 / 9007199254740992.0);
+  }
+};
+} // namespace internal
+
 /// \brief Options of `random_holed_domain()`.
 struct Random_domain_options {
   std::size_t min_holes = 1, max_holes = 12;
   double min_size = 0.1, max_size = 2000; ///< the outer ring's size, log-uniform
   double star_probability = 0.4;          ///< a star-shaped outer ring instead of a square
+  /// Vertex noise: every vertex moves by up to this fraction of the size in x and
+  /// in y, but by no more than a tenth of its shorter edge, so that rings stay
+  /// simple (the narrowest gap drawn is 0.004 of the size: keep this well below).
+  /// 0: none. The holes drawn are the same with and without noise.
+  double vertex_noise = 0;
 };
 
 /// \brief A seeded random planar domain for robustness tests: a square or a
@@ -186,15 +208,8 @@ struct Random_domain_options {
 /// fewer than drawn when the domain is crowded.
 inline Polygon_domain random_holed_domain(std::uint64_t seed, const Random_domain_options& opt = {})
 {
-  std::uint64_t state = seed * 0x9E3779B97F4A7C15ull + 0x2545F4914F6CDD1Dull;
-  auto uniform = [&](double a, double b) { // splitmix64
-    state += 0x9E3779B97F4A7C15ull;
-    std::uint64_t z = state;
-    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-    z ^= z >> 31;
-    return a + (b - a) * double(z >> 11) * (1.0 / 9007199254740992.0);
-  };
+  internal::Splitmix64 rng{seed * 0x9E3779B97F4A7C15ull + 0x2545F4914F6CDD1Dull};
+  auto uniform = [&](double a, double b) { return rng.uniform(a, b); };
   auto pick = [&](std::size_t lo, std::size_t hi) { return lo + std::size_t(uniform(0, 1) * double(hi - lo + 1)) % (hi - lo + 1); };
   const double pi = std::acos(-1.0);
   const double S = std::exp(uniform(std::log(opt.min_size), std::log(opt.max_size)));
@@ -251,6 +266,21 @@ inline Polygon_domain random_holed_domain(std::uint64_t seed, const Random_domai
         hole.emplace_back(cx + c * x - s * y, cy + s * x + c * y);
     }
     d.holes.push_back(std::move(hole));
+  }
+  if (opt.vertex_noise > 0) {
+    // Drawn after every hole, so the noise-free domain of a seed is the same.
+    auto jitter = [&](std::vector<Point_2>& ring) {
+      const std::vector<Point_2> old = ring;
+      const std::size_t n = old.size();
+      for (std::size_t i = 0; i < n; ++i) {
+        const double shorter = std::min(std::sqrt(CGAL::squared_distance(old[i], old[(i + 1) % n])),
+                                        std::sqrt(CGAL::squared_distance(old[i], old[(i + n - 1) % n])));
+        const double e = std::min(opt.vertex_noise * S, 0.1 * shorter);
+        ring[i] = Point_2(old[i].x() + uniform(-e, e), old[i].y() + uniform(-e, e));
+      }
+    };
+    jitter(d.outer);
+    for (auto& hole : d.holes) jitter(hole);
   }
   return internal::validated(std::move(d));
 }
