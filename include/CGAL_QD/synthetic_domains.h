@@ -18,6 +18,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <utility>
 #include <cstddef>
 #include <string>
@@ -281,6 +282,87 @@ inline Polygon_domain random_holed_domain(std::uint64_t seed, const Random_domai
     };
     jitter(d.outer);
     for (auto& hole : d.holes) jitter(hole);
+  }
+  return internal::validated(std::move(d));
+}
+
+/// \brief A synthetic square-kilometre field (metres) with 20 obstacles, for
+/// benchmarks at field scale (bench_plan, δ = 1.5 m).
+///
+/// Outer ring: the non-convex octagon (0,0) (1020,0) (1040,980) (620,1010)
+/// (600,760) (420,760) (400,1000) (−10,990), a field of about 1.03 km × 1.0 km
+/// with a notch 180–220 m wide and 240–250 m deep cut into its north side (a farmyard);
+/// the outer ring encloses 0.983 km² (the domain, without the obstacles, 0.978 km²),
+/// outer diameter about 1429 m.
+/// Obstacles (holes, in this order):
+/// * a tree line: a rectangle 130 m × 8 m centred at (250,420), its long side
+///   rotated by 10°;
+/// * five ponds, each a `segments_per_pond`-gon: an ellipse centre (720,300)
+///   semi-axes 30 and 18 rotated by 20° (60 m across); a circle centre (300,800)
+///   radius 15; an ellipse centre (850,700) semi-axes 22 and 12 rotated by −30°;
+///   a lobed pond centre (500,480) with radius 12·(1 + 0.2·cos 3t); a circle
+///   centre (150,150) radius 10 (20 m across);
+/// * ten poles of a power line, regular octagons of circumradius 0.75 m (1.5 m
+///   across) evenly spaced from (80,620) to (950,560), about 97 m apart;
+/// * four single poles (trees, survey markers), squares of side 1 m centred at
+///   (60,60), (980,100), (700,900) and (330,250), rotated by 0°, 15°, 30° and 45°.
+///
+/// Every obstacle is at least 20 m from the outline and from every other obstacle
+/// (checked here: a change that breaks it throws `invalid_argument`), so that a
+/// tool of radius 1.5 m with the same clearance passes between any two. With the
+/// default island size of `cgal_qd plan` (a tenth of the outer diameter, 143 m) all
+/// 20 obstacles are islands: the decomposition sees a disk. Deterministic (no
+/// random numbers).
+inline Polygon_domain square_kilometre_field(std::size_t segments_per_pond = 48)
+{
+  internal::check_segments(segments_per_pond, "square_kilometre_field");
+  const double pi = std::acos(-1.0);
+  Polygon_domain d;
+  d.outer = {Point_2(0, 0),     Point_2(1020, 0),  Point_2(1040, 980), Point_2(620, 1010),
+             Point_2(600, 760), Point_2(420, 760), Point_2(400, 1000), Point_2(-10, 990)};
+  auto rotated_rectangle = [](double cx, double cy, double a, double b, double angle) {
+    const double c = std::cos(angle), s = std::sin(angle);
+    std::vector<Point_2> ring;
+    for (auto [x, y] : {std::pair<double, double>{-a / 2, -b / 2}, {a / 2, -b / 2}, {a / 2, b / 2}, {-a / 2, b / 2}})
+      ring.emplace_back(cx + c * x - s * y, cy + s * x + c * y);
+    return ring;
+  };
+  d.holes.push_back(rotated_rectangle(250, 420, 130, 8, 10 * pi / 180)); // tree line
+  d.holes.push_back(internal::ellipse_ring(720, 300, 30, 18, 20 * pi / 180, segments_per_pond));
+  d.holes.push_back(internal::circle_ring(300, 800, 15, segments_per_pond));
+  d.holes.push_back(internal::ellipse_ring(850, 700, 22, 12, -30 * pi / 180, segments_per_pond));
+  std::vector<Point_2> lobed;
+  for (std::size_t i = 0; i < segments_per_pond; ++i) {
+    const double t = 2 * pi * static_cast<double>(i) / static_cast<double>(segments_per_pond);
+    const double r = 12 * (1 + 0.2 * std::cos(3 * t));
+    lobed.emplace_back(500 + r * std::cos(t), 480 + r * std::sin(t));
+  }
+  d.holes.push_back(lobed);
+  d.holes.push_back(internal::circle_ring(150, 150, 10, segments_per_pond));
+  for (int i = 0; i < 10; ++i) { // the power line
+    const double u = i / 9.0;
+    d.holes.push_back(internal::circle_ring(80 + u * 870, 620 - u * 60, 0.75, 8, pi / 8));
+  }
+  const double poles[4][3] = {{60, 60, 0}, {980, 100, 15}, {700, 900, 30}, {330, 250, 45}};
+  for (const auto& p : poles) d.holes.push_back(rotated_rectangle(p[0], p[1], 1, 1, p[2] * pi / 180));
+
+  // the promised gaps: every pair of rings at least 20 m apart
+  auto gap = [](const std::vector<Point_2>& a, const std::vector<Point_2>& b) {
+    double best = std::numeric_limits<double>::infinity();
+    for (std::size_t i = 0; i < a.size(); ++i) {
+      const Kernel::Segment_2 sa(a[i], a[(i + 1) % a.size()]);
+      for (std::size_t j = 0; j < b.size(); ++j)
+        best = std::min(best, CGAL::to_double(CGAL::squared_distance(sa, Kernel::Segment_2(b[j], b[(j + 1) % b.size()]))));
+    }
+    return std::sqrt(best);
+  };
+  for (std::size_t k = 0; k < d.holes.size(); ++k) {
+    if (gap(d.outer, d.holes[k]) < 20)
+      throw invalid_argument("square_kilometre_field: hole " + std::to_string(k + 1) + " is closer than 20 m to the outline");
+    for (std::size_t l = k + 1; l < d.holes.size(); ++l)
+      if (gap(d.holes[k], d.holes[l]) < 20)
+        throw invalid_argument("square_kilometre_field: holes " + std::to_string(k + 1) + " and " +
+                               std::to_string(l + 1) + " are closer than 20 m");
   }
   return internal::validated(std::move(d));
 }
