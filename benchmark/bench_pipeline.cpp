@@ -33,15 +33,14 @@
 #include <CGAL_QD/mesh_polygon_domain.h>
 #include <CGAL_QD/synthetic_domains.h>
 
-#include <sys/resource.h>
+#include "bench_common.h"
+
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cstdio>
 #include <cstdlib>
-#include <cstring>
 #include <exception>
 #include <iomanip>
 #include <iostream>
@@ -52,15 +51,9 @@
 
 namespace {
 
-using Clock = std::chrono::steady_clock;
-
-double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
-
-double peak_rss_mb() {
-  rusage ru{};
-  getrusage(RUSAGE_SELF, &ru);
-  return double(ru.ru_maxrss) / 1024.0; // Linux: kilobytes
-}
+// the tables' number formats, shared with the other benchmark
+using bench::fmt;
+using bench::fmt_fixed;
 
 struct Result {
   std::string domain;
@@ -99,29 +92,29 @@ Result run_case(const std::string& domain, std::size_t target, std::size_t segme
   r.target = target;
   try {
     progress(r, "meshing");
-    auto t0 = Clock::now();
+    auto t0 = bench::Clock::now();
     CGAL_QD::Surface_mesh tm = make_mesh(domain, target, segments);
-    r.t_mesh = seconds_since(t0);
+    r.t_mesh = bench::seconds_since(t0);
     r.faces = num_faces(tm);
     r.vertices = num_vertices(tm);
     progress(r, std::to_string(r.faces) + " faces in " + std::to_string(r.t_mesh) + " s; indexing");
 
-    t0 = Clock::now();
+    t0 = bench::Clock::now();
     auto M = CGAL_QD::internal::index_mesh(tm, get(CGAL::vertex_point, tm));
-    r.t_index = seconds_since(t0);
+    r.t_index = bench::seconds_since(t0);
     const CGAL_QD::internal::Mesh_arrays& A = M.A();
 
     progress(r, "cotangent weights + factorization");
-    t0 = Clock::now();
+    t0 = bench::Clock::now();
     CGAL_QD::Cotangent_weights W = CGAL_QD::cotangent_weights(A);
-    r.t_weights = seconds_since(t0);
+    r.t_weights = bench::seconds_since(t0);
 
     std::vector<char> fixed(A.on_border.begin(), A.on_border.end());
     for (char c : fixed) r.border_vertices += (c != 0);
     {
-      t0 = Clock::now();
+      t0 = bench::Clock::now();
       CGAL_QD::Dirichlet_solver<> D(A, W, fixed);
-      r.t_factor = seconds_since(t0);
+      r.t_factor = bench::seconds_since(t0);
 
       // u = 1 on the first hole (first non-outer loop), 0 on the other loops.
       std::vector<double> values(A.num_vertices(), 0.0);
@@ -132,9 +125,9 @@ Result run_case(const std::string& domain, std::size_t target, std::size_t segme
           break;
         }
       progress(r, "one solve");
-      t0 = Clock::now();
+      t0 = bench::Clock::now();
       std::vector<double> u = D.solve(values);
-      r.t_solve = seconds_since(t0);
+      r.t_solve = bench::seconds_since(t0);
       volatile double sink = u.empty() ? 0.0 : u[u.size() / 2];
       (void)sink;
     }
@@ -142,9 +135,9 @@ Result run_case(const std::string& domain, std::size_t target, std::size_t segme
     progress(r, "decompose_surface");
     CGAL_QD::Decomposition_options opt;
     opt.progress = [&r](const std::string& stage) { progress(r, "  stage " + stage); };
-    t0 = Clock::now();
+    t0 = bench::Clock::now();
     auto S = CGAL_QD::decompose_surface(tm, opt);
-    r.t_decompose = seconds_since(t0);
+    r.t_decompose = bench::seconds_since(t0);
     r.stages = S.timings;
     r.zeros = S.zeros.zeros.size();
     r.cells = S.cells.cells.size();
@@ -153,7 +146,7 @@ Result run_case(const std::string& domain, std::size_t target, std::size_t segme
     r.error = e.what();
     progress(r, std::string("FAILED: ") + e.what());
   }
-  r.peak_mb = peak_rss_mb();
+  r.peak_mb = bench::peak_rss_mb();
   return r;
 }
 
@@ -214,50 +207,21 @@ Result deserialize(const std::string& text) {
 }
 
 Result run_case_forked(const std::string& domain, std::size_t target, std::size_t segments) {
-  int fd[2];
-  if (pipe(fd) != 0) return run_case(domain, target, segments);
-  std::cout.flush();
-  std::cerr.flush();
-  const pid_t pid = fork();
-  if (pid < 0) {
-    close(fd[0]);
-    close(fd[1]);
-    return run_case(domain, target, segments);
-  }
-  if (pid == 0) {
-    close(fd[0]);
-    const std::string text = serialize(run_case(domain, target, segments));
-    std::size_t done = 0;
-    while (done < text.size()) {
-      const ssize_t k = write(fd[1], text.data() + done, text.size() - done);
-      if (k <= 0) break;
-      done += std::size_t(k);
-    }
-    close(fd[1]);
-    _exit(0);
-  }
-  close(fd[1]);
+  // the child sends its whole Result once, at the end
+  const bench::Child child =
+      bench::fork_child([&](int fd) { bench::write_all(fd, serialize(run_case(domain, target, segments))); });
+  if (child.pid < 0) return run_case(domain, target, segments);
   std::string text;
-  char buf[4096];
-  for (;;) {
-    const ssize_t k = read(fd[0], buf, sizeof buf);
-    if (k <= 0) break;
-    text.append(buf, std::size_t(k));
-  }
-  close(fd[0]);
+  bench::read_all(child.fd, text);
+  close(child.fd);
   int status = 0;
-  waitpid(pid, &status, 0);
+  waitpid(child.pid, &status, 0);
   Result r = deserialize(text);
   if (r.domain.empty()) {
     r.domain = domain;
     r.target = target;
   }
-  if (!(WIFEXITED(status) && WEXITSTATUS(status) == 0) && r.error.empty()) {
-    std::ostringstream s;
-    if (WIFSIGNALED(status)) s << "child killed by signal " << WTERMSIG(status) << " (" << strsignal(WTERMSIG(status)) << ")";
-    else s << "child exited with status " << WEXITSTATUS(status);
-    r.error = s.str();
-  }
+  if (r.error.empty()) r.error = bench::child_failure(status);
   return r;
 }
 
@@ -292,25 +256,6 @@ Result best_of(const std::vector<Result>& runs) {
 
 // ------------------------------------------------------------------ tables
 
-// Three significant digits without exponent notation (0.000412, 0.0412, 4.12, 41.2, 412).
-std::string fmt(double x) {
-  if (x < 0) return "–";
-  int digits = 2;
-  for (double t = x; digits < 9 && t < 1 && t > 0; t *= 10) ++digits;
-  if (x >= 100) digits = 0;
-  else if (x >= 10) digits = 1;
-  std::ostringstream s;
-  s << std::fixed << std::setprecision(digits) << x;
-  return s.str();
-}
-
-std::string fmt_fixed(double x, int digits) {
-  if (x < 0) return "–";
-  std::ostringstream s;
-  s << std::fixed << std::setprecision(digits) << x;
-  return s.str();
-}
-
 void print_tables(const std::vector<Result>& results) {
   std::cout << "### Stage times (seconds, wall clock)\n\n"
             << "| domain | target | faces | vertices | mesh gen | index_mesh | cot weights | factor | 1 solve "
@@ -324,63 +269,33 @@ void print_tables(const std::vector<Result>& results) {
   }
   std::cout << "\n";
 
-  // Per-stage timings of decompose_surface; the stage names are taken from the
-  // results in order of first appearance.
-  std::vector<std::string> names;
-  for (const Result& r : results)
-    for (const auto& st : r.stages) {
-      bool found = false;
-      for (const auto& n : names) found = found || n == st.first;
-      if (!found) names.push_back(st.first);
-    }
-  if (!names.empty()) {
-    std::cout << "### decompose_surface per stage (seconds)\n\n| domain | faces |";
-    for (const auto& n : names) std::cout << " " << n << " |";
-    std::cout << " total |\n|---|---:|";
-    for (std::size_t i = 0; i <= names.size(); ++i) std::cout << "---:|";
-    std::cout << "\n";
-    for (const Result& r : results) {
-      std::cout << "| " << r.domain << " | " << r.faces << " |";
-      for (const auto& n : names) {
-        double t = -1;
-        for (const auto& st : r.stages)
-          if (st.first == n) t = st.second;
-        std::cout << " " << fmt(t) << " |";
-      }
-      std::cout << " " << fmt(r.t_decompose) << " |\n";
-    }
-    std::cout << "\n";
-  }
+  // Per-stage timings of decompose_surface.
+  std::vector<bench::Stage_row> rows;
+  for (const Result& r : results) rows.push_back({r.domain, std::to_string(r.faces), &r.stages, r.t_decompose});
+  bench::print_decompose_stages(rows);
 
-  bool any_problem = false;
+  std::vector<std::string> problems;
   for (const Result& r : results) {
-    if (!r.error.empty()) {
-      if (!any_problem) std::cout << "### Problems\n\n";
-      any_problem = true;
-      std::cout << "* " << r.domain << " " << r.target << ": error: " << r.error << "\n";
-    } else if (r.zeros != 4 || r.cells != 6) {
-      if (!any_problem) std::cout << "### Problems\n\n";
-      any_problem = true;
-      std::cout << "* " << r.domain << " " << r.target << ": " << r.zeros << " zeros and " << r.cells
-                << " cells (expected 4 and 6)\n";
-    }
+    const std::string name = r.domain + " " + std::to_string(r.target);
+    if (!r.error.empty()) problems.push_back(name + ": error: " + r.error);
+    else if (r.zeros != 4 || r.cells != 6)
+      problems.push_back(name + ": " + std::to_string(r.zeros) + " zeros and " + std::to_string(r.cells) +
+                         " cells (expected 4 and 6)");
   }
-  if (any_problem) std::cout << "\n";
+  bench::print_problems(problems);
   std::cout.flush();
 }
 
 [[noreturn]] void usage(const char* argv0, int code) {
-  (code == 0 ? std::cout : std::cerr)
-      << "usage: " << argv0
-      << " [--max-faces N] [--quick] [--sizes a,b,...] [--domain donut|terrain|all] [--segments K] [--no-fork] [--repeat R]\n"
-         "  --max-faces N  only sizes with at most N target faces (default 1000000)\n"
-         "  --quick        only the 10k size\n"
-         "  --sizes LIST   explicit comma-separated target face counts (default 10000,100000,1000000)\n"
-         "  --domain D     donut, terrain or all (default all)\n"
-         "  --segments K   sides of each hole polygon of the donut (default 96, the paper's)\n"
-         "  --no-fork      run every case in this process (peak RSS is then cumulative)\n"
-         "  --repeat R     run every case R times and report the fastest time of each stage (default 1)\n";
-  std::exit(code);
+  bench::print_usage(argv0, code, R"( [--max-faces N] [--quick] [--sizes a,b,...] [--domain donut|terrain|all] [--segments K] [--no-fork] [--repeat R]
+  --max-faces N  only sizes with at most N target faces (default 1000000)
+  --quick        only the 10k size
+  --sizes LIST   explicit comma-separated target face counts (default 10000,100000,1000000)
+  --domain D     donut, terrain or all (default all)
+  --segments K   sides of each hole polygon of the donut (default 96, the paper's)
+  --no-fork      run every case in this process (peak RSS is then cumulative)
+  --repeat R     run every case R times and report the fastest time of each stage (default 1)
+)");
 }
 
 } // namespace
@@ -392,36 +307,21 @@ int main(int argc, char** argv) {
   std::string domain = "all";
   bool use_fork = true;
   int repeat = 1;
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    auto next = [&]() -> std::string {
-      if (i + 1 >= argc) usage(argv[0], 2);
-      return argv[++i];
-    };
-    try {
-      if (a == "--max-faces") max_faces = std::stoull(next());
-      else if (a == "--quick") max_faces = 10000;
-      else if (a == "--segments") segments = std::stoull(next());
-      else if (a == "--domain") domain = next();
-      else if (a == "--no-fork") use_fork = false;
-      else if (a == "--repeat") repeat = std::max(1, std::stoi(next()));
-      else if (a == "--sizes") {
-        sizes.clear();
-        std::istringstream s(next());
-        std::string item;
-        while (std::getline(s, item, ','))
-          if (!item.empty()) sizes.push_back(std::stoull(item));
-      } else if (a == "-h" || a == "--help") usage(argv[0], 0);
-      else usage(argv[0], 2);
-    } catch (const std::logic_error&) {
-      usage(argv[0], 2);
-    }
-  }
-  if (domain != "donut" && domain != "terrain" && domain != "all") usage(argv[0], 2);
-
-  std::vector<std::string> domains;
-  if (domain == "all" || domain == "donut") domains.push_back("donut");
-  if (domain == "all" || domain == "terrain") domains.push_back("terrain");
+  bench::parse_options(argc, argv, usage, [&](const std::string& a, auto& next) {
+    if (a == "--max-faces") max_faces = std::stoull(next());
+    else if (a == "--quick") max_faces = 10000;
+    else if (a == "--segments") segments = std::stoull(next());
+    else if (a == "--domain") domain = next();
+    else if (a == "--no-fork") use_fork = false;
+    else if (a == "--repeat") repeat = std::max(1, std::stoi(next()));
+    else if (a == "--sizes") {
+      sizes.clear();
+      for (const std::string& item : bench::split_list(next())) sizes.push_back(std::stoull(item));
+    } else return false;
+    return true;
+  });
+  const std::vector<std::string> domains = bench::selected_domains(domain, {"donut", "terrain"});
+  if (domains.empty()) usage(argv[0], 2);
 
   std::vector<Result> results;
   for (const std::string& d : domains)
@@ -433,8 +333,5 @@ int main(int argc, char** argv) {
       results.push_back(best_of(runs));
     }
   print_tables(results);
-
-  for (const Result& r : results)
-    if (!r.error.empty()) return 1;
-  return 0;
+  return bench::exit_status(results);
 }

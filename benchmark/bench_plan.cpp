@@ -52,6 +52,8 @@
 #include <CGAL_QD/mesh_polygon_domain.h>
 #include <CGAL_QD/synthetic_domains.h>
 
+#include "bench_common.h"
+
 #include <malloc.h>
 #include <poll.h>
 #include <signal.h>
@@ -60,12 +62,10 @@
 #include <unistd.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <cstring>
 #include <exception>
 #include <iomanip>
 #include <iostream>
@@ -77,15 +77,9 @@
 
 namespace {
 
-using Clock = std::chrono::steady_clock;
-
-double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
-
-double peak_rss_mb() {
-  rusage ru{};
-  getrusage(RUSAGE_SELF, &ru);
-  return double(ru.ru_maxrss) / 1024.0; // Linux: kilobytes
-}
+// the tables' number formats, shared with the other benchmark
+using bench::fmt;
+using bench::fmt_fixed;
 
 constexpr std::size_t cli_size = 0; // the size "cli": the mesh of `cgal_qd plan`
 constexpr double field_interior_ratio = 6; // field meshes: interior edge = 6 s, boundary edge s / 2
@@ -143,14 +137,7 @@ struct Reporter {
   int fd = -1;
   Result* local = nullptr; // --no-fork: filled directly
   void line(const std::string& text) {
-    if (fd < 0) return;
-    const std::string l = text + "\n";
-    std::size_t done = 0;
-    while (done < l.size()) {
-      const ssize_t k = write(fd, l.data() + done, l.size() - done);
-      if (k <= 0) return;
-      done += std::size_t(k);
-    }
+    if (fd >= 0) bench::write_all(fd, text + "\n");
   }
   template <class T> void value(const std::string& key, T v) {
     std::ostringstream s;
@@ -222,7 +209,7 @@ void run_case(const std::string& domain, std::size_t target, const Size_fit& fit
   r.target = target;
 
   rep.begin(r, "mesh");
-  auto t0 = Clock::now();
+  auto t0 = bench::Clock::now();
   // as cgal_qd plan: small holes become islands, meshed through for the decomposition
   const CGAL_QD::Island_split split = CGAL_QD::split_islands(poly, 0.1 * CGAL_QD::outer_diameter(poly));
   const bool has_islands = !split.islands.empty();
@@ -241,7 +228,7 @@ void run_case(const std::string& domain, std::size_t target, const Size_fit& fit
   CGAL_QD::Surface_mesh filled;
   if (has_islands) filled = CGAL_QD::mesh_polygon_domain(split.domain, through);
   const CGAL_QD::Surface_mesh& decomposed = has_islands ? filled : measured;
-  rep.end("mesh", seconds_since(t0));
+  rep.end("mesh", bench::seconds_since(t0));
   rep.value("faces", num_faces(decomposed));
   rep.value("vertices", num_vertices(decomposed));
   rep.value("measured_faces", num_faces(measured));
@@ -253,9 +240,9 @@ void run_case(const std::string& domain, std::size_t target, const Size_fit& fit
 
   rep.begin(r, "decompose");
   CGAL_QD::Decomposition_options dopt;
-  t0 = Clock::now();
+  t0 = bench::Clock::now();
   const auto S = CGAL_QD::decompose_surface(decomposed, dopt);
-  rep.end("decompose", seconds_since(t0));
+  rep.end("decompose", bench::seconds_since(t0));
   rep.value("zeros", S.zeros.zeros.size());
   rep.value("cells", S.cells.cells.size());
   for (const auto& st : S.timings) {
@@ -264,31 +251,31 @@ void run_case(const std::string& domain, std::size_t target, const Size_fit& fit
     rep.line(s.str());
     if (rep.local) rep.local->decompose_stages.push_back(st);
   }
-  rep.value("peak_after_decompose_mb", peak_rss_mb());
+  rep.value("peak_after_decompose_mb", bench::peak_rss_mb());
 
   rep.begin(r, "path");
   CGAL_QD::Coverage_options copt;
   copt.radius = delta;
   copt.islands = split.islands;
-  t0 = Clock::now();
+  t0 = bench::Clock::now();
   const CGAL_QD::Coverage_plan plan = CGAL_QD::plan_coverage_path(S, copt);
-  rep.end("path", seconds_since(t0));
+  rep.end("path", bench::seconds_since(t0));
   rep.value("lanes", plan.lanes);
   rep.value("path_points", plan.path.points.size());
   rep.value("warnings", plan.warnings.size());
-  rep.value("peak_after_path_mb", peak_rss_mb());
+  rep.value("peak_after_path_mb", bench::peak_rss_mb());
 
   rep.begin(r, "measures");
-  t0 = Clock::now();
+  t0 = bench::Clock::now();
   const CGAL_QD::Coverage_measures M =
       CGAL_QD::measure_coverage(measured, plan.path, delta, CGAL_QD::report_measure_options(delta));
-  rep.end("measures", seconds_since(t0));
+  rep.end("measures", bench::seconds_since(t0));
   rep.value("length_ratio", M.length_ratio);
   rep.value("coverage", 100 * M.coverage_rate);
   rep.value("bound", 100 * M.coverage_error_bound / M.domain_area);
   rep.value("overlap", 100 * M.overlap_rate);
   rep.value("sample_cap", M.sample_cap_reached ? 1 : 0);
-  rep.value("peak_mb", peak_rss_mb());
+  rep.value("peak_mb", bench::peak_rss_mb());
   rep.line("done");
 }
 
@@ -330,7 +317,7 @@ Result run_in_process(const std::string& domain, std::size_t target, const Size_
   } catch (const std::exception& e) {
     r.error = e.what();
   }
-  r.peak_mb = peak_rss_mb();
+  r.peak_mb = bench::peak_rss_mb();
   return r;
 }
 
@@ -338,20 +325,9 @@ Result run_forked(const std::string& domain, std::size_t target, const Size_fit&
   Result r;
   r.domain = domain;
   r.target = target;
-  int fd[2];
-  if (pipe(fd) != 0) return run_in_process(domain, target, fit);
-  std::cout.flush();
-  std::cerr.flush();
-  const pid_t pid = fork();
-  if (pid < 0) {
-    close(fd[0]);
-    close(fd[1]);
-    return run_in_process(domain, target, fit);
-  }
-  if (pid == 0) {
-    close(fd[0]);
+  const bench::Child child = bench::fork_child([&](int fd) {
     Reporter rep;
-    rep.fd = fd[1];
+    rep.fd = fd;
     Result mine;
     try {
       run_case(domain, target, fit, rep, mine);
@@ -360,19 +336,16 @@ Result run_forked(const std::string& domain, std::size_t target, const Size_fit&
       std::replace(m.begin(), m.end(), '\n', ' ');
       rep.line("error " + m);
     }
-    close(fd[1]);
-    _exit(0);
-  }
-  close(fd[1]);
-  const auto start = Clock::now();
+  });
+  if (child.pid < 0) return run_in_process(domain, target, fit);
+  const auto start = bench::Clock::now();
   std::string buffer;
-  char chunk[4096];
   for (;;) {
     int wait_ms = -1;
     if (timeout > 0) {
-      const double left = timeout - seconds_since(start);
+      const double left = timeout - bench::seconds_since(start);
       if (left <= 0) {
-        kill(pid, SIGKILL);
+        kill(child.pid, SIGKILL);
         r.timed_out = true;
         std::cerr << "[bench_plan] " << domain << " " << size_label(target) << ": timeout after " << timeout
                   << " s, child killed" << std::endl;
@@ -380,57 +353,27 @@ Result run_forked(const std::string& domain, std::size_t target, const Size_fit&
       }
       wait_ms = int(std::min(left * 1000 + 1, 3.6e6));
     }
-    pollfd p{fd[0], POLLIN, 0};
+    pollfd p{child.fd, POLLIN, 0};
     const int ready = poll(&p, 1, wait_ms);
     if (ready < 0 && errno == EINTR) continue;
     if (ready == 0) continue; // the deadline check above ends it
-    const ssize_t k = read(fd[0], chunk, sizeof chunk);
-    if (k <= 0) break; // end of file: the child is done (or died)
-    buffer.append(chunk, std::size_t(k));
+    if (bench::read_some(child.fd, buffer) <= 0) break; // end of file: the child is done (or died)
   }
   // whatever the killed child had written is still in the pipe
-  for (;;) {
-    const ssize_t k = read(fd[0], chunk, sizeof chunk);
-    if (k <= 0) break;
-    buffer.append(chunk, std::size_t(k));
-  }
-  close(fd[0]);
+  bench::read_all(child.fd, buffer);
+  close(child.fd);
   int status = 0;
   rusage ru{};
-  wait4(pid, &status, 0, &ru);
-  r.peak_mb = double(ru.ru_maxrss) / 1024.0;
+  wait4(child.pid, &status, 0, &ru);
+  r.peak_mb = bench::maxrss_mb(ru);
   std::istringstream in(buffer);
   for (std::string line; std::getline(in, line);) parse_line(line, r);
-  if (!r.timed_out && r.error.empty() && !(WIFEXITED(status) && WEXITSTATUS(status) == 0)) {
-    std::ostringstream s;
-    if (WIFSIGNALED(status)) s << "child killed by signal " << WTERMSIG(status) << " (" << strsignal(WTERMSIG(status)) << ")";
-    else s << "child exited with status " << WEXITSTATUS(status);
-    r.error = s.str();
-  }
+  if (!r.timed_out && r.error.empty()) r.error = bench::child_failure(status);
   if (!r.timed_out && r.error.empty() && !r.running.empty()) r.error = "child ended during " + r.running;
   return r;
 }
 
 // ------------------------------------------------------------------ tables
-
-// Three significant digits without exponent notation (0.000412, 0.0412, 4.12, 41.2, 412).
-std::string fmt(double x) {
-  if (x < 0) return "–";
-  int digits = 2;
-  for (double t = x; digits < 9 && t < 1 && t > 0; t *= 10) ++digits;
-  if (x >= 100) digits = 0;
-  else if (x >= 10) digits = 1;
-  std::ostringstream s;
-  s << std::fixed << std::setprecision(digits) << x;
-  return s.str();
-}
-
-std::string fmt_fixed(double x, int digits) {
-  if (!(x >= 0)) return "–";
-  std::ostringstream s;
-  s << std::fixed << std::setprecision(digits) << x;
-  return s.str();
-}
 
 std::string count(double x) { return x < 0 ? "–" : std::to_string(static_cast<long long>(std::llround(x))); }
 
@@ -540,58 +483,36 @@ void print_tables(const std::vector<Result>& results, double timeout) {
   }
   std::cout << "\n";
 
-  // decompose_surface's own stages, names in order of first appearance
-  std::vector<std::string> names;
+  // decompose_surface's own stages, for the cases that got that far
+  std::vector<bench::Stage_row> stage_rows;
   for (const Result& r : results)
-    for (const auto& st : r.decompose_stages)
-      if (std::find(names.begin(), names.end(), st.first) == names.end()) names.push_back(st.first);
-  if (!names.empty()) {
-    std::cout << "### decompose_surface per stage (seconds)\n\n| domain | faces |";
-    for (const auto& nm : names) std::cout << " " << nm << " |";
-    std::cout << " total |\n|---|---:|";
-    for (std::size_t i = 0; i <= names.size(); ++i) std::cout << "---:|";
-    std::cout << "\n";
-    for (const Result& r : results) {
-      if (r.decompose_stages.empty()) continue;
-      std::cout << "| " << r.domain << " | " << count(r.count("faces")) << " |";
-      for (const auto& nm : names) {
-        double t = -1;
-        for (const auto& st : r.decompose_stages)
-          if (st.first == nm) t = st.second;
-        std::cout << " " << fmt(t) << " |";
-      }
-      std::cout << " " << fmt(r.time("decompose")) << " |\n";
-    }
-    std::cout << "\n";
-  }
+    if (!r.decompose_stages.empty())
+      stage_rows.push_back({r.domain, count(r.count("faces")), &r.decompose_stages, r.time("decompose")});
+  bench::print_decompose_stages(stage_rows);
 
-  bool any = false;
+  std::vector<std::string> problems;
   for (const Result& r : results) {
     std::string what;
     if (!r.error.empty()) what = "error" + (r.running.empty() ? std::string() : " in " + r.running) + ": " + r.error;
     else if (r.timed_out) what = "timeout after " + fmt(timeout) + " s in " + r.running;
-    if (what.empty()) continue;
-    if (!any) std::cout << "### Problems\n\n";
-    any = true;
-    std::cout << "* " << r.domain << " " << size_label(r.target) << ": " << what << "\n";
+    if (!what.empty()) problems.push_back(r.domain + " " + size_label(r.target) + ": " + what);
   }
-  if (any) std::cout << "\n";
+  bench::print_problems(problems);
   std::cout.flush();
 }
 
 [[noreturn]] void usage(const char* argv0, int code) {
-  (code == 0 ? std::cout : std::cerr)
-      << "usage: " << argv0 << " [--sizes a,b,...] [--domain donut|field|all] [--quick] [--no-fork] [--timeout S]\n"
-         "  --sizes LIST   comma-separated target face counts, and/or cli (the mesh of cgal_qd plan)\n"
-         "                 (default 20000,80000,320000,1000000,cli)\n"
-         "  --domain D     donut (three-hole donut, delta 0.15), field (square_kilometre_field, delta 1.5 m) or\n"
-         "                 all (default)\n"
-         "  --quick        sizes 20000,80000 only\n"
-         "  --no-fork      run every case in this process (no timeout; the peak RSS is then cumulative)\n"
-         "  --timeout S    kill a case after S seconds and print timeout for its running stage (default: none)\n"
-         "  --max-faces N  drop the sizes above N (benchmark/run_all.sh passes bench_pipeline's options on;\n"
-         "                 --repeat and --segments are ignored)\n";
-  std::exit(code);
+  bench::print_usage(argv0, code, R"( [--sizes a,b,...] [--domain donut|field|all] [--quick] [--no-fork] [--timeout S]
+  --sizes LIST   comma-separated target face counts, and/or cli (the mesh of cgal_qd plan)
+                 (default 20000,80000,320000,1000000,cli)
+  --domain D     donut (three-hole donut, delta 0.15), field (square_kilometre_field, delta 1.5 m) or
+                 all (default)
+  --quick        sizes 20000,80000 only
+  --no-fork      run every case in this process (no timeout; the peak RSS is then cumulative)
+  --timeout S    kill a case after S seconds and print timeout for its running stage (default: none)
+  --max-faces N  drop the sizes above N (benchmark/run_all.sh passes bench_pipeline's options on;
+                 --repeat and --segments are ignored)
+)");
 }
 
 } // namespace
@@ -602,48 +523,35 @@ int main(int argc, char** argv) {
   bool use_fork = true;
   double timeout = 0;
   std::size_t max_faces = 0; // 0: no bound
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    auto next = [&]() -> std::string {
-      if (i + 1 >= argc) usage(argv[0], 2);
-      return argv[++i];
-    };
-    try {
-      if (a == "--quick") sizes = {20000, 80000};
-      else if (a == "--domain") domain = next();
-      else if (a == "--no-fork") use_fork = false;
-      else if (a == "--timeout") timeout = std::stod(next());
-      else if (a == "--max-faces") max_faces = std::stoull(next()); // as bench_pipeline (benchmark/run_all.sh)
-      else if (a == "--repeat" || a == "--segments") {
-        next(); // bench_pipeline's, passed on by benchmark/run_all.sh: one run, 96-gon holes here
-        std::cerr << "[bench_plan] ignoring " << a << std::endl;
-      }
-      else if (a == "--sizes") {
-        sizes.clear();
-        std::istringstream s(next());
-        for (std::string item; std::getline(s, item, ',');) {
-          if (item == "cli") sizes.push_back(cli_size);
-          else if (!item.empty()) {
-            const std::size_t v = std::stoull(item);
-            if (v == 0) usage(argv[0], 2);
-            sizes.push_back(v);
-          }
+  bench::parse_options(argc, argv, usage, [&](const std::string& a, auto& next) {
+    if (a == "--quick") sizes = {20000, 80000};
+    else if (a == "--domain") domain = next();
+    else if (a == "--no-fork") use_fork = false;
+    else if (a == "--timeout") timeout = std::stod(next());
+    else if (a == "--max-faces") max_faces = std::stoull(next()); // as bench_pipeline (benchmark/run_all.sh)
+    else if (a == "--repeat" || a == "--segments") {
+      next(); // bench_pipeline's, passed on by benchmark/run_all.sh: one run, 96-gon holes here
+      std::cerr << "[bench_plan] ignoring " << a << std::endl;
+    } else if (a == "--sizes") {
+      sizes.clear();
+      for (const std::string& item : bench::split_list(next())) {
+        if (item == "cli") {
+          sizes.push_back(cli_size);
+          continue;
         }
-      } else if (a == "-h" || a == "--help") usage(argv[0], 0);
-      else usage(argv[0], 2);
-    } catch (const std::logic_error&) {
-      usage(argv[0], 2);
-    }
-  }
-  if (domain != "donut" && domain != "field" && domain != "all") usage(argv[0], 2);
+        const std::size_t v = std::stoull(item);
+        if (v == 0) usage(argv[0], 2);
+        sizes.push_back(v);
+      }
+    } else return false;
+    return true;
+  });
+  const std::vector<std::string> domains = bench::selected_domains(domain, {"donut", "field"});
+  if (domains.empty()) usage(argv[0], 2);
   if (!(timeout >= 0)) usage(argv[0], 2);
   if (max_faces > 0)
     sizes.erase(std::remove_if(sizes.begin(), sizes.end(), [&](std::size_t n) { return n != cli_size && n > max_faces; }),
                 sizes.end());
-
-  std::vector<std::string> domains;
-  if (domain == "all" || domain == "donut") domains.push_back("donut");
-  if (domain == "all" || domain == "field") domains.push_back("field");
 
   Size_fit fit;
   if (std::find(domains.begin(), domains.end(), "field") != domains.end()) fit = fit_field_sizes();
@@ -658,8 +566,5 @@ int main(int argc, char** argv) {
                 << ", peak " << fmt_fixed(r.peak_mb, 0) << " MB" << std::endl;
     }
   print_tables(results, timeout);
-
-  for (const Result& r : results)
-    if (!r.error.empty()) return 1;
-  return 0;
+  return bench::exit_status(results);
 }
