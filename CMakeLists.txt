@@ -32,6 +32,20 @@ target_compile_features(CGAL_QD INTERFACE cxx_std_17)
 target_link_libraries(CGAL_QD INTERFACE CGAL::CGAL Eigen3::Eigen PROJ::proj nlohmann_json::nlohmann_json)
 target_compile_definitions(CGAL_QD INTERFACE CGAL_EIGEN3_ENABLED)
 
+# Optional: CHOLMOD (SuiteSparse, Debian libsuitesparse-dev) for
+# CGAL_QD/cholmod_solver.h. Link CGAL_QD::CHOLMOD to use it.
+find_path(CGAL_QD_CHOLMOD_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse)
+find_library(CGAL_QD_CHOLMOD_LIBRARY cholmod)
+if(CGAL_QD_CHOLMOD_INCLUDE_DIR AND CGAL_QD_CHOLMOD_LIBRARY)
+  add_library(CGAL_QD_CHOLMOD INTERFACE)
+  add_library(CGAL_QD::CHOLMOD ALIAS CGAL_QD_CHOLMOD)
+  target_include_directories(CGAL_QD_CHOLMOD INTERFACE ${CGAL_QD_CHOLMOD_INCLUDE_DIR})
+  target_link_libraries(CGAL_QD_CHOLMOD INTERFACE CGAL_QD ${CGAL_QD_CHOLMOD_LIBRARY})
+  message(STATUS "CHOLMOD found: ${CGAL_QD_CHOLMOD_LIBRARY} (CGAL_QD::CHOLMOD, bench_solvers)")
+else()
+  message(STATUS "CHOLMOD not found: CGAL_QD/cholmod_solver.h unavailable (apt-get install libsuitesparse-dev)")
+endif()
+
 # Warnings for our own targets only (not propagated to consumers).
 add_library(cgal_qd_warnings INTERFACE)
 target_compile_options(cgal_qd_warnings INTERFACE -Wall -Wextra -Wno-unused-parameter)
@@ -52,7 +66,7 @@ find_package(CLI11 REQUIRED CONFIG)
 option(CGAL_QD_BUILD_PROGRAM "Build the cgal_qd command-line program" ON)
 if(CGAL_QD_BUILD_PROGRAM)
 add_executable(cgal_qd src/cgal_qd.cpp src/domain_input.cpp src/evaluate_command.cpp src/output_files.cpp
-                       src/plan_boustrophedon_command.cpp src/plan_command.cpp)
+                       src/plan_auto_command.cpp src/plan_boustrophedon_command.cpp src/plan_command.cpp)
 target_link_libraries(cgal_qd PRIVATE CGAL_QD::CGAL_QD CLI11::CLI11 nlohmann_json::nlohmann_json cgal_qd_warnings)
 install(TARGETS cgal_qd RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 endif()

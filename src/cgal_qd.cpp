@@ -187,12 +187,15 @@ int main(int argc, char** argv) {
                                              "fewest turns (turns); qd: the lane direction (--lanes auto), "
                                              "boustrophedon: the sweep direction (--sweep-angle auto)")
       ->check(CLI::IsMember({"length", "turns"}));
-  plan->add_option("--method", method, "qd (quadratic differential) or boustrophedon (baseline, polygons only)")
-      ->check(CLI::IsMember({"qd", "boustrophedon"}));
+  plan->add_option("--method", method, "qd (quadratic differential), boustrophedon (baseline, polygons only) or "
+                                       "auto (polygons: plan with both, keep the better path by --objective)")
+      ->check(CLI::IsMember({"qd", "boustrophedon", "auto"}));
   plan->add_option("-o,--output", output, "path file: .csv, .geojson (input coordinates), .obj");
   plan->add_option("--svg", svg, "picture of the domain, path and swept area");
   plan->add_option("--report", report, "JSON report: topology, zeros, cells, tour, path, measures, timings");
   plan->add_flag("--check", check, check_help);
+  bool quiet = false;
+  plan->add_flag("-q,--quiet", quiet, "no stage lines and no progress line on stderr (warnings and errors remain)");
 
   CLI11_PARSE(app, argc, argv);
   try {
@@ -220,9 +223,11 @@ int main(int argc, char** argv) {
       bcd.fewest_turns = objective == "turns";
       if (method == "boustrophedon")
         return run_plan_boustrophedon(input, in_opt, copt.radius, copt.clearance, bcd, output, svg, report, check);
-      if (bcd.sweep_angle_deg) throw CGAL_QD::invalid_argument("--sweep-angle goes with --method boustrophedon");
       copt.objective = bcd.fewest_turns ? CGAL_QD::Path_objective::turns : CGAL_QD::Path_objective::length;
-      return run_plan_qd(input, in_opt, copt, output, svg, report, check);
+      if (method == "auto") return run_plan_auto(input, in_opt, copt, bcd, output, svg, report, check, quiet);
+      if (bcd.sweep_angle_deg)
+        throw CGAL_QD::invalid_argument("--sweep-angle goes with --method boustrophedon or auto");
+      return run_plan_qd(input, in_opt, copt, output, svg, report, check, quiet);
     }
   } catch (const CGAL_QD::Error& e) {
     std::cerr << "cgal_qd: error: " << e.what() << "\n";

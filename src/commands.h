@@ -44,6 +44,14 @@ int run_plan_boustrophedon(const std::string& domain_path, const Input_options& 
                            double clearance, const Boustrophedon_cli_options& bcd, const std::string& out_path,
                            const std::string& svg, const std::string& report_file, bool check);
 
+/// `cgal_qd plan INPUT --method auto ...`: on a polygon domain, plans with both
+/// methods and keeps the better path (higher coverage by more than 0.5 %, else
+/// shorter, or with fewer turns when `opt.objective` is turns); the report gets an
+/// `auto` block with both candidates. On a mesh, the same as run_plan_qd.
+int run_plan_auto(const std::string& input, const Input_options& in_opt, const CGAL_QD::Coverage_options& opt,
+                  const Boustrophedon_cli_options& bcd, const std::string& out_path, const std::string& svg,
+                  const std::string& report_file, bool check, bool quiet);
+
 /// The temporaries to write the outputs of `plan` to (empty: that output is not
 /// asked for), reserved in `outputs` after checking the `-o` format and the places.
 struct Plan_outputs {
@@ -56,9 +64,11 @@ Plan_outputs reserve_plan_outputs(Output_files& outputs, const std::string& inpu
 /// any input (mesh, surface or polygon domain): decomposition, lanes, tour, path.
 /// Outputs and `check` as for run_plan_boustrophedon. The arguments, the output places and the
 /// size of the tool are checked before the computation (CGAL_QD::invalid_argument,
-/// exit 5); the outputs are written all or none (see output_files.h).
+/// exit 5); the outputs are written all or none (see output_files.h). Stage lines, and
+/// on a terminal a progress line for the lanes, go to stderr unless `quiet`.
 int run_plan_qd(const std::string& input, const Input_options& in_opt, const CGAL_QD::Coverage_options& opt,
-                const std::string& out_path, const std::string& svg, const std::string& report_file, bool check);
+                const std::string& out_path, const std::string& svg, const std::string& report_file, bool check,
+                bool quiet = false);
 
 } // namespace cgal_qd_cli
 

@@ -2,6 +2,7 @@
 // one continuous path; writes the path, a picture and a JSON report.
 #include "analysis_report.h"
 #include "commands.h"
+#include "progress_line.h"
 
 #include <CGAL_QD/coverage_measures.h>
 #include <CGAL_QD/coverage_path.h>
@@ -30,7 +31,8 @@ Plan_outputs reserve_plan_outputs(Output_files& outputs, const std::string& inpu
 }
 
 int run_plan_qd(const std::string& input, const Input_options& in_opt, const CGAL_QD::Coverage_options& opt,
-                const std::string& out_path, const std::string& svg, const std::string& report_file, bool check) {
+                const std::string& out_path, const std::string& svg, const std::string& report_file, bool check,
+                bool quiet) {
   // everything that can be checked before the (possibly long) computation
   check_radius(opt.radius);
   if (!std::isfinite(opt.clearance))
@@ -69,22 +71,27 @@ int run_plan_qd(const std::string& input, const Input_options& in_opt, const CGA
   if (opt.clearance >= 0) iopt.clearance = n.to_internal(opt.clearance);
   iopt.step = n.to_internal(opt.step);
   CGAL_QD::Decomposition_options dopt;
-  dopt.progress = [](const std::string& stage) { std::cerr << "cgal_qd: " << stage << "\n"; };
+  Progress_line progress(quiet);
+  dopt.progress = [&progress](const std::string& stage) { progress.stage(stage); };
   const auto t_decompose = std::chrono::steady_clock::now();
   auto S = CGAL_QD::decompose_surface(decomposed, dopt);
-  std::cerr << "cgal_qd: lanes and tour\n";
+  progress.stage("lanes and tour");
+  iopt.progress = [&progress](std::size_t done, std::size_t cells, std::size_t lanes) {
+    progress.cells(done, cells, lanes);
+  };
   auto t1 = std::chrono::steady_clock::now();
   CGAL_QD::Coverage_plan plan = CGAL_QD::plan_coverage_path(S, iopt);
   auto t2 = std::chrono::steady_clock::now();
-  std::cerr << "cgal_qd: measuring the path\n";
+  progress.stage("measuring the path");
   CGAL_QD::Coverage_measures M = CGAL_QD::measure_coverage(d.mesh, plan.path, iopt.radius,
                                                             CGAL_QD::report_measure_options(iopt.radius));
   auto t3 = std::chrono::steady_clock::now();
   std::optional<CGAL_QD::Point_coverage> point_check;
   if (check) {
-    std::cerr << "cgal_qd: checking every vertex and face centroid\n";
+    progress.stage("checking every vertex and face centroid");
     point_check = CGAL_QD::check_point_coverage(d.mesh, plan.path, iopt.radius);
   }
+  progress.end_line();
   const double point_check_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t3).count();
   // the picture is drawn on the normalized domain: the same drawing, only its
   // coordinate system differs by the power of two

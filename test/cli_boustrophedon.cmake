@@ -3,7 +3,8 @@ cmake_minimum_required(VERSION 3.19)  # string(JSON)
 # (an array), the sweep angle and the candidates tried, the parts of the free space
 # and the narrow passages; `--sweep-angle` fixes the direction; a corridor narrower
 # than twice the clearance is crossed by a passage and warned about on stderr;
-# `--sweep-angle` with the qd method is refused (exit 5).
+# `--sweep-angle` with the qd method is refused (exit 5); `--method auto` keeps the
+# better of both plans.
 #
 # Usage: cmake -DCGAL_QD=<cgal_qd> -DWORK=<scratch dir> -P cli_boustrophedon.cmake
 file(MAKE_DIRECTORY ${WORK})
@@ -80,6 +81,48 @@ execute_process(COMMAND ${CGAL_QD} plan ${WORK}/square_hole.wkt --radius 0.25 --
                         --sweep-angle abc
   RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err TIMEOUT 60)
 check("--sweep-angle abc: exit 5 (exit '${rc}')" rc EQUAL 5)
+
+# --method auto plans with both methods and keeps the better one; its files are
+# those of the kept method, its report names both candidates.
+execute_process(COMMAND ${CGAL_QD} plan ${WORK}/square_hole.wkt --radius 0.25 --method auto --geographic no
+                        -o ${WORK}/auto_path.csv --svg ${WORK}/auto.svg --report ${WORK}/auto_both.json
+  RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err TIMEOUT 600)
+check("--method auto: exit 0 (exit '${rc}', stderr: ${err})" rc EQUAL 0)
+if(rc EQUAL 0)
+  check("--method auto: path and picture written" EXISTS ${WORK}/auto_path.csv AND EXISTS ${WORK}/auto.svg)
+  check("stdout says which was kept (${out})" out MATCHES "auto: kept (quadratic_differential|boustrophedon)")
+  check("no private file named on stderr (${err})" NOT err MATCHES "cgal_qd-auto-")
+  file(READ ${WORK}/auto_both.json report)
+  string(JSON kept ERROR_VARIABLE jerr GET "${report}" auto kept)
+  string(JSON method ERROR_VARIABLE jerr2 GET "${report}" method)
+  check("the report is the kept method's (${kept}, ${method})" NOT jerr AND NOT jerr2 AND kept STREQUAL method)
+  string(JSON n ERROR_VARIABLE jerr LENGTH "${report}" auto candidates)
+  check("two candidates (${n})" NOT jerr AND n EQUAL 2)
+  if(NOT jerr AND n EQUAL 2)
+    string(JSON l0 GET "${report}" auto candidates 0 length)
+    string(JSON l1 GET "${report}" auto candidates 1 length)
+    string(JSON length GET "${report}" measures length)
+    # the kept path is the shorter one (both cover the square fully)
+    if(l0 LESS l1)
+      set(shorter ${l0})
+    else()
+      set(shorter ${l1})
+    endif()
+    check("the kept path is the shorter (${length}; ${l0} ${l1})" length EQUAL shorter)
+  endif()
+endif()
+# on a mesh there is only the qd method
+execute_process(COMMAND ${CGAL_QD} mesh ${WORK}/square_hole.wkt --geographic no -o ${WORK}/square_hole.off
+  RESULT_VARIABLE rc OUTPUT_QUIET ERROR_QUIET TIMEOUT 300)
+execute_process(COMMAND ${CGAL_QD} plan ${WORK}/square_hole.off --radius 0.25 --method auto
+                        --report ${WORK}/auto_mesh.json
+  RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err TIMEOUT 600)
+check("--method auto on a mesh: exit 0 (exit '${rc}', stderr: ${err})" rc EQUAL 0)
+if(rc EQUAL 0)
+  file(READ ${WORK}/auto_mesh.json report)
+  string(JSON method ERROR_VARIABLE jerr GET "${report}" method)
+  check("--method auto on a mesh is the qd method (${method})" NOT jerr AND method STREQUAL "quadratic_differential")
+endif()
 
 if(failures GREATER 0)
   message(FATAL_ERROR "${failures} boustrophedon CLI checks failed")

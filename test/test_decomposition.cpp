@@ -238,3 +238,46 @@ TEST(Decomposition, RandomDomainsMatchTheory) {
     EXPECT_NEAR(area, mesh_area, 1e-9 * mesh_area) << "seed " << seed; // the cells partition the domain
   }
 }
+
+namespace {
+// A solver of its own type that counts its factorizations: proves that the named
+// parameter reaches every stage that factors.
+struct Counting_solver {
+  using Traits = CGAL::Eigen_solver_traits<Eigen::SimplicialLLT<CGAL::Eigen_sparse_matrix<double>::EigenType>>;
+  using Matrix = Traits::Matrix;
+  using Vector = Traits::Vector;
+  using NT = Traits::NT;
+  std::shared_ptr<int> factorizations = std::make_shared<int>(0);
+  Traits traits;
+  bool factor(const Matrix& A, NT& D) {
+    ++*factorizations;
+    return traits.factor(A, D);
+  }
+  bool linear_solver(const Vector& b, Vector& x) { return traits.linear_solver(b, x); }
+};
+} // namespace
+
+TEST(Decomposition, SparseLinearSolverReachesEveryFactorization) {
+  // Another solver (Cholesky LLt instead of LDLt) gives the same decomposition, and
+  // each stage that factors (harmonic forms, natural coordinates) used it.
+  const Surface_mesh m = donut(8000);
+  const auto D = decompose_surface(m);
+  Counting_solver solver;
+  const auto S = decompose_surface(m, {}, CGAL::parameters::sparse_linear_solver(solver));
+  EXPECT_GE(*solver.factorizations, 2);
+  expect_strip_decomposition(S, 4, 6);
+  ASSERT_EQ(S.harmonic.edge_value.size(), D.harmonic.edge_value.size());
+  for (std::size_t k = 0; k < D.harmonic.edge_value.size(); ++k)
+    for (std::size_t e = 0; e < D.harmonic.edge_value[k].size(); ++e)
+      ASSERT_NEAR(S.harmonic.edge_value[k][e], D.harmonic.edge_value[k][e], 1e-8) << "form " << k << ", edge " << e;
+  // The cut follows Phi, which may differ in the last bits; on the same forms, zeros and
+  // Phi the coordinates from the other solver agree, and its call is counted.
+  const int before = *solver.factorizations;
+  const auto N = compute_natural_coordinates(D.arrays(), D.harmonic, D.phi.phi, D.zeros, nullptr, solver);
+  EXPECT_EQ(*solver.factorizations, before + 1);
+  ASSERT_EQ(N.h.size(), D.coordinates.h.size());
+  for (std::size_t w = 0; w < N.h.size(); ++w) {
+    ASSERT_NEAR(N.h[w], D.coordinates.h[w], 1e-8) << "wedge " << w;
+    ASSERT_NEAR(N.r[w], D.coordinates.r[w], 1e-8) << "wedge " << w;
+  }
+}

@@ -55,6 +55,8 @@ struct Expectation {
   // mesh vertex a routed turn starts from cuts the corner of one face (measured on the
   // shark: 0.989 of the clearance at one turn, 1e-5 of the length).
   double clearance_tolerance = 0.01;
+  // issue 10: the spacing was kept everywhere and no lane end was joined straight
+  bool no_spacing_warnings = false;
 };
 
 // Smallest distance from the path to the boundary edges, relative to the clearance,
@@ -193,6 +195,12 @@ Coverage_measures plan_and_check(const Mesh& m, double radius, Expectation e, co
   }
   EXPECT_GE(M.coverage_rate, e.min_coverage) << name;
   EXPECT_EQ(pc.uncovered_reachable, 0u) << name;
+  if (e.no_spacing_warnings) {
+    for (const std::string& w : P.warnings) {
+      EXPECT_TRUE(w.find("could not be kept") == std::string::npos && w.find("joined straight") == std::string::npos)
+          << name << ": " << w;
+    }
+  }
   EXPECT_LT(M.length_outside_domain, 1e-3 * M.length) << name;
   EXPECT_LE(M.length_tool_outside, e.max_tool_outside * M.length) << name;
   expect_clearance(m, P.path, radius, e.clearance_tolerance, name);
@@ -219,7 +227,7 @@ TEST(EulerTour, DoubledDualGraphVisitsEveryEdgeTwice) {
 
 TEST(CoveragePath, ThreeHoleDonut) {
   Surface_mesh m = mesh_polygon_domain(three_hole_donut());
-  auto M = plan_and_check(m, 0.15, {0.995, true}, "donut");
+  auto M = plan_and_check(m, 0.15, {0.995, true, 2e-4, 0.01, true}, "donut");
   EXPECT_LT(M.length_ratio, 2.5);
 }
 
@@ -327,8 +335,8 @@ TEST(CoveragePath, FieldsWithIslands) {
     const Surface_mesh filled = mesh_polygon_domain(split.domain, mo);
     const Surface_mesh m = without_islands(filled, split.islands);
     ASSERT_EQ(compute_topology(m).holes(), c.islands) << c.file;
-    const auto M = plan_and_check(m, 1.5, {0.995, true}, c.file, Lane_direction::automatic, Lane_density::need, &filled,
-                                  split.islands);
+    const auto M = plan_and_check(m, 1.5, {0.995, true, 2e-4, 0.01, true}, c.file, Lane_direction::automatic,
+                                  Lane_density::need, &filled, split.islands);
     EXPECT_LT(M.length_ratio, c.max_ratio) << c.file;
   }
 }
@@ -364,7 +372,7 @@ TEST(CoveragePath, FieldPlanIsStableUnderASmallRescaling) {
 
 TEST(CoveragePath, FourHoleDomain) {
   Surface_mesh m = mesh_polygon_domain(four_hole_domain());
-  plan_and_check(m, 0.15, {0.995, true}, "four holes");
+  plan_and_check(m, 0.15, {0.995, true, 2e-4, 0.01, true}, "four holes");
 }
 
 TEST(CoveragePath, TerrainWithThreeLakes) {
@@ -419,9 +427,20 @@ TEST(CoveragePath, RobotsSplitTheTourIntoEqualParts) {
     EXPECT_NEAR(l, whole / 3, 0.05 * whole / 3); // the issue allows 10 % between robots
   }
   EXPECT_NEAR(sum, whole, 1e-9 * whole);
-  // the union is the one-robot path: robot r + 1 starts where robot r stopped
+  // the union is the one-robot path: robot r + 1 starts where robot r stopped; the
+  // progress counts every cell of both plans of the automatic direction, in order,
+  // and ends with the lanes of the kept plan (the mixed one, or the horizontal)
   o.robots = 1;
-  const Coverage_path one = plan_coverage_path(S, o).path;
+  std::vector<std::array<std::size_t, 3>> calls;
+  o.progress = [&](std::size_t done, std::size_t cells, std::size_t lanes) { calls.push_back({done, cells, lanes}); };
+  const Coverage_plan one_plan = plan_coverage_path(S, o);
+  const Coverage_path& one = one_plan.path;
+  ASSERT_EQ(calls.size(), 2 * S.cells.cells.size());
+  for (std::size_t k = 0; k < calls.size(); ++k) {
+    EXPECT_EQ(calls[k][0], k + 1);
+    EXPECT_EQ(calls[k][1], calls.size());
+  }
+  EXPECT_TRUE(calls.back()[2] == one_plan.lanes || calls[S.cells.cells.size() - 1][2] == one_plan.lanes);
   std::vector<Point_3> joined;
   for (std::size_t r = 0; r < 3; ++r) {
     const auto [b, e] = P.path.robot_range(r);
@@ -555,8 +574,9 @@ TEST(PathPieces, SegmentGridListsEveryNearSegmentInSmallAndLargeBoxes) {
       std::vector<char> listed(segs.size(), 0);
       grid.for_each_candidate(q, [&](std::uint32_t id) { listed[id] = 1; });
       for (std::size_t id = 0; id < segs.size(); ++id)
-        if (internal::sq_dist_point_segment(q, segs[id]) <= margin * margin)
+        if (internal::sq_dist_point_segment(q, segs[id]) <= margin * margin) {
           ASSERT_TRUE(listed[id]) << "extent " << extent << ": segment " << id << " not listed";
+        }
     }
   }
 }

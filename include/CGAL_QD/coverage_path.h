@@ -53,6 +53,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -93,6 +94,11 @@ struct Coverage_options {
   /// path goes round them: lanes are cut at their clearance curves, turns and
   /// transfers keep the clearance from them, and each gets a perimeter pass.
   std::vector<std::vector<Point_2>> islands;
+  /// Called after the lanes of each cell are traced, with the cells done, the cells in
+  /// all and the lanes so far: progress on big domains (the lanes are most of the
+  /// plan's time). `Lane_direction::automatic` plans twice: the cells of both plans
+  /// are counted (twice the cell count in all), the lanes are those of the current plan.
+  std::function<void(std::size_t cells_done, std::size_t cells, std::size_t lanes)> progress;
 };
 
 struct Cell_plan {
@@ -195,7 +201,10 @@ inline Cell_lane_options cell_lane_options(const Coverage_options& opt, bool pla
   // purpose) farther than the step
   o.miss.miss_distance = opt.step > 0 ? std::max(opt.step, 1.05 * o.spacing.side_target) : 1.05 * o.spacing.side_target;
   o.miss.reach_distance = opt.step > 0 ? 0.5 * o.miss.miss_distance : o.spacing.side_target;
-  o.miss.perimeter_band = 0.5 * c;
+  // A point p with c <= d(p) <= c + x is within x of the clearance curve (d is
+  // 1-Lipschitz), which the perimeter pass sweeps: planar domains leave the band to
+  // it. On curved surfaces d is chordal, so only half the clearance is left.
+  o.miss.perimeter_band = planar && opt.step <= 0 ? c + 0.9 * o.spacing.side_target : 0.5 * c;
   o.miss.grid_cell = 2 * o.spacing.target;
   o.vertical = opt.lane_direction == Lane_direction::vertical;
   o.horizontal_only = opt.lane_direction == Lane_direction::horizontal;
@@ -249,6 +258,7 @@ Coverage_plan plan_coverage_path_with(const Surface_decomposition<TriangleMesh>&
     lanes[ci] = std::move(cl.lanes);
     transversals[ci] = std::move(cl.transversal);
     if (plan.lanes > opt.max_lanes) throw invalid_argument("more than max_lanes lanes: the radius is too small for this domain");
+    if (opt.progress) opt.progress(ci + 1, nc, plan.lanes);
   }
   {
     std::size_t vertical = 0, strips = 0;
@@ -293,10 +303,18 @@ Coverage_plan plan_coverage_path(const Surface_decomposition<TriangleMesh>& S, c
     if (opt.step > 0 && opt.lane_direction == Lane_direction::automatic) o.lane_direction = Lane_direction::horizontal;
     return internal::plan_coverage_path_with(S, o, false);
   }
-  Coverage_options horizontal = opt;
+  Coverage_options horizontal = opt, mixed = opt;
   horizontal.lane_direction = Lane_direction::horizontal;
+  if (opt.progress) { // one count over both plans
+    horizontal.progress = [&opt](std::size_t done, std::size_t cells, std::size_t lanes) {
+      opt.progress(done, 2 * cells, lanes);
+    };
+    mixed.progress = [&opt](std::size_t done, std::size_t cells, std::size_t lanes) {
+      opt.progress(cells + done, 2 * cells, lanes);
+    };
+  }
   Coverage_plan H = internal::plan_coverage_path_with(S, horizontal, false);
-  Coverage_plan M = internal::plan_coverage_path_with(S, opt, true);
+  Coverage_plan M = internal::plan_coverage_path_with(S, mixed, true);
   if (M.lane_direction == "horizontal") return H;
   const bool better = opt.objective == Path_objective::turns ? internal::path_turns(M.path) < internal::path_turns(H.path)
                                                              : M.path.length() < H.path.length();

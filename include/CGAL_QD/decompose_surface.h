@@ -55,10 +55,20 @@ struct Surface_decomposition {
 };
 
 /// \brief Runs the pipeline up to the cell decomposition on any triangle FaceGraph.
-/// \param np optional `vertex_point_map`
+/// \param np optional named parameters:
+///   * `vertex_point_map`: the positions (default: the graph's internal point map);
+///   * `sparse_linear_solver`: a model of CGAL's `SparseLinearAlgebraWithFactorTraits_d`
+///     used for every factorization (the Dirichlet Laplacians of the harmonic forms and
+///     the least-squares system of the natural coordinates); default
+///     `Default_sparse_solver` (Eigen's simplicial LDLt). Each stage factors its own
+///     matrix in turn, so one solver object serves them all.
+///     `CGAL_QD/cholmod_solver.h` offers CHOLMOD's supernodal Cholesky.
 template <class TriangleMesh, class NamedParameters = CGAL::parameters::Default_named_parameters>
 Surface_decomposition<TriangleMesh> decompose_surface(const TriangleMesh& tm, const Decomposition_options& opt = {},
                                                       const NamedParameters& np = CGAL::parameters::default_values()) {
+  using CGAL::parameters::choose_parameter;
+  using CGAL::parameters::get_parameter;
+  auto solver = choose_parameter<Default_sparse_solver>(get_parameter(np, CGAL::internal_np::sparse_linear_solver));
   Surface_decomposition<TriangleMesh> S;
   auto clock = std::chrono::steady_clock::now();
   auto stage = [&](const std::string& name) {
@@ -75,7 +85,7 @@ Surface_decomposition<TriangleMesh> decompose_surface(const TriangleMesh& tm, co
   S.mesh = internal::index_mesh_np(tm, np);
   const internal::Mesh_arrays& A = S.mesh.A();
   stage("harmonic_one_forms");
-  S.harmonic = compute_harmonic_one_forms(A, S.topology.genus, opt.forms);
+  S.harmonic = compute_harmonic_one_forms(A, S.topology.genus, opt.forms, solver);
   stage("holomorphic_one_forms");
   S.holomorphic = compute_holomorphic_one_forms(A, S.harmonic);
   stage("quadratic_differential");
@@ -94,7 +104,7 @@ Surface_decomposition<TriangleMesh> decompose_surface(const TriangleMesh& tm, co
   stage("natural_coordinates");
   S.coordinates = compute_natural_coordinates(
       A, S.harmonic, S.phi.phi, S.zeros,
-      S.phi.leaf_potential_form >= 0 ? &S.harmonic.edge_value[S.phi.leaf_potential_form] : nullptr);
+      S.phi.leaf_potential_form >= 0 ? &S.harmonic.edge_value[S.phi.leaf_potential_form] : nullptr, solver);
   stage("critical_graph");
   Critical_graph_options critical = opt.critical;
   critical.closed_leaves_expected = S.phi.closed_leaves_expected;

@@ -191,10 +191,15 @@ inline void steer_cuts_away_from_prongs(const Mesh_arrays& A, const std::vector<
 } // namespace internal
 
 /// \brief Computes the cut, the aligned square root and the natural coordinates.
-inline Natural_coordinates compute_natural_coordinates(const internal::Mesh_arrays& A, const Harmonic_one_forms& H,
-                                                       const std::vector<std::complex<double>>& phi,
-                                                       const Zeros& zeros,
-                                                       const std::vector<double>* leaf_potential = nullptr) {
+///
+/// \tparam SparseSolver a model of CGAL's `SparseLinearAlgebraWithFactorTraits_d`
+/// for the symmetric positive definite least-squares system on the wedges of the
+/// cut mesh (`Default_sparse_solver`, or e.g. CHOLMOD through `Cholmod_sparse_solver`).
+template <class SparseSolver = Default_sparse_solver>
+Natural_coordinates compute_natural_coordinates(const internal::Mesh_arrays& A, const Harmonic_one_forms& H,
+                                                const std::vector<std::complex<double>>& phi, const Zeros& zeros,
+                                                const std::vector<double>* leaf_potential = nullptr,
+                                                SparseSolver solver = SparseSolver()) {
   using namespace internal;
   Natural_coordinates N;
   const int nf = A.num_faces(), ne = A.num_edges();
@@ -286,21 +291,8 @@ inline Natural_coordinates compute_natural_coordinates(const internal::Mesh_arra
     }
 
   // Least squares: min sum_f area |grad h - G_f|^2 over wedge values; one wedge per
-  // component pinned to 0.
+  // component of the cut mesh pinned to 0 (its row and column reduced to the identity).
   const int W = N.num_wedges;
-  std::vector<Eigen::Triplet<double>> trip;
-  Eigen::MatrixXd rhs = Eigen::MatrixXd::Zero(W, 2);
-  for (int f = 0; f < nf; ++f) {
-    Vec3 gi = target_gradient_im(A, f, N.root[f]), gr = target_gradient_re(A, f, N.root[f]);
-    for (int a = 0; a < 3; ++a) {
-      rhs(N.wedge[f][a], 0) += A.area[f] * A.hat_gradient[f][a].dot(gi);
-      rhs(N.wedge[f][a], 1) += A.area[f] * A.hat_gradient[f][a].dot(gr);
-      for (int b = 0; b < 3; ++b)
-        trip.emplace_back(N.wedge[f][a], N.wedge[f][b],
-                          A.area[f] * A.hat_gradient[f][a].dot(A.hat_gradient[f][b]));
-    }
-  }
-  // pin: one wedge per connected component of the cut mesh
   std::vector<char> pinned(W, 0);
   {
     Union_find comp(W);
@@ -309,22 +301,38 @@ inline Natural_coordinates compute_natural_coordinates(const internal::Mesh_arra
     for (int w = 0; w < W; ++w)
       if (!done[comp.find(w)]) { done[comp.find(w)] = 1; pinned[w] = 1; }
   }
-  const double big = 1.0;
-  for (int w = 0; w < W; ++w)
-    if (pinned[w]) { trip.emplace_back(w, w, big); rhs.row(w).setZero(); }
-  Eigen::SparseMatrix<double> M(W, W);
-  M.setFromTriplets(trip.begin(), trip.end());
-  // Remove the pinned rows/cols coupling: simplest exact way is to zero them.
-  for (int k = 0; k < M.outerSize(); ++k)
-    for (Eigen::SparseMatrix<double>::InnerIterator it(M, k); it; ++it)
-      if ((pinned[it.row()] || pinned[it.col()]) && it.row() != it.col()) it.valueRef() = 0;
-  M.prune(0.0);
-  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver(M);
-  if (solver.info() != Eigen::Success) throw numerical_failure("the natural-coordinate system could not be factored");
-  Eigen::MatrixXd x = solver.solve(rhs);
-  if (solver.info() != Eigen::Success || !x.allFinite())
+  using Matrix = typename SparseSolver::Matrix;
+  using Vector = typename SparseSolver::Vector;
+  Matrix M(W, W);
+  Vector rhs_im(W), rhs_re(W), x_im(W), x_re(W);
+  for (int w = 0; w < W; ++w) {
+    rhs_im[w] = rhs_re[w] = 0;
+    if (pinned[w]) M.add_coef(w, w, 1.0);
+  }
+  for (int f = 0; f < nf; ++f) {
+    Vec3 gi = target_gradient_im(A, f, N.root[f]), gr = target_gradient_re(A, f, N.root[f]);
+    for (int a = 0; a < 3; ++a) {
+      const int wa = N.wedge[f][a];
+      if (pinned[wa]) continue;
+      rhs_im[wa] += A.area[f] * A.hat_gradient[f][a].dot(gi);
+      rhs_re[wa] += A.area[f] * A.hat_gradient[f][a].dot(gr);
+      for (int b = 0; b < 3; ++b)
+        if (!pinned[N.wedge[f][b]])
+          M.add_coef(wa, N.wedge[f][b], A.area[f] * A.hat_gradient[f][a].dot(A.hat_gradient[f][b]));
+    }
+  }
+  M.assemble_matrix();
+  double D;
+  if (!solver.factor(M, D)) throw numerical_failure("the natural-coordinate system could not be factored");
+  if (!solver.linear_solver(rhs_im, x_im) || !solver.linear_solver(rhs_re, x_re))
     throw numerical_failure("the natural-coordinate solve failed");
-  N.h.assign(x.col(0).data(), x.col(0).data() + W);
+  N.h.resize(W);
+  N.r.resize(W);
+  for (int w = 0; w < W; ++w) {
+    N.h[w] = x_im[w];
+    N.r[w] = x_re[w];
+    if (!std::isfinite(N.h[w]) || !std::isfinite(N.r[w])) throw numerical_failure("the natural-coordinate solve failed");
+  }
   if (leaf_potential) {
     // Phi = -zeta^2 with Re zeta = omega: Im xi is the integral of the closed form
     // omega, exact on the cut mesh (path independent since omega sums to 0 on faces).
@@ -352,7 +360,6 @@ inline Natural_coordinates compute_natural_coordinates(const internal::Mesh_arra
       }
     }
   }
-  N.r.assign(x.col(1).data(), x.col(1).data() + W);
 
   // A branch point is a fixed point of the transition h' = -h + c of the cut that
   // ends there, so its value is c / 2. Imposing it makes the level through the zero

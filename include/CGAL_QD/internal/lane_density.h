@@ -171,14 +171,19 @@ inline std::vector<Kept_spans> thin_lanes(const std::vector<std::vector<Vec3>>& 
 
   // Coverage check: a check point far from every kept part, but near a dropped part of
   // some lane, gets that lane's part around the nearest point back.
+  // The grid of the thinning serves here too: a second one, with twice the margin in
+  // cells half the size, registered each lane piece in about 25 cells and took most
+  // of the memory of a square-kilometre field's plan. The dropped part restored is the
+  // nearest within the grid's margin (the target, about twice the miss distance).
   if (check_points.empty() || !(opt.miss_distance > 0)) return kept;
-  const Segment_grid any(segs, opt.miss_distance, 2 * opt.miss_distance, box);
+  const Segment_grid& any = grid;
+  const double restore_reach = std::min(2 * opt.miss_distance, cap);
   for (int round = 0; round < opt.max_repair_rounds; ++round) {
     std::vector<std::vector<char>> restore(n);
     bool changed = false;
     for (const Vec3& p : check_points) {
       const Vec3d q = to3(p);
-      double best_kept = opt.miss_distance * opt.miss_distance, best_any = 4 * best_kept;
+      double best_kept = opt.miss_distance * opt.miss_distance, best_any = restore_reach * restore_reach;
       std::uint32_t nearest = std::uint32_t(-1);
       any.for_each_candidate(q, [&](std::uint32_t id) {
         const double d2 = sq_dist_point_segment(q, segs[id]);

@@ -35,8 +35,11 @@ struct Lane_spacing_rule {
 
 class Lane_spacer {
 public:
-  Lane_spacer(const Lane_builder& builder, const Lane_spacing_rule& rule, std::vector<std::string>& warnings)
-      : builder_(builder), rule_(rule), warnings_(warnings) {}
+  /// `dist` and `free_face` (the faces outside the islands; may be null) tell which
+  /// points of a lane keep the clearance: only those need the neighbouring lanes.
+  Lane_spacer(const Lane_builder& builder, const Lane_spacing_rule& rule, const Boundary_distance& dist,
+              const std::vector<int>* free_face, std::vector<std::string>& warnings)
+      : builder_(builder), rule_(rule), dist_(dist), free_face_(free_face), warnings_(warnings) {}
 
   /// Lanes of `cell` across the guide T, in order along it, appended to `raw`.
   /// `vertical`: the lanes are gradient lines of h through the guide (T is then a
@@ -52,16 +55,32 @@ public:
   }
 
 private:
+  static bool keeps_clearance(const Lane& lane) {
+    return lane.clear.empty() ? !lane.points.empty() : std::find(lane.clear.begin(), lane.clear.end(), 1) != lane.clear.end();
+  }
+
   struct Guide {
     int cell;
     const Transversal& T;
     bool vertical;
   };
 
+  // The lane through the guide at arc length s, with the points that keep the
+  // clearance marked. Leaves near a boundary side run inside the clearance for long
+  // stretches, where they may follow the boundary round a corner or not: compared
+  // whole, two neighbouring leaves there were farther apart than any spacing allows.
   Lane lane_at(const Guide& g, double s) const {
     const double Lt = g.T.length();
     const Surface_point sp = g.T.at(std::clamp(s, 1e-9 * Lt, Lt * (1 - 1e-9)));
-    return g.vertical ? as_lane(builder_.transversal_through(g.cell, sp.face, sp.p)) : builder_.leaf_through(sp);
+    Lane lane = g.vertical ? as_lane(builder_.transversal_through(g.cell, sp.face, sp.p)) : builder_.leaf_through(sp);
+    // Planar domains only, like the perimeter band of the safety net: on curved surfaces
+    // the distance is chordal (on blade.off, a coarse annulus, the lanes so spaced led
+    // to a turn that cut inside the clearance).
+    if (!rule_.perimeter_pass || dist_.empty() || !(rule_.clearance > 0)) return lane;
+    lane.clear.resize(lane.points.size());
+    for (std::size_t i = 0; i < lane.points.size(); ++i)
+      lane.clear[i] = (!free_face_ || (*free_face_)[lane.faces[i]] >= 0) && dist_(lane.points[i]) >= rule_.clearance;
+    return lane;
   }
 
   // A side that is a critical leaf is covered from the neighbouring cell too: the first
@@ -98,8 +117,8 @@ private:
         const double gap = std::max(first_distance->farthest(prev), Lane_distance(prev, 4 * rule_.target).farthest(raw.front()));
         if (gap > 2 * rule_.target) left_first = true;
         if (left_first && gap <= rule_.target) break;
-      } else if (lane_gap(prev, prev_distance, far_side, far_distance) <= end_target) {
-        break;
+      } else if (keeps_clearance(prev) && lane_gap(prev, prev_distance, far_side, far_distance) <= end_target) {
+        break; // (a lane all inside the clearance says nothing of the band beyond it)
       }
     }
   }
@@ -153,6 +172,8 @@ private:
 
   const Lane_builder& builder_;
   Lane_spacing_rule rule_;
+  const Boundary_distance& dist_;
+  const std::vector<int>* free_face_;
   std::vector<std::string>& warnings_;
 };
 

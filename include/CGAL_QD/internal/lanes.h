@@ -38,6 +38,10 @@ struct Lane {
   std::vector<Vec3> points;
   std::vector<int> faces;
   bool closed = false;
+  /// Lanes of the spacing search: per point, whether it keeps the clearance. Only those
+  /// points need the neighbouring lanes (the perimeter pass sweeps the band inside the
+  /// clearance); empty: every point counts.
+  std::vector<char> clear;
   double length() const {
     double l = 0;
     for (std::size_t i = 1; i < points.size(); ++i) l += (points[i] - points[i - 1]).norm();
@@ -76,13 +80,17 @@ public:
     grid_.for_each_candidate(q, [&](std::uint32_t id) { best = std::min(best, sq_dist_point_segment(q, segs_[id])); });
     return std::sqrt(best);
   }
-  /// Largest distance from the points (and segment midpoints) of a to this lane.
+  /// Largest distance from the points (and segment midpoints) of a to this lane; only
+  /// a's points that keep the clearance count when `a.clear` says which do.
   double farthest(const Lane& a) const {
     if (segs_.empty() || a.points.empty()) return cap_;
+    auto counts = [&](std::size_t i) { return a.clear.empty() || a.clear[i]; };
     double worst = 0;
     for (std::size_t i = 0; i < a.points.size(); ++i) {
+      if (!counts(i)) continue;
       worst = std::max(worst, (*this)(a.points[i]));
-      if (i + 1 < a.points.size()) worst = std::max(worst, (*this)(0.5 * (a.points[i] + a.points[i + 1])));
+      if (i + 1 < a.points.size() && counts(i + 1))
+        worst = std::max(worst, (*this)(0.5 * (a.points[i] + a.points[i + 1])));
       if (worst >= cap_) break;
     }
     return worst;
