@@ -44,8 +44,8 @@ public:
   template <class Mesh>
   Cell_lane_planner(const Surface_decomposition<Mesh>& S, const Free_space& free_space, const Boundary_distance& dist,
                     const Cell_lane_options& opt, const std::array<double, 6>& box, std::vector<std::string>& warnings)
-      : D_(S.cells), A_(S.arrays()), builder_(S), spacer_(builder_, opt.spacing, dist, &free_space.free_face, warnings), free_space_(free_space),
-        dist_(dist), opt_(opt), box_(box), warnings_(warnings) {}
+      : D_(S.cells), A_(S.arrays()), builder_(S), spacer_(builder_, opt.spacing, dist, free_space.free_face, warnings),
+        free_space_(free_space), dist_(dist), opt_(opt), box_(box), warnings_(warnings) {}
 
   const Lane_builder& builder() const { return builder_; }
 

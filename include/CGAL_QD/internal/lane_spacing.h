@@ -35,10 +35,10 @@ struct Lane_spacing_rule {
 
 class Lane_spacer {
 public:
-  /// `dist` and `free_face` (the faces outside the islands; may be null) tell which
-  /// points of a lane keep the clearance: only those need the neighbouring lanes.
+  /// `dist` and `free_face` (per face of the decomposed mesh, -1 inside an island) tell
+  /// which points of a lane keep the clearance: only those need the neighbouring lanes.
   Lane_spacer(const Lane_builder& builder, const Lane_spacing_rule& rule, const Boundary_distance& dist,
-              const std::vector<int>* free_face, std::vector<std::string>& warnings)
+              const std::vector<int>& free_face, std::vector<std::string>& warnings)
       : builder_(builder), rule_(rule), dist_(dist), free_face_(free_face), warnings_(warnings) {}
 
   /// Lanes of `cell` across the guide T, in order along it, appended to `raw`.
@@ -79,7 +79,7 @@ private:
     if (!rule_.perimeter_pass || dist_.empty() || !(rule_.clearance > 0)) return lane;
     lane.clear.resize(lane.points.size());
     for (std::size_t i = 0; i < lane.points.size(); ++i)
-      lane.clear[i] = (!free_face_ || (*free_face_)[lane.faces[i]] >= 0) && dist_(lane.points[i]) >= rule_.clearance;
+      lane.clear[i] = free_face_[lane.faces[i]] >= 0 && dist_(lane.points[i]) >= rule_.clearance;
     return lane;
   }
 
@@ -173,7 +173,7 @@ private:
   const Lane_builder& builder_;
   Lane_spacing_rule rule_;
   const Boundary_distance& dist_;
-  const std::vector<int>* free_face_;
+  const std::vector<int>& free_face_;
   std::vector<std::string>& warnings_;
 };
 
