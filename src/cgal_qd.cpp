@@ -168,9 +168,11 @@ int main(int argc, char** argv) {
                                      "vertical (Re xi = const, along the boundary arcs) or auto (fewer turns)")
       ->check(CLI::IsMember({"auto", "horizontal", "vertical"}));
   std::string density = "need";
-  plan->add_option("--lane-density", density, "need: partial lanes where the leaves of a strip converge (a lane is "
-                                              "kept where its neighbours leave a gap above 2 R); full: whole leaves")
-      ->check(CLI::IsMember({"need", "full"}));
+  plan->add_option("--lane-density", density, "need: strips split along Re xi where the lanes they need change "
+                                              "(sub-strips), and partial lanes where the leaves converge; partial: "
+                                              "partial lanes only (a lane is kept where its neighbours leave a gap "
+                                              "above 2 R); full: whole leaves")
+      ->check(CLI::IsMember({"need", "partial", "full"}));
   std::string island_text = "auto";
   plan->add_option("--island-size", island_text, "polygon domains: holes at most this wide (input units, metres for "
                                                  "lon/lat) are islands that the lanes are cut by and the path goes "
@@ -211,7 +213,9 @@ int main(int argc, char** argv) {
       copt.lane_direction = lanes == "horizontal" ? CGAL_QD::Lane_direction::horizontal
                             : lanes == "vertical" ? CGAL_QD::Lane_direction::vertical
                                                   : CGAL_QD::Lane_direction::automatic;
-      copt.lane_density = density == "full" ? CGAL_QD::Lane_density::full : CGAL_QD::Lane_density::need;
+      copt.lane_density = density == "full"      ? CGAL_QD::Lane_density::full
+                          : density == "partial" ? CGAL_QD::Lane_density::partial
+                                                 : CGAL_QD::Lane_density::need;
       if (!no_remesh) in_opt.tool_radius = copt.radius;
       if (island_text != "auto") {
         in_opt.island_size = parse_number(island_text, "--island-size");

@@ -120,7 +120,9 @@ int run_plan_qd(const std::string& input, const Input_options& in_opt, const CGA
   if (opt.step > 0) j["step"] = opt.step;
   j["lane_direction"] = plan.lane_direction;
   j["objective"] = opt.objective == CGAL_QD::Path_objective::turns ? "turns" : "length";
-  j["lane_density"] = opt.lane_density == CGAL_QD::Lane_density::need ? "need" : "full";
+  j["lane_density"] = opt.lane_density == CGAL_QD::Lane_density::need      ? "need"
+                      : opt.lane_density == CGAL_QD::Lane_density::partial ? "partial"
+                                                                           : "full";
   if (d.polygon) {
     nlohmann::json isl = nlohmann::json::array();
     for (std::size_t k = 0; k < islands.islands.size(); ++k)
@@ -136,6 +138,7 @@ int run_plan_qd(const std::string& input, const Input_options& in_opt, const CGA
                      {"lane_direction", plan.cells[i].vertical_lanes ? "vertical" : "horizontal"},
                      {"extra_transversals", plan.cells[i].extra_transversals},
                      {"partial_lanes", plan.cells[i].partial_lanes},
+                     {"sub_strips", plan.cells[i].sub_strips},
                      {"lane_length_kept", plan.cells[i].lane_length_kept}});
   j["plan_cells"] = cells;
   j["tour"] = nlohmann::json::array();

@@ -69,8 +69,9 @@ enum class Lane_direction {
 
 /// \brief How many lanes a strip gets where its leaves converge.
 enum class Lane_density {
-  need, ///< partial lanes: a lane is kept only where its neighbours leave a gap above the target (internal/lane_density.h)
-  full  ///< whole leaves, boundary to boundary, at the largest gap (dense where leaves converge)
+  need,    ///< sub-strips where the need changes (internal/sub_strips.h), and partial lanes inside them
+  partial, ///< partial lanes only: a lane is kept only where its neighbours leave a gap above the target (internal/lane_density.h)
+  full     ///< whole leaves, boundary to boundary, at the largest gap (dense where leaves converge)
 };
 
 /// \brief What `Lane_direction::automatic` keeps of the plans it tries.
@@ -88,7 +89,7 @@ struct Coverage_options {
   std::size_t max_lanes = 200000; ///< bound on the total number of lanes
   Lane_direction lane_direction = Lane_direction::automatic; ///< strips only; rings and cylinders keep closed leaves
   Lane_density lane_density = Lane_density::need; ///< guaranteed mode, open lanes of planar domains; step mode and surfaces keep whole leaves
-  Path_objective objective = Path_objective::length; ///< which plan `Lane_direction::automatic` keeps
+  Path_objective objective = Path_objective::length; ///< which plan `Lane_direction::automatic` keeps; `turns` also keeps strips whole (no sub-strips)
   /// Planar domains: obstacles that were meshed through (see `split_islands()`),
   /// each a simple polygon in the xy plane. The decomposition ignores them; the
   /// path goes round them: lanes are cut at their clearance curves, turns and
@@ -109,6 +110,7 @@ struct Cell_plan {
   int extra_transversals = 0; ///< transversals added for parts of the cell the first one's lanes miss
   std::size_t partial_lanes = 0;  ///< lanes shortened or split by the need-based density
   double lane_length_kept = 1;    ///< kept / traced lane length (need-based density)
+  std::size_t sub_strips = 1;     ///< parts the strip was split into along Re xi (need-based density)
   bool vertical_lanes = false; ///< lanes along Re xi = const (else Im xi = const)
   int visits = 0;
 };
@@ -203,13 +205,19 @@ inline Cell_lane_options cell_lane_options(const Coverage_options& opt, bool pla
   o.miss.reach_distance = opt.step > 0 ? 0.5 * o.miss.miss_distance : o.spacing.side_target;
   // A point p with c <= d(p) <= c + x is within x of the clearance curve (d is
   // 1-Lipschitz), which the perimeter pass sweeps: planar domains leave the band to
-  // it. On curved surfaces d is chordal, so only half the clearance is left.
-  o.miss.perimeter_band = planar && opt.step <= 0 ? c + 0.9 * o.spacing.side_target : 0.5 * c;
+  // it (up to 0.97 of the side target: the lane spacing leaves it the points where the
+  // normal reaches c + 0.9 delta (1 - m) within delta (1 - m), and the points between
+  // such a lane and the boundary, at a slant, are up to that far). On curved surfaces
+  // d is chordal, so only half the clearance is left.
+  o.miss.perimeter_band = planar && opt.step <= 0 ? c + 0.97 * o.spacing.side_target : 0.5 * c;
   o.miss.grid_cell = 2 * o.spacing.target;
   o.vertical = opt.lane_direction == Lane_direction::vertical;
   o.horizontal_only = opt.lane_direction == Lane_direction::horizontal;
   o.per_strip_choice = per_strip_choice;
-  o.thin = opt.lane_density == Lane_density::need && opt.step <= 0 && planar;
+  o.thin = opt.lane_density != Lane_density::full && opt.step <= 0 && planar;
+  // (sub-strips shorten the lanes and add turns)
+  o.sub_strips = opt.lane_density == Lane_density::need && opt.step <= 0 && planar && opt.objective == Path_objective::length;
+  o.reorder_runs = o.thin;
   return o;
 }
 
@@ -232,7 +240,8 @@ Coverage_plan plan_coverage_path_with(const Surface_decomposition<TriangleMesh>&
     throw invalid_argument("islands are planar polygons: they apply to planar domains only");
   const Mesh_arrays& P = *free_space.arrays;
   plan.free_space = free_space.arrays;
-  const Boundary_distance dist(P, std::max(c, delta) * 2 + P.mean_edge_length);
+  // (far enough for the lane spacing to see the boundary within c + 2 delta)
+  const Boundary_distance dist(P, std::max(2 * std::max(c, delta), c + 2 * delta) + P.mean_edge_length);
   warn_if_coarse_near_boundary(P, dist, c, delta, plan.warnings);
 
   // ---- lanes per cell, ordered along the cell's transversal
@@ -242,7 +251,9 @@ Coverage_plan plan_coverage_path_with(const Surface_decomposition<TriangleMesh>&
                                   plan.warnings);
   std::vector<std::vector<std::vector<Lane>>> lanes(nc); // lanes[cell][k]: the runs of lane k
   std::vector<Transversal> transversals(nc);
-  std::vector<std::size_t> lane_count(nc, 0);
+  std::vector<std::vector<int>> lane_pass(nc);
+  std::vector<std::vector<std::vector<Lane>>> nearest_first(nc); // cells swept once: the runs nearest first, or empty
+  bool any_nearest_first = false;
   for (std::size_t ci = 0; ci < nc; ++ci) {
     Cell_lanes cl = planner.plan(int(ci));
     Cell_plan& cp = plan.cells[ci];
@@ -253,9 +264,13 @@ Coverage_plan plan_coverage_path_with(const Surface_decomposition<TriangleMesh>&
     cp.extra_transversals = cl.extra_transversals;
     cp.partial_lanes = cl.partial_lanes;
     cp.lane_length_kept = cl.lane_length_kept;
-    cp.lanes = lane_count[ci] = cl.lanes.size();
+    cp.lanes = cl.lanes.size();
+    cp.sub_strips = cl.sub_strips;
+    lane_pass[ci] = std::move(cl.pass);
     plan.lanes += cl.lanes.size();
     lanes[ci] = std::move(cl.lanes);
+    nearest_first[ci] = std::move(cl.nearest_first);
+    any_nearest_first = any_nearest_first || !nearest_first[ci].empty();
     transversals[ci] = std::move(cl.transversal);
     if (plan.lanes > opt.max_lanes) throw invalid_argument("more than max_lanes lanes: the radius is too small for this domain");
     if (opt.progress) opt.progress(ci + 1, nc, plan.lanes);
@@ -266,14 +281,42 @@ Coverage_plan plan_coverage_path_with(const Surface_decomposition<TriangleMesh>&
     plan.lane_direction = vertical == 0 ? "horizontal" : vertical == strips ? "vertical" : "mixed";
   }
 
-  // ---- visits along the Euler tour of the doubled dual graph, then the path
-  const std::vector<Cell_visit> visits = cell_visits(S.cells, lane_count, transversals, plan.tour);
-  Path_assembler assembler(P, dist, c, planar, plan.warnings);
-  for (const Cell_visit& v : visits) {
-    ++plan.cells[v.cell].visits;
-    assembler.drive(v, lanes[v.cell], plan.cells[v.cell].vertical_lanes);
+  // ---- visits along the Euler tour of the doubled dual graph, then the path; where
+  // cells swept once offer their runs nearest first, the path is assembled both ways
+  // and the shorter kept (straight joins, which chose the offer, miss the turns round
+  // the boundary and the islands)
+  auto assemble = [&](const std::vector<std::vector<std::vector<Lane>>>& L, std::vector<Tour_step>& tour,
+                      std::vector<std::string>& warnings, std::vector<int>& visits) {
+    std::vector<std::vector<int>> pass = lane_pass;
+    for (std::size_t ci = 0; ci < nc; ++ci) pass[ci].resize(L[ci].size(), 0);
+    Path_assembler assembler(P, dist, c, planar, warnings);
+    visits.assign(nc, 0);
+    for (const Cell_visit& v : cell_visits(S.cells, pass, transversals, tour)) {
+      ++visits[v.cell];
+      assembler.drive(v, L[v.cell], plan.cells[v.cell].vertical_lanes);
+    }
+    return assembler.finish();
+  };
+  std::vector<std::string> assembly_warnings;
+  std::vector<int> visits;
+  Assembled_path assembled = assemble(lanes, plan.tour, assembly_warnings, visits);
+  if (any_nearest_first) {
+    for (std::size_t ci = 0; ci < nc; ++ci)
+      if (nearest_first[ci].empty()) nearest_first[ci] = lanes[ci];
+    std::vector<Tour_step> tour;
+    std::vector<std::string> warnings;
+    std::vector<int> other_visits;
+    Assembled_path other = assemble(nearest_first, tour, warnings, other_visits);
+    if (other.path.length() < assembled.path.length()) {
+      assembled = std::move(other);
+      plan.tour = std::move(tour);
+      assembly_warnings = std::move(warnings);
+      visits = std::move(other_visits);
+      for (std::size_t ci = 0; ci < nc; ++ci) plan.cells[ci].lanes = nearest_first[ci].size();
+    }
   }
-  Assembled_path assembled = assembler.finish();
+  for (std::size_t ci = 0; ci < nc; ++ci) plan.cells[ci].visits = visits[ci];
+  plan.warnings.insert(plan.warnings.end(), assembly_warnings.begin(), assembly_warnings.end());
   plan.path = std::move(assembled.path);
   plan.segment_pass = std::move(assembled.segment_pass);
   plan.narrow_passages = assembled.narrow_passages;

@@ -4,15 +4,19 @@
 #define CGAL_QD_INTERNAL_CELL_LANES_H
 
 // The lanes of one cell: spaced along a transversal (or, vertical lanes, along the
-// strip's middle leaf), completed by the safety net, thinned where the leaves
-// converge, and cut into the runs that keep the clearance.
+// strip's middle leaf), split into sub-strips where the need changes, completed by the
+// safety net, thinned where the leaves converge, and cut into the runs that keep the
+// clearance.
 
 #include <CGAL_QD/internal/coverage_safety_net.h>
 #include <CGAL_QD/internal/free_space.h>
 #include <CGAL_QD/internal/lane_density.h>
 #include <CGAL_QD/internal/lane_spacing.h>
+#include <CGAL_QD/internal/run_order.h>
+#include <CGAL_QD/internal/sub_strips.h>
 
 #include <algorithm>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -27,12 +31,22 @@ struct Cell_lane_options {
   bool horizontal_only = false;  ///< never vertical lanes
   bool per_strip_choice = false; ///< vertical lanes in strips where they need clearly fewer lanes
   bool thin = false;             ///< need-based density (partial lanes); planar domains only
+  bool sub_strips = false;       ///< strips split where the need changes (horizontal lanes, planar domains)
+  bool reorder_runs = false;     ///< cells swept once: offer their runs nearest first (Cell_lanes::nearest_first)
 };
 
 /// The lanes of a cell, each as its runs that keep the clearance, and what it took.
 struct Cell_lanes {
   Transversal transversal;
   std::vector<std::vector<Lane>> lanes;
+  /// Per lane, the interlaced pass of a strip crossed twice that drives it (0 or 1).
+  /// Lanes are in driving order (with sub-strips, in a strip swept once: the first
+  /// part's lanes along the guide, the second's back, and so on).
+  std::vector<int> pass;
+  std::size_t sub_strips = 1;
+  /// Cells swept once: the same runs, one per entry, in the order nearest first
+  /// (run_order.h), when straight joins say it is shorter to drive; else empty.
+  std::vector<std::vector<Lane>> nearest_first;
   bool vertical = false;
   int extra_transversals = 0;
   std::size_t partial_lanes = 0;
@@ -50,18 +64,73 @@ public:
   const Lane_builder& builder() const { return builder_; }
 
   Cell_lanes plan(int cell) const {
-    Cell_lanes out;
-    out.transversal = builder_.transversal(cell);
-    const Transversal& T = out.transversal;
+    Transversal T = builder_.transversal(cell);
     if (T.length() <= 0) {
       warnings_.push_back("cell " + std::to_string(cell) + ": no transversal (too thin)");
-      return out;
+      Cell_lanes none;
+      none.transversal = std::move(T);
+      return none;
     }
-    std::vector<Lane> raw = spaced_lanes(cell, T, out.vertical);
+    // Sub-strips are tried in strips swept once (off the dual graph, e.g. a field with
+    // islands only): there the parts are driven one after the other.
+    const Cell& c = D_.cells[cell];
+    const bool once = c.kind == Cell_kind::strip && c.zeros.size() != 1 && c.zeros.size() != 2;
+    const bool try_split = opt_.sub_strips && once;
+    const Lane_window everywhere;
+    bool vertical = false;
+    std::vector<Lane> raw = spaced_lanes(cell, T, vertical, try_split ? &everywhere : nullptr);
+    std::vector<Lane> parts;
+    Lane_groups groups;
+    std::vector<std::string> split_warnings;
+    const Lane_spacer split_spacer(builder_, opt_.spacing, dist_, free_space_.free_face, split_warnings);
+    if (try_split && !vertical) parts = split_into_sub_strips(cell, T, raw, split_spacer, groups);
+    std::vector<std::string> whole_warnings;
+    const Lane_spacer whole_spacer(builder_, opt_.spacing, dist_, free_space_.free_face, whole_warnings);
+    const Lane_groups one{{0, raw.size()}};
+    Cell_lanes out = finish(cell, T, std::move(raw), one, vertical, whole_spacer, whole_warnings);
+    if (groups.size() >= 2) {
+      // kept only if clearly cheaper to drive (by 6 %: the straight joins of the
+      // estimate miss turns round the boundary, about 5 % of a field's length): the
+      // estimate the split was chosen by sees neither the turns nor where a part's
+      // spacing falls back to the whole's
+      Cell_lanes split = finish(cell, T, std::move(parts), groups, false, split_spacer, split_warnings);
+      if (driving_length(split.lanes) < 0.94 * driving_length(out.lanes)) {
+        out = std::move(split);
+        whole_warnings = std::move(split_warnings);
+      }
+    }
+    if (once && opt_.reorder_runs) offer_nearest_first(out);
+    warnings_.insert(warnings_.end(), whole_warnings.begin(), whole_warnings.end());
+    out.transversal = std::move(T);
+    return out;
+  }
+
+private:
+  using Lane_groups = std::vector<std::pair<std::size_t, std::size_t>>; // ranges of lanes ordered across
+
+  // A cell swept once may be driven run by run, nearest first (run_order.h): offered
+  // as an alternative order where straight joins say it is shorter; the plan keeps it
+  // if the assembled path is.
+  static void offer_nearest_first(Cell_lanes& cl) {
+    if (cl.lanes.empty() || std::any_of(cl.lanes.begin(), cl.lanes.end(), [](const std::vector<Lane>& runs) {
+          return std::any_of(runs.begin(), runs.end(), [](const Lane& r) { return r.closed; });
+        }))
+      return;
+    std::vector<std::vector<Lane>> nearest = nearest_run_order(cl.lanes);
+    cl.nearest_first = std::move(nearest);
+  }
+
+  // The safety net's lanes added, the lanes thinned (each group on its own) and cut
+  // into the runs that keep the clearance.
+  Cell_lanes finish(int cell, const Transversal& T, std::vector<Lane> raw, const Lane_groups& groups, bool vertical,
+                    const Lane_spacer& spacer, std::vector<std::string>& warnings) const {
+    Cell_lanes out;
+    out.vertical = vertical;
+    out.sub_strips = groups.size();
     const std::size_t main_lanes = raw.size();
-    out.extra_transversals = add_lanes_for_missed_parts(D_, cell, builder_, spacer_, out.vertical, dist_,
-                                                        free_space_.free_face, opt_.miss, box_, raw, warnings_);
-    const std::vector<Kept_spans> spans = needed_lane_parts(cell, raw, main_lanes);
+    out.extra_transversals = add_lanes_for_missed_parts(D_, cell, builder_, spacer, vertical, dist_,
+                                                        free_space_.free_face, opt_.miss, box_, raw, warnings);
+    const std::vector<Kept_spans> spans = needed_lane_parts(cell, T, raw, groups, main_lanes);
     double traced = 0, kept_length = 0;
     for (std::size_t k = 0; k < raw.size(); ++k) {
       const Lane& l = raw[k];
@@ -79,21 +148,20 @@ public:
       }
       if (spans[k].size() != 1 || spans[k].front().first != 0 || spans[k].front().second + 1 != l.points.size())
         ++out.partial_lanes;
-      if (!runs.empty()) out.lanes.push_back(std::move(runs));
+      if (!runs.empty()) { out.lanes.push_back(std::move(runs)); out.pass.push_back(int(out.pass.size() % 2)); }
     }
     out.lane_length_kept = traced > 0 ? kept_length / traced : 1;
     return out;
   }
 
-private:
   // Horizontal lanes along the transversal, or vertical ones along the strip's middle
   // leaf (which runs from one boundary arc to the other) where asked or, per strip,
   // where they need clearly fewer lanes: the horizontal lanes' turns follow the
   // boundary, which is cheap.
-  std::vector<Lane> spaced_lanes(int cell, const Transversal& T, bool& vertical) const {
+  std::vector<Lane> spaced_lanes(int cell, const Transversal& T, bool& vertical, const Lane_window* window) const {
     const bool strip = D_.cells[cell].kind == Cell_kind::strip;
     std::vector<Lane> raw;
-    if (!opt_.vertical || !strip) spacer_.space(cell, T, raw);
+    if (!opt_.vertical || !strip) spacer_.space(cell, T, raw, false, window);
     vertical = false;
     if (opt_.horizontal_only || !strip) return raw;
     const Transversal guide = as_guide(A_, builder_.leaf_through(T.at(0.5 * T.length())));
@@ -105,19 +173,47 @@ private:
     return lanes;
   }
 
+  // Sub-strips where they save lane length (sub_strips.h): each part spaced on its own
+  // within its window of Re xi, its lanes cut to it; the parts in driving order, every
+  // other one backwards along the guide, so that each part starts on the side where
+  // the previous one ended. `groups` gets each part's range of lanes (none: no split).
+  std::vector<Lane> split_into_sub_strips(int cell, const Transversal& T, const std::vector<Lane>& whole,
+                                          const Lane_spacer& spacer, Lane_groups& groups) const {
+    groups.clear();
+    if (std::any_of(whole.begin(), whole.end(), [](const Lane& l) { return l.closed || l.abscissa.empty(); }))
+      return {};
+    Sub_strip_options so;
+    so.target = opt_.spacing.target;
+    const std::vector<Lane_window> windows = choose_sub_strips(whole, so);
+    if (windows.size() < 2) return {};
+    std::vector<Lane> out;
+    for (std::size_t j = 0; j < windows.size(); ++j) {
+      std::vector<Lane> spaced, part;
+      spacer.space(cell, T, spaced, false, &windows[j]);
+      for (const Lane& l : spaced) {
+        Lane piece = cut_to_window(A_, l, windows[j]);
+        if (piece.points.size() >= 2 && piece.length() > 0) part.push_back(std::move(piece));
+      }
+      if (j % 2 == 1) std::reverse(part.begin(), part.end());
+      groups.push_back({out.size(), out.size() + part.size()});
+      for (Lane& l : part) out.push_back(std::move(l));
+    }
+    return out;
+  }
+
   // Which parts of each lane are kept: all of it, or (need-based density, open lanes
-  // of the main guide) the parts the neighbours do not cover. Planar domains only for
-  // now: on curved surfaces the routed hop from a lane end inside the cell to a mesh
-  // vertex came within 0.989 of the clearance (shark), where straight planar moves
-  // keep it.
-  std::vector<Kept_spans> needed_lane_parts(int cell, const std::vector<Lane>& raw, std::size_t main_lanes) const {
+  // of the main guide) the parts the neighbours do not cover, each group of lanes
+  // (ordered across) on its own. Planar domains only for now: on curved surfaces the
+  // routed hop from a lane end inside the cell to a mesh vertex came within 0.989 of
+  // the clearance (shark), where straight planar moves keep it.
+  std::vector<Kept_spans> needed_lane_parts(int cell, const Transversal& T, const std::vector<Lane>& raw,
+                                            const Lane_groups& groups,
+                                            std::size_t main_lanes) const {
     std::vector<Kept_spans> spans(raw.size());
     for (std::size_t k = 0; k < raw.size(); ++k)
       if (raw[k].points.size() >= 2) spans[k] = {{0, raw[k].points.size() - 1}};
     const bool open = std::none_of(raw.begin(), raw.begin() + main_lanes, [](const Lane& l) { return l.closed; });
-    if (!opt_.thin || !open || main_lanes < 3) return spans;
-    std::vector<std::vector<Vec3>> pts;
-    for (std::size_t k = 0; k < main_lanes; ++k) pts.push_back(raw[k].points);
+    if (!opt_.thin || !open) return spans;
     std::vector<Vec3> checks;
     for (int pi : D_.cells[cell].pieces) {
       const Vec3 p = D_.pieces[pi].centroid();
@@ -128,8 +224,20 @@ private:
     to.extension = opt_.spacing.delta;
     to.bridge = 4 * opt_.spacing.delta;
     to.miss_distance = 1.05 * opt_.spacing.side_target;
-    const std::vector<Kept_spans> thinned = thin_lanes(pts, checks, to);
-    std::copy(thinned.begin(), thinned.end(), spans.begin());
+    // the outermost lanes of a part whose side is on the boundary have the perimeter
+    // pass beyond them: at distance d - c from a point at distance d >= c
+    const std::function<double(const Vec3&)> pass = [&](const Vec3& p) { return std::max(0.0, dist_(p) - opt_.spacing.clearance); };
+    for (std::size_t j = 0; j < groups.size(); ++j) {
+      const auto [first, last] = groups[j];
+      if (last - first < 3) continue;
+      const bool forward = j % 2 == 0; // every other part runs backwards along the guide
+      to.pass_below = (forward ? T.zero_at_start : T.zero_at_end) < 0 ? pass : nullptr;
+      to.pass_above = (forward ? T.zero_at_end : T.zero_at_start) < 0 ? pass : nullptr;
+      std::vector<std::vector<Vec3>> pts;
+      for (std::size_t k = first; k < last; ++k) pts.push_back(raw[k].points);
+      const std::vector<Kept_spans> thinned = thin_lanes(pts, checks, to);
+      std::copy(thinned.begin(), thinned.end(), spans.begin() + first);
+    }
     return spans;
   }
 

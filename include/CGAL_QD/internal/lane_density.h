@@ -27,6 +27,7 @@
 #include <CGAL_QD/internal/segment_proximity.h>
 
 #include <algorithm>
+#include <functional>
 #include <array>
 #include <cstddef>
 #include <cstdint>
@@ -41,6 +42,9 @@ struct Lane_thinning_options {
   double bridge = 0;        ///< gaps in a lane shorter than this are kept
   double miss_distance = 0; ///< a check point farther than this from every kept part is missed
   int max_repair_rounds = 8;
+  /// Where the first (last) lane runs along the boundary: the distance from a point to
+  /// the perimeter pass, its neighbour below (above) (empty: the lane is kept whole).
+  std::function<double(const Vec3&)> pass_below, pass_above;
 };
 
 /// Index intervals [first, last] of points of one lane that are kept.
@@ -148,26 +152,35 @@ inline std::vector<Kept_spans> thin_lanes(const std::vector<std::vector<Vec3>>& 
   for (std::size_t i = 1; i + 1 < n; ++i) top = std::max(top, level_of(i));
   mark(0);
   mark(n - 1);
-  std::vector<char> processed(n, 0);
-  processed[0] = processed[n - 1] = 1;
-  for (int level = top; level >= 0; --level)
-    for (std::size_t i = 1; i + 1 < n; ++i) {
-      if (level_of(i) != level || lanes[i].size() < 2) continue;
-      const std::vector<Vec3>& L = lanes[i];
-      std::vector<char> needed(L.size(), 0);
-      for (std::size_t k = 0; k < L.size(); ++k) {
-        double below, above;
-        side_distances(L[k], i, below, above);
-        if (!(below + above <= opt.target)) needed[k] = 1;
-        if (k + 1 < L.size() && !needed[k]) {
-          side_distances(0.5 * (L[k] + L[k + 1]), i, below, above);
-          if (!(below + above <= opt.target)) needed[k] = 1;
-        }
-      }
-      kept[i] = spans_from_needed(L, needed, opt.extension, opt.bridge);
-      mark(i);
-      processed[i] = 1;
+  // lane i keeps the points where its neighbours (the perimeter pass standing in for a
+  // missing one) leave a gap above the target
+  auto thin = [&](std::size_t i, const std::function<double(const Vec3&)>& pass_below,
+                  const std::function<double(const Vec3&)>& pass_above) {
+    const std::vector<Vec3>& L = lanes[i];
+    auto gap = [&](const Vec3& p) {
+      double below, above;
+      side_distances(p, i, below, above);
+      if (pass_below) below = std::min(below, pass_below(p));
+      if (pass_above) above = std::min(above, pass_above(p));
+      return below + above;
+    };
+    std::vector<char> needed(L.size(), 0);
+    for (std::size_t k = 0; k < L.size(); ++k) {
+      if (!(gap(L[k]) <= opt.target)) needed[k] = 1;
+      if (k + 1 < L.size() && !needed[k] && !(gap(0.5 * (L[k] + L[k + 1])) <= opt.target)) needed[k] = 1;
     }
+    kept[i] = spans_from_needed(L, needed, opt.extension, opt.bridge);
+    std::fill(seg_kept.begin() + first_seg[i], seg_kept.begin() + first_seg[i + 1], 0); // (the outermost were kept whole)
+    mark(i);
+  };
+  for (int level = top; level >= 0; --level)
+    for (std::size_t i = 1; i + 1 < n; ++i)
+      if (level_of(i) == level && lanes[i].size() >= 2) thin(i, nullptr, nullptr);
+  // the outermost lanes last, against the pass on their outer side: a lane that runs
+  // along the boundary inside the band the pass sweeps is dropped where the next lane
+  // is near enough
+  if (opt.pass_below && lanes[0].size() >= 2) thin(0, opt.pass_below, nullptr);
+  if (opt.pass_above && lanes[n - 1].size() >= 2) thin(n - 1, nullptr, opt.pass_above);
 
   // Coverage check: a check point far from every kept part, but near a dropped part of
   // some lane, gets that lane's part around the nearest point back.

@@ -33,6 +33,12 @@ struct Lane_spacing_rule {
   std::size_t max_lanes = 200000;
 };
 
+/// An interval of Re xi (relative to the guide): spacing within one sub-strip.
+struct Lane_window {
+  double lo = -1e300, hi = 1e300;
+  bool contains(double r) const { return r >= lo && r <= hi; }
+};
+
 class Lane_spacer {
 public:
   /// `dist` and `free_face` (per face of the decomposed mesh, -1 inside an island) tell
@@ -43,9 +49,12 @@ public:
 
   /// Lanes of `cell` across the guide T, in order along it, appended to `raw`.
   /// `vertical`: the lanes are gradient lines of h through the guide (T is then a
-  /// leaf) instead of leaves through it (T a transversal).
-  void space(int cell, const Transversal& T, std::vector<Lane>& raw, bool vertical = false) const {
-    const Guide g{cell, T, vertical};
+  /// leaf) instead of leaves through it (T a transversal). With a `window` only the
+  /// lanes' points whose Re xi lies in it count for the gaps (each lane then carries
+  /// its `abscissa`).
+  void space(int cell, const Transversal& T, std::vector<Lane>& raw, bool vertical = false,
+             const Lane_window* window = nullptr) const {
+    const Guide g{cell, T, vertical, window};
     if (rule_.step > 0) {
       for (double s = 0.5 * rule_.step; s < T.length() && raw.size() < rule_.max_lanes; s += rule_.step)
         raw.push_back(lane_at(g, s));
@@ -63,6 +72,7 @@ private:
     int cell;
     const Transversal& T;
     bool vertical;
+    const Lane_window* window;
   };
 
   // The lane through the guide at arc length s, with the points that keep the
@@ -76,11 +86,48 @@ private:
     // Planar domains only, like the perimeter band of the safety net: on curved surfaces
     // the distance is chordal (on blade.off, a coarse annulus, the lanes so spaced led
     // to a turn that cut inside the clearance).
-    if (!rule_.perimeter_pass || dist_.empty() || !(rule_.clearance > 0)) return lane;
-    lane.clear.resize(lane.points.size());
-    for (std::size_t i = 0; i < lane.points.size(); ++i)
-      lane.clear[i] = free_face_[lane.faces[i]] >= 0 && dist_(lane.points[i]) >= rule_.clearance;
+    if (rule_.perimeter_pass && !dist_.empty() && rule_.clearance > 0) {
+      lane.clear.resize(lane.points.size());
+      for (std::size_t i = 0; i < lane.points.size(); ++i)
+        lane.clear[i] = free_face_[lane.faces[i]] >= 0 && dist_(lane.points[i]) >= rule_.clearance;
+      if (!g.vertical) mark_boundary_sides(lane, sp);
+    }
+    if (g.window && !g.vertical) {
+      lane.abscissa = builder_.abscissa(lane, sp.p);
+      if (!lane.abscissa.empty()) { // (otherwise every point counts: safe, if dense)
+        lane.clear.resize(lane.points.size(), 1);
+        for (std::size_t i = 0; i < lane.points.size(); ++i)
+          lane.clear[i] = lane.clear[i] && g.window->contains(lane.abscissa[i]);
+      }
+    }
     return lane;
+  }
+
+  // Where the perimeter pass is a lane point's neighbour across the lanes, the point
+  // needs no lane on that side: the point at delta (1 - m) from it along the normal
+  // (grad Im xi) lies in the band that the perimeter pass sweeps (within
+  // c + 0.9 delta (1 - m) of the boundary, the safety net's band), so the disks of the
+  // lane and of the pass overlap there. Without this, a field whose sides cross the
+  // leaves at a slant got a last lane all along the side, inside that band (the far
+  // side's leaf is a stub where the guide ends, which no lane comes near).
+  void mark_boundary_sides(Lane& lane, const Surface_point& sp) const {
+    const double reach = 0.5 * rule_.target, band = rule_.clearance + 0.9 * reach;
+    if (!(band + reach < dist_.reach())) return;
+    lane.level = builder_.level_at(sp.face, sp.p);
+    lane.boundary_side.assign(lane.points.size(), 0);
+    bool any = false;
+    for (std::size_t i = 0; i < lane.points.size(); ++i) {
+      if (!lane.clear[i] || !(dist_(lane.points[i]) <= band + reach)) continue;
+      const Vec3 g = builder_.level_gradient(lane.faces[i]);
+      if (!(g.norm() > 0)) continue;
+      const Vec3 n = reach * g / g.norm();
+      signed char side = 0;
+      if (dist_(lane.points[i] + n) <= band) side |= 1;
+      if (dist_(lane.points[i] - n) <= band) side |= 2;
+      lane.boundary_side[i] = side;
+      any = any || side != 0;
+    }
+    if (!any) lane.boundary_side.clear();
   }
 
   // A side that is a critical leaf is covered from the neighbouring cell too: the first

@@ -42,6 +42,16 @@ struct Lane {
   /// points need the neighbouring lanes (the perimeter pass sweeps the band inside the
   /// clearance); empty: every point counts.
   std::vector<char> clear;
+  /// Re xi along the lane, 0 where it crosses its guide (sub-strip spacing only; empty
+  /// otherwise): Re xi is constant along the guide, so the values of one guide's lanes
+  /// agree and a window of them cuts every lane along the same vertical leaf.
+  std::vector<double> abscissa;
+  /// Horizontal lanes of the spacing search on planar domains: the lane's level of
+  /// Im xi, and per point the sides (bit 1: increasing Im xi, bit 2: decreasing) on
+  /// which the perimeter pass, not a lane, is the point's neighbour. Empty: no such
+  /// points.
+  double level = 0;
+  std::vector<signed char> boundary_side;
   double length() const {
     double l = 0;
     for (std::size_t i = 1; i < points.size(); ++i) l += (points[i] - points[i - 1]).norm();
@@ -81,10 +91,15 @@ public:
     return std::sqrt(best);
   }
   /// Largest distance from the points (and segment midpoints) of a to this lane; only
-  /// a's points that keep the clearance count when `a.clear` says which do.
-  double farthest(const Lane& a) const {
+  /// a's points that keep the clearance count when `a.clear` says which do, and not
+  /// those whose neighbour towards this lane (on the side `toward` of increasing, +1,
+  /// or decreasing, -1, Im xi) is the perimeter pass.
+  double farthest(const Lane& a, int toward = 0) const {
     if (segs_.empty() || a.points.empty()) return cap_;
-    auto counts = [&](std::size_t i) { return a.clear.empty() || a.clear[i]; };
+    const bool sides = toward != 0 && a.boundary_side.size() == a.points.size();
+    auto counts = [&](std::size_t i) {
+      return (a.clear.empty() || a.clear[i]) && !(sides && (a.boundary_side[i] & (toward > 0 ? 1 : 2)));
+    };
     double worst = 0;
     for (std::size_t i = 0; i < a.points.size(); ++i) {
       if (!counts(i)) continue;
@@ -105,7 +120,8 @@ private:
 /// The gap between two lanes: the largest distance from a point of either to the
 /// other, capped at `cap`. `db` and `da` are the lanes' distances (same cap).
 inline double lane_gap(const Lane& a, const Lane_distance& da, const Lane& b, const Lane_distance& db) {
-  return std::max(db.farthest(a), da.farthest(b));
+  const int a_to_b = b.level > a.level ? 1 : b.level < a.level ? -1 : 0;
+  return std::max(db.farthest(a, a_to_b), da.farthest(b, -a_to_b));
 }
 
 /// Gradient line of h across one cell: the polyline, the face of each segment, and
@@ -136,6 +152,36 @@ public:
   }
 
   const Mesh_arrays& arrays() const { return A_; }
+
+  /// Re xi along an open lane (a leaf), 0 at the point nearest to `origin`; empty when
+  /// the lane crosses a cut of the coordinates (where xi may change sign, so values on
+  /// different lanes need not agree) or is not monotone in Re xi.
+  std::vector<double> abscissa(const Lane& lane, const Vec3& origin) const {
+    const std::size_t n = lane.points.size();
+    if (n < 2 || lane.closed) return {};
+    std::vector<double> r(n, 0.0);
+    double forward = 0, backward = 0;
+    for (std::size_t i = 0; i + 1 < n; ++i) {
+      const int f = lane.faces[i], g = lane.faces[i + 1];
+      if (f < 0 || g < 0 || (f != g && cut_between(f, g))) return {};
+      const Vec3 grad = 0.5 * (A_.gradient(f, r_face(f)) + A_.gradient(g, r_face(g)));
+      const double d = grad.dot(lane.points[i + 1] - lane.points[i]);
+      r[i + 1] = r[i] + d;
+      (d < 0 ? backward : forward) += std::abs(d);
+    }
+    if (std::min(forward, backward) > 1e-3 * (forward + backward)) return {};
+    std::size_t best = 0;
+    double best_d2 = 1e300, best_t = 0;
+    for (std::size_t i = 0; i + 1 < n; ++i) {
+      const Vec3 e = lane.points[i + 1] - lane.points[i];
+      const double t = e.squaredNorm() > 0 ? std::clamp(e.dot(origin - lane.points[i]) / e.squaredNorm(), 0.0, 1.0) : 0;
+      const double d2 = (lane.points[i] + t * e - origin).squaredNorm();
+      if (d2 < best_d2) { best_d2 = d2; best = i; best_t = t; }
+    }
+    const double r0 = r[best] + best_t * (r[best + 1] - r[best]);
+    for (double& x : r) x -= r0;
+    return r;
+  }
 
   /// The leaf through p (in face f), traced both ways.
   Lane leaf_through(const Surface_point& sp) const {
@@ -216,6 +262,24 @@ public:
   }
 
 private:
+  std::array<double, 3> r_face(int f) const { return {N_.r_at(f, 0), N_.r_at(f, 1), N_.r_at(f, 2)}; }
+
+public:
+  /// Im xi at p in face f, and its gradient there.
+  double level_at(int f, const Vec3& p) const { return h_at_point(A_, N_, f, p); }
+  Vec3 level_gradient(int f) const { return A_.gradient(f, N_.h_face(f)); }
+
+private:
+
+  /// Whether faces f and g meet across a cut of the coordinates: a shared vertex has
+  /// different wedges in them.
+  bool cut_between(int f, int g) const {
+    for (int a = 0; a < 3; ++a)
+      for (int b = 0; b < 3; ++b)
+        if (A_.corner[f][a] == A_.corner[g][b] && N_.wedge[f][a] != N_.wedge[g][b]) return true;
+    return false;
+  }
+
   /// Which zero owns the chord of face f nearest to level L.
   int chord_zero(int f, double L) const {
     int best = -1;

@@ -38,10 +38,10 @@ struct Cell_visit {
 };
 
 /// The visits along the Euler tours of the doubled dual graph (a strip's first
-/// crossing takes its even lanes, the second its odd ones, ordered from the zero the
-/// tour comes from), then the cells off the graph, each swept once. The tour steps go
-/// to `tour`.
-inline std::vector<Cell_visit> cell_visits(const Cell_decomposition& D, const std::vector<std::size_t>& lane_count,
+/// crossing takes the lanes of its pass 0, the second those of pass 1, ordered from the
+/// zero the tour comes from), then the cells off the graph, each swept once. The tour
+/// steps go to `tour`. `lane_pass[c][k]`: the pass of lane k of cell c.
+inline std::vector<Cell_visit> cell_visits(const Cell_decomposition& D, const std::vector<std::vector<int>>& lane_pass,
                                            const std::vector<Transversal>& transversals, std::vector<Tour_step>& tour) {
   std::vector<Cell_visit> visits;
   std::vector<char> on_graph(D.cells.size(), 0);
@@ -51,8 +51,8 @@ inline std::vector<Cell_visit> cell_visits(const Cell_decomposition& D, const st
       on_graph[st.cell] = 1;
       const bool strip = D.cells[st.cell].kind == Cell_kind::strip;
       Cell_visit v{st.cell, strip ? st.pass : -1, {}};
-      for (int k = 0; k < int(lane_count[st.cell]); ++k)
-        if (strip ? (k % 2 == st.pass) : st.pass == 0) v.lanes.push_back(k);
+      for (int k = 0; k < int(lane_pass[st.cell].size()); ++k)
+        if (strip ? (lane_pass[st.cell][k] == st.pass) : st.pass == 0) v.lanes.push_back(k);
       const Transversal& T = transversals[st.cell];
       const bool reverse = (T.zero_at_end == st.from && T.zero_at_start != st.from) ||
                            (T.zero_at_start == st.to && T.zero_at_end != st.to);
@@ -62,7 +62,7 @@ inline std::vector<Cell_visit> cell_visits(const Cell_decomposition& D, const st
   for (std::size_t ci = 0; ci < D.cells.size(); ++ci) {
     if (on_graph[ci]) continue;
     Cell_visit v{int(ci), -1, {}};
-    for (int k = 0; k < int(lane_count[ci]); ++k) v.lanes.push_back(k);
+    for (int k = 0; k < int(lane_pass[ci].size()); ++k) v.lanes.push_back(k);
     visits.push_back(std::move(v));
   }
   return visits;
