@@ -283,8 +283,8 @@ Coverage_plan plan_coverage_path_with(const Surface_decomposition<TriangleMesh>&
 
   // ---- visits along the Euler tour of the doubled dual graph, then the path; where
   // cells swept once offer their runs nearest first, the path is assembled both ways
-  // and the shorter kept (straight joins, which chose the offer, miss the turns round
-  // the boundary and the islands)
+  // and the shorter kept (straight joins miss the turns round the boundary and the
+  // islands)
   auto assemble = [&](const std::vector<std::vector<std::vector<Lane>>>& L, std::vector<Tour_step>& tour,
                       std::vector<std::string>& warnings, std::vector<int>& visits) {
     std::vector<std::vector<int>> pass = lane_pass;

@@ -45,7 +45,7 @@ struct Cell_lanes {
   std::vector<int> pass;
   std::size_t sub_strips = 1;
   /// Cells swept once: the same runs, one per entry, in the order nearest first
-  /// (run_order.h), when straight joins say it is shorter to drive; else empty.
+  /// (run_order.h); else empty. The plan keeps whichever order assembles shorter.
   std::vector<std::vector<Lane>> nearest_first;
   bool vertical = false;
   int extra_transversals = 0;
@@ -109,15 +109,14 @@ private:
   using Lane_groups = std::vector<std::pair<std::size_t, std::size_t>>; // ranges of lanes ordered across
 
   // A cell swept once may be driven run by run, nearest first (run_order.h): offered
-  // as an alternative order where straight joins say it is shorter; the plan keeps it
-  // if the assembled path is.
+  // as an alternative order, which the plan keeps if the assembled path is shorter
+  // (straight joins chose wrongly on a field with islands: ee_field_103 at 1.003).
   static void offer_nearest_first(Cell_lanes& cl) {
     if (cl.lanes.empty() || std::any_of(cl.lanes.begin(), cl.lanes.end(), [](const std::vector<Lane>& runs) {
           return std::any_of(runs.begin(), runs.end(), [](const Lane& r) { return r.closed; });
         }))
       return;
-    std::vector<std::vector<Lane>> nearest = nearest_run_order(cl.lanes);
-    cl.nearest_first = std::move(nearest);
+    cl.nearest_first = nearest_run_order(cl.lanes);
   }
 
   // The safety net's lanes added, the lanes thinned (each group on its own) and cut

@@ -11,8 +11,9 @@
 // back over covered ground to get there (the long diagonal turns of a fanning field).
 // Driving instead from each run's end to the nearest end of a run not yet driven pairs
 // the partial runs with their neighbours, which end where they do. Nearest-neighbour
-// orders can strand a run and fetch it late, so the order kept is the one that is
-// shorter to drive, measured with straight joins.
+// orders can strand a run and fetch it late, so plan_coverage_path assembles the path
+// both ways and keeps the shorter. `driving_length` (straight joins) is the cheaper
+// estimate the sub-strips are judged by.
 
 #include <CGAL_QD/internal/lanes.h>
 
