@@ -161,8 +161,16 @@ void denormalize_measures(CGAL_QD::Coverage_measures& m, const Normalization& n)
   for (double& l : m.robot_lengths) l *= u;
 }
 
-void denormalize_point_coverage(CGAL_QD::Point_coverage& c, const Normalization& n) {
+void denormalize_point_coverage(CGAL_QD::Point_coverage& c, const Normalization& n,
+                                const CGAL_QD::Geographic_projection* projection) {
   c.worst_reachable_gap *= n.unit;
+  for (CGAL_QD::Point_3& p : c.missed) {
+    p = n.to_input(p);
+    if (projection) {
+      const CGAL_QD::Point_2 q = projection->inverse(p.x(), p.y());
+      p = CGAL_QD::Point_3(q.x(), q.y(), 0);
+    }
+  }
 }
 
 void denormalize_path(CGAL_QD::Coverage_path& path, const Normalization& n) {

@@ -87,7 +87,10 @@ void denormalize_report(nlohmann::json& j, const Normalization& n);
 
 /// Measures computed on the normalized domain, back in input units.
 void denormalize_measures(CGAL_QD::Coverage_measures& m, const Normalization& n);
-void denormalize_point_coverage(CGAL_QD::Point_coverage& c, const Normalization& n);
+/// The point check in input units; its missed points also back in lon/lat when
+/// the domain was projected (`projection`), as the path file is written.
+void denormalize_point_coverage(CGAL_QD::Point_coverage& c, const Normalization& n,
+                                const CGAL_QD::Geographic_projection* projection = nullptr);
 
 /// A path computed on the normalized domain, back in input units.
 void denormalize_path(CGAL_QD::Coverage_path& path, const Normalization& n);

@@ -37,7 +37,7 @@ int run_evaluate(const std::string& domain_path, const std::string& path_file, d
   CGAL_QD::Point_coverage pc;
   if (check) {
     pc = CGAL_QD::check_point_coverage(d.mesh, path, n.to_internal(radius));
-    denormalize_point_coverage(pc, n);
+    denormalize_point_coverage(pc, n, d.polygon_projection.get());
     j["point_check"] = CGAL_QD::to_json(pc);
   }
   j["input"] = domain_path;

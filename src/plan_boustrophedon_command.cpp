@@ -80,11 +80,13 @@ int run_plan_boustrophedon(const std::string& domain_path, const Input_options& 
   }
   if (!svg.empty()) {
     t = Clock::now();
-    CGAL_QD::write_path_svg(tmp.svg, mesh, R.path, iradius);
+    CGAL_QD::Plan_svg_options so;
+    if (point_check) so.missed_points = point_check->missed;
+    CGAL_QD::write_path_svg(tmp.svg, mesh, R.path, iradius, so);
     timings["svg"] = seconds_since(t);
   }
   denormalize_measures(m, n);
-  if (point_check) denormalize_point_coverage(*point_check, n);
+  if (point_check) denormalize_point_coverage(*point_check, n, poly.projection ? &*poly.projection : nullptr);
   denormalize_path(R.path, n);
   R.clearance = n.to_input(R.clearance);
   for (auto& c : R.components) {

@@ -95,11 +95,15 @@ int run_plan_qd(const std::string& input, const Input_options& in_opt, const CGA
   const double point_check_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t3).count();
   // the picture is drawn on the normalized domain: the same drawing, only its
   // coordinate system differs by the power of two
-  if (!svg.empty()) CGAL_QD::write_plan_svg(tmp.svg, S, plan, iopt.radius);
+  if (!svg.empty()) {
+    CGAL_QD::Plan_svg_options so;
+    if (point_check) so.missed_points = point_check->missed;
+    CGAL_QD::write_plan_svg(tmp.svg, S, plan, iopt.radius, so);
+  }
   nlohmann::json j = analysis_json(decomposed, S);
   denormalize_report(j, n);
   denormalize_measures(M, n);
-  if (point_check) denormalize_point_coverage(*point_check, n);
+  if (point_check) denormalize_point_coverage(*point_check, n, d.polygon_projection.get());
   denormalize_path(plan.path, n);
 
   if (!out_path.empty()) {

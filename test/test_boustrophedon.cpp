@@ -302,8 +302,10 @@ void check_issue_domain(const std::string& name) {
   std::string where;  // the first few, to find them on the picture
   for (std::size_t i = 0; i < pc.missed.size() && i < 8; ++i)
     where += " (" + std::to_string(pc.missed[i].x()) + ", " + std::to_string(pc.missed[i].y()) + ")";
-  // sample_2.dat still misses a few (26 of 30927 in `cgal_qd plan --check`, in
-  // pockets behind narrow necks): at most 0.1 % of the reachable points there
+  // sample_2.dat still misses a few (8 of 30927 in `cgal_qd plan --check`, 26 before
+  // the headland followed the true erosion round sharp corners; 7 of the 8 lie in
+  // a sliver between the headland and a lane that a bump of the boundary clips):
+  // at most 0.1 % of the reachable points there
   const double reachable = double(pc.points - pc.unreachable);
   if (name == "sample_2")
     EXPECT_LE(double(pc.uncovered_reachable), 1e-3 * reachable) << name << ": worst gap " << pc.worst_reachable_gap;
@@ -335,6 +337,36 @@ TEST(BoustrophedonIssue12, ThreeHoleDonut) { check_issue_domain("donut"); }
 TEST(BoustrophedonIssue12, FourHoleDomain) { check_issue_domain("four_hole"); }
 TEST(BoustrophedonIssue12, EeField) { check_issue_domain("ee_field"); }
 TEST(BoustrophedonIssue12, NlField) { check_issue_domain("nl_field"); }
+
+// A thin hole whose tip points into the field (a 5.7° wedge): the mitred offset's
+// corner lies twenty clearances beyond the tip, so a headland on it never came near
+// the tip; on the true erosion it rounds the tip at the clearance.
+TEST(Boustrophedon, HeadlandRoundsTheTipOfAThinHole) {
+  const Ring outer = {Point_2(0, 0), Point_2(20, 0), Point_2(20, 20), Point_2(0, 20)};
+  const Ring hole = {Point_2(4, 9.5), Point_2(14, 10), Point_2(4, 10.5)};
+  const double d = 1;
+  Boustrophedon_options opt;
+  opt.sweep_angle_deg = 90; // lanes across the wedge
+  const Boustrophedon_result R = boustrophedon_coverage(outer, {hole}, d, opt);
+  const Point_2 front(15, 10); // the tip (14, 10) plus the clearance along the wedge's axis
+  std::vector<CGAL::Segment_2<Kernel>> edges;
+  for (const Ring* r : {&outer, &hole})
+    for (std::size_t i = 0; i < r->size(); ++i) edges.emplace_back((*r)[i], (*r)[(i + 1) % r->size()]);
+  double headland_to_front = 1e300, nearest_boundary = 1e300;
+  for (std::size_t i = 0; i < R.path.size(); ++i) {
+    const Point_2 p(R.path.points[i].x(), R.path.points[i].y());
+    for (const auto& e : edges) nearest_boundary = std::min(nearest_boundary, std::sqrt(CGAL::squared_distance(p, e)));
+    if (i + 1 < R.path.size() && R.path.tags[i] == Path_tag::perimeter) {
+      const CGAL::Segment_2<Kernel> s(p, Point_2(R.path.points[i + 1].x(), R.path.points[i + 1].y()));
+      headland_to_front = std::min(headland_to_front, std::sqrt(CGAL::squared_distance(front, s)));
+    }
+  }
+  // round the tip at the clearance (the mitred loop passed 1.05 away from `front`)
+  EXPECT_LE(headland_to_front, 0.02 * d);
+  EXPECT_GE(nearest_boundary, d * (1 - 1e-9)); // and never inside the clearance
+  const Surface_mesh dom = mesh_of(outer, {hole});
+  EXPECT_EQ(check_point_coverage(dom, R.path, d).uncovered_reachable, 0u);
+}
 
 // Two rooms joined by a corridor narrower than twice the clearance: the free space
 // is in two parts, the path covers both and crosses the corridor by a passage.

@@ -527,7 +527,8 @@ private:
   // ------------------------------------------------------------ components
   /// The parts of the free space at the clearance: CGAL's mitred inward offset of
   /// the domain at c, one polygon with holes a part (mitred, so inside the eroded
-  /// domain). Their rings are the headland loops.
+  /// domain). Their rings, pulled out onto the true erosion where the mitre cuts
+  /// corners, are the headland loops.
   void build_components() {
     using Polygon = CGAL::Polygon_2<Kernel>;
     // a hair more than c, so that rounding cannot put the loop inside the clearance
@@ -538,7 +539,7 @@ private:
         const Vec3d v{CGAL::to_double(it->x()), CGAL::to_double(it->y()), 0};
         if (!(c > 0) || point_clear(v)) l.push_back(v);
       }
-      return l;
+      return c > 0 ? g_.headland_loop(l, c) : l;
     };
     if (!(c > 0)) {  // no clearance: the domain itself, one part
       Component k;

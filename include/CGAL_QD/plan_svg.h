@@ -55,6 +55,9 @@ struct Plan_svg_options {
   bool cells = false;         ///< tint the surface by cell (always on for the decomposition picture)
   bool critical_graph = true; ///< the critical trajectories, which bound the cells
   bool legend = true;         ///< a legend below the picture
+  /// Points to mark with a red cross, e.g. `Point_coverage::missed` (planar pictures),
+  /// so that a reader sees where the path leaves reachable points uncovered.
+  std::vector<Point_3> missed_points;
 };
 
 namespace internal {
@@ -158,6 +161,7 @@ inline std::string svg_shade(const std::string& hex, double f) {
 
 constexpr const char* svg_domain_fill = "#e3e3e3";
 constexpr const char* svg_swath_fill = "#cfe3f3";
+constexpr const char* svg_missed_colour = "#ff0000";
 
 /// A legend entry: a stroke, or a patch / dot of colour `colour`.
 struct Svg_legend_entry {
@@ -235,6 +239,11 @@ inline void write_surface_svg(std::ostream& os, const Svg_content& c, const Plan
       legend.push_back({Svg_legend_entry::patch, 0, svg_swath_fill, r});
       legend.push_back({Svg_legend_entry::patch, 0, svg_domain_fill, "not swept"});
     }
+    if (view.flat && !opt.missed_points.empty()) {
+      char r[64];
+      std::snprintf(r, sizeof r, "missed points (%zu)", opt.missed_points.size());
+      legend.push_back({Svg_legend_entry::dot, 0, svg_missed_colour, r});
+    }
   }
   Svg_writer svg(os);
   const double margin = 10;
@@ -288,6 +297,7 @@ inline void write_surface_svg(std::ostream& os, const Svg_content& c, const Plan
       }
     svg.polygon_with_holes(rings, "none", "black", 1.5);
     for (const Zero& z : zeros) draw_zero(z);
+    for (const Point_3& q : opt.missed_points) svg.circle(view(q), 2.5, svg_missed_colour, "black", 0.5);
   } else {
     // ---- a curved surface: faces (or cell pieces) and segments, back to front
     Vec3 eye = Vec3::Zero();

@@ -15,13 +15,22 @@
 
 namespace CGAL_QD {
 
-/// \brief The vertex and centroid check as a JSON object.
+/// The stored missed points (the first 1000) as [x, y, z] triples.
+inline nlohmann::json missed_points_json(const Point_coverage& c) {
+  nlohmann::json a = nlohmann::json::array();
+  for (const Point_3& p : c.missed) a.push_back({p.x(), p.y(), p.z()});
+  return a;
+}
+
+/// \brief The vertex and centroid check as a JSON object; `missed_points` lists
+/// where the first 1000 missed points are.
 inline nlohmann::json to_json(const Point_coverage& c) {
   return {{"points", c.points},
           {"covered", c.covered},
           {"unreachable", c.unreachable},
           {"missed", c.uncovered_reachable},
-          {"worst_reachable_gap", c.worst_reachable_gap}};
+          {"worst_reachable_gap", c.worst_reachable_gap},
+          {"missed_points", missed_points_json(c)}};
 }
 
 /// \brief The measures as a JSON object. Rates are fractions in [0, 1] (not

@@ -19,7 +19,9 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <limits>
+#include <numeric>
 #include <memory>
 #include <queue>
 #include <utility>
@@ -93,6 +95,7 @@ public:
     box_ = box;
     ext_ = std::max(box[3] - box[0], box[4] - box[1]);
     cell_ = std::max({2 * reach, ext_ / 512});
+    reach_ = reach;
     grid_ = Segment_grid(edges_, cell_, reach + 1e-9 * ext_, box);
   }
 
@@ -190,7 +193,131 @@ public:
   }
   bool point_clear(const Vec3d& p, double c) const { return inside(p) && segment_clear(p, p, c); }
 
+  /// The boundary point nearest p (through the grid within `reach` of p, over all
+  /// edges beyond).
+  Vec3d nearest_boundary_point(const Vec3d& p) const {
+    grid_.candidates(Seg3d{p, p}, 0.0, cand_);
+    Vec3d out = p;
+    const double best = nearest_on(cand_, p, out);
+    if (best <= reach_ * reach_) return out;
+    all_.resize(edges_.size());
+    std::iota(all_.begin(), all_.end(), 0u);
+    nearest_on(all_, p, out);
+    return out;
+  }
+
+  /// A closed loop of the mitred inward offset at c, pulled out onto the boundary
+  /// of the true erosion (the points at distance c from the boundary).
+  ///
+  /// The mitred offset lies inside the eroded domain, but at a sharp reflex corner
+  /// of the domain (the tip of a thin hole, a notch, the mouth of a neck) its
+  /// corner sticks out far beyond the disk of radius c round that corner, so a
+  /// headland on it never reaches the domain round the tip. Each point s of the
+  /// loop farther than c from the boundary moves straight toward its nearest
+  /// boundary point until it is c away: the distance is 1-Lipschitz, so every
+  /// point of that move keeps the clearance. The loop is bisected (along the
+  /// offset edge) wherever the chord between two moved points would cut into the
+  /// clearance or pass more than 0.2 % of c from the true boundary (a cusp between
+  /// two corner disks). Where 16 halvings do not do, the moves jump from one
+  /// corner's disk to another's: a chord that keeps the clearance is bent out
+  /// into the pocket by moving its own midpoints; one that does not goes back to
+  /// the offset edge and out again along the two moves, which keep the clearance.
+  std::vector<Vec3d> headland_loop(const std::vector<Vec3d>& loop, double c) const {
+    const std::size_t n = loop.size();
+    if (n < 3 || !(c > 0)) return loop;
+    const double level = c * (1 + 1e-3); // a hair out, so that short chords of a corner's arc keep c
+    auto moved = [&](const Vec3d& s) {
+      const Vec3d v = nearest_boundary_point(s);
+      const Vec3d d = sub3(s, v);
+      const double len = norm3(d);
+      if (!(len > level)) return s;
+      const Vec3d m = {v[0] + d[0] * level / len, v[1] + d[1] * level / len, 0};
+      return segment_clear(s, m, c) ? m : s; // the nearest edge may lie beyond the grid's reach
+    };
+    auto far_from_boundary = [&](const Vec3d& p) {
+      return norm3(sub3(p, nearest_boundary_point(p))) > 1.002 * c;
+    };
+    std::vector<Vec3d> out;
+    auto emit = [&](const Vec3d& x) {
+      if (out.empty() || norm3(sub3(x, out.back())) > 1e-9 * c) out.push_back(x);
+    };
+    // a chord that keeps the clearance but spans a pocket of the erosion (where the
+    // moves jump from one corner's disk to another's): bent out by moving its own
+    // midpoints onto the level c (out along their nearest boundary point's ray when
+    // a chord of a corner's arc cuts into the clearance); all or nothing
+    auto onto_level = [&](const Vec3d& x) {
+      const Vec3d v = nearest_boundary_point(x);
+      const Vec3d d = sub3(x, v);
+      const double len = norm3(d);
+      if (!(len > 0)) return x;
+      const Vec3d y = {v[0] + d[0] * level / len, v[1] + d[1] * level / len, 0};
+      return (len > level ? segment_clear(x, y, c) : point_clear(y, c)) ? y : x;
+    };
+    std::vector<Vec3d> bent;
+    std::function<bool(const Vec3d&, const Vec3d&, int)> bend = [&](const Vec3d& a, const Vec3d& b, int depth) {
+      const Vec3d mid{0.5 * (a[0] + b[0]), 0.5 * (a[1] + b[1]), 0};
+      const bool clear = segment_clear(a, b, c);
+      if (clear && !far_from_boundary(mid)) { bent.push_back(b); return true; }
+      const Vec3d m = onto_level(mid);
+      if (depth == 16 || m == mid) {
+        if (clear) bent.push_back(b);
+        return clear;
+      }
+      return bend(a, m, depth + 1) && bend(m, b, depth + 1);
+    };
+    auto pocket = [&](const Vec3d& a, const Vec3d& b) {
+      bent.clear();
+      if (bend(a, b, 0))
+        for (const Vec3d& x : bent) emit(x);
+      else
+        emit(b);
+    };
+    // the points strictly after t0 up to t1 of edge pq, a and b their moved images
+    std::function<void(const Vec3d&, const Vec3d&, double, double, const Vec3d&, const Vec3d&, int)> refine =
+        [&](const Vec3d& p, const Vec3d& q, double t0, double t1, const Vec3d& a, const Vec3d& b, int depth) {
+          const Vec3d mid{0.5 * (a[0] + b[0]), 0.5 * (a[1] + b[1]), 0};
+          const bool clear = segment_clear(a, b, c);
+          if (clear && !far_from_boundary(mid)) { emit(b); return; }
+          if (depth < 16) {
+            const double tm = 0.5 * (t0 + t1);
+            const Vec3d m = moved(lerp3(p, q, tm));
+            refine(p, q, t0, tm, a, m, depth + 1);
+            refine(p, q, tm, t1, m, b, depth + 1);
+          } else if (clear)
+            pocket(a, b);
+          else { // back along the move, along the offset edge, out again
+            emit(lerp3(p, q, t0));
+            emit(lerp3(p, q, t1));
+            emit(b);
+          }
+        };
+    std::vector<Vec3d> image(n);
+    for (std::size_t i = 0; i < n; ++i) image[i] = moved(loop[i]);
+    for (std::size_t i = 0; i < n; ++i) {
+      const std::size_t j = (i + 1) % n;
+      refine(loop[i], loop[j], 0, 1, image[i], image[j], 0);
+    }
+    // the last point is the first again: a loop lists each vertex once
+    std::rotate(out.rbegin(), out.rbegin() + 1, out.rend());
+    return out;
+  }
+
 private:
+  /// The squared distance from p to the nearest of the edges `ids`, and that point.
+  double nearest_on(const std::vector<std::uint32_t>& ids, const Vec3d& p, Vec3d& out) const {
+    double best = std::numeric_limits<double>::infinity();
+    for (std::uint32_t id : ids) {
+      const Seg3d& e = edges_[id];
+      const Vec3d d = sub3(e.b, e.a);
+      const double dd = dot3(d, d);
+      const double t = dd > 0 ? std::clamp(dot3(sub3(p, e.a), d) / dd, 0.0, 1.0) : 0.0;
+      const Vec3d q = lerp3(e.a, e.b, t);
+      const double d2 = dot3(sub3(p, q), sub3(p, q));
+      if (d2 < best) { best = d2; out = q; }
+    }
+    return best;
+  }
+
   static bool segments_cross_2(const Seg3d& s, const Seg3d& e) {
     auto orient = [](const Vec3d& a, const Vec3d& b, const Vec3d& c) {
       const double v = (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]);
@@ -205,8 +332,9 @@ private:
   std::vector<Seg3d> edges_;
   Segment_grid grid_;
   std::array<double, 6> box_{};
-  double ext_ = 1, cell_ = 1;
+  double ext_ = 1, cell_ = 1, reach_ = 0;
   mutable std::vector<std::uint32_t> cand_;
+  mutable std::vector<std::uint32_t> all_;   // every edge, for a nearest point beyond the reach
   mutable std::vector<std::uint32_t> seen_;  // stamp_ where an edge was tested for the current segment
   mutable std::uint32_t stamp_ = 0;
 };
