@@ -122,6 +122,7 @@ int run_plan_boustrophedon(const std::string& domain_path, const Input_options& 
   j["trapezoids"] = R.trapezoid_count;
   j["lanes"] = R.lane_count;
   j["unreachable_lanes"] = R.unreachable_lanes;
+  j["pockets"] = R.pocket_count;
   j["visit_order"] = R.visit_order;
   // the moves into the cells: routed, as straight lines, and a bound no order beats
   j["cell_order"] = {{"method", "tour"},
@@ -173,7 +174,8 @@ int run_plan_boustrophedon(const std::string& domain_path, const Input_options& 
 
   std::cout << "boustrophedon: sweep angle " << R.sweep_angle_deg << " deg"
             << (bcd.sweep_angle_deg ? "" : " (best of " + std::to_string(R.sweep_candidates.size()) + ")") << ", "
-            << R.bcd_cell_count << " cells (" << R.trapezoid_count << " trapezoids), " << R.lane_count << " lanes, "
+            << R.bcd_cell_count << " cells (" << R.trapezoid_count << " trapezoids), " << R.lane_count << " lanes"
+            << (R.pocket_count ? " (" + std::to_string(R.pocket_count) + " missed pockets)" : std::string()) << ", "
             << R.components.size() << " parts of the free space, " << R.passages.size() << " narrow passages, "
             << R.path.size() << " path points\n";
   // as the QD command: the first three on stderr, all of them in the report

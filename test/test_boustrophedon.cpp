@@ -302,15 +302,11 @@ void check_issue_domain(const std::string& name) {
   std::string where;  // the first few, to find them on the picture
   for (std::size_t i = 0; i < pc.missed.size() && i < 8; ++i)
     where += " (" + std::to_string(pc.missed[i].x()) + ", " + std::to_string(pc.missed[i].y()) + ")";
-  // sample_2.dat still misses a few (8 of 30927 in `cgal_qd plan --check`, 26 before
-  // the headland followed the true erosion round sharp corners; 7 of the 8 lie in
-  // a sliver between the headland and a lane that a bump of the boundary clips):
-  // at most 0.1 % of the reachable points there
-  const double reachable = double(pc.points - pc.unreachable);
-  if (name == "sample_2")
-    EXPECT_LE(double(pc.uncovered_reachable), 1e-3 * reachable) << name << ": worst gap " << pc.worst_reachable_gap;
-  else
-    EXPECT_EQ(pc.uncovered_reachable, 0u) << name << ": worst gap " << pc.worst_reachable_gap << ", at" << where;
+  // sample_2.dat missed 26 of 30927 points in `cgal_qd plan --check` before the
+  // headland followed the true erosion round sharp corners, and 7 after, in a
+  // sliver between the headland and a lane that a bump of the boundary clips; the
+  // safety net drives such pockets at the end
+  EXPECT_EQ(pc.uncovered_reachable, 0u) << name << ": worst gap " << pc.worst_reachable_gap << ", at" << where;
   // by area: sample_2.dat has 3 % of its area in tips narrower than 2δ that no tool
   // disk reaches (the points there are counted unreachable above)
   EXPECT_GE(m.coverage_rate, name == "sample_2" ? 0.975 : 0.995) << name;

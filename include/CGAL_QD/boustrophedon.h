@@ -98,6 +98,8 @@
 #include <tuple>
 #include <string>
 #include <utility>
+#include <functional>
+#include <numeric>
 #include <vector>
 
 namespace CGAL_QD {
@@ -195,6 +197,9 @@ struct Boustrophedon_result {
   std::vector<std::size_t> visit_order;
   Coverage_path path;                    ///< z = 0, in the input coordinates
   std::size_t lane_count = 0;            ///< lane pieces (and headland loops) on the path
+  /// Pockets that neither the lanes nor the headland swept (slivers where a bump
+  /// of the boundary clips a lane), driven at the end of the path.
+  std::size_t pocket_count = 0;
   /// Lane pieces and loops that no move reaches, not even a narrow passage (only
   /// where the domain itself is disconnected by rounding); they are not on the path.
   std::size_t unreachable_lanes = 0;
@@ -620,6 +625,123 @@ private:
     return order;
   }
 
+  /// The safety net. The headland sweeps up to c + δ from the boundary and the
+  /// lattice lanes the rest, but where a bump of the boundary clips a lattice lane
+  /// while the lane beside it runs on farther than c + 2δ from the boundary, a
+  /// sliver between the two sweeps is left. Points of the band c … c + 3δ from the
+  /// boundary (where lanes end) that keep the clearance and lie farther than δ from
+  /// the path are gathered into pockets (within 0.75 δ of each other); each pocket
+  /// is driven as a chain through its points along its main axis, nearest first,
+  /// after the rest of the path.
+  void cover_missed_pockets(Boustrophedon_result& R) {
+    if (R.path.points.size() < 2) return;
+    std::vector<Seg3d> segs;
+    for (std::size_t i = 0; i + 1 < R.path.points.size(); ++i) {
+      const Point_3& a = R.path.points[i];
+      const Point_3& b = R.path.points[i + 1];
+      segs.push_back({Vec3d{a.x(), a.y(), 0}, Vec3d{b.x(), b.y(), 0}});
+    }
+    const double reach = delta_ * (1 + 5e-3);
+    const Segment_grid near_path(segs, std::max(2 * reach, g_.extent() / 4096), reach, g_.box());
+    auto covered = [&](const Vec3d& q) {
+      bool hit = false;
+      near_path.for_each_candidate(q, [&](std::uint32_t id) {
+        if (!hit && sq_dist_point_segment(q, segs[id]) <= reach * reach) hit = true;
+      });
+      return hit;
+    };
+    // the band, sampled every δ/3 along each edge and δ/4 across it
+    std::vector<Vec3d> missed;
+    const double step = delta_ / 3;
+    for (const Seg3d& e : g_.edges()) {
+      const Vec3d d = sub3(e.b, e.a);
+      const double len = norm3(d);
+      if (!(len > 0)) continue;
+      const Vec3d n{-d[1] / len, d[0] / len, 0};
+      const std::size_t m = std::min<std::size_t>(1u << 16, std::size_t(std::ceil(len / step)));
+      for (std::size_t i = 0; i <= m; ++i)
+        for (int j = 0; j <= 8; ++j)
+          for (const double side : {-1.0, 1.0}) {
+            const double o = side * (clearance_ + delta_ * (1 + 0.25 * j));
+            const Vec3d q = lerp3(e.a, e.b, double(i) / double(m));
+            const Vec3d p{q[0] + o * n[0], q[1] + o * n[1], 0};
+            if (!covered(p) && point_clear(p)) missed.push_back(p);
+          }
+    }
+    if (missed.empty()) return;
+    // pockets: points within 0.75 δ of each other (union-find over a hash grid)
+    const double link = 0.75 * delta_;
+    std::vector<std::size_t> parent(missed.size());
+    std::iota(parent.begin(), parent.end(), 0);
+    std::function<std::size_t(std::size_t)> find = [&](std::size_t i) {
+      return parent[i] == i ? i : parent[i] = find(parent[i]);
+    };
+    std::map<std::pair<std::int64_t, std::int64_t>, std::vector<std::size_t>> cells;
+    auto key = [&](const Vec3d& p) {
+      return std::make_pair(std::int64_t(std::floor(p[0] / link)), std::int64_t(std::floor(p[1] / link)));
+    };
+    for (std::size_t i = 0; i < missed.size(); ++i) cells[key(missed[i])].push_back(i);
+    for (std::size_t i = 0; i < missed.size(); ++i) {
+      const auto [kx, ky] = key(missed[i]);
+      for (std::int64_t dx = -1; dx <= 1; ++dx)
+        for (std::int64_t dy = -1; dy <= 1; ++dy) {
+          const auto it = cells.find({kx + dx, ky + dy});
+          if (it == cells.end()) continue;
+          for (std::size_t j : it->second)
+            if (norm3(sub3(missed[i], missed[j])) <= link) parent[find(i)] = find(j);
+        }
+    }
+    std::map<std::size_t, std::vector<Vec3d>> by_root;
+    for (std::size_t i = 0; i < missed.size(); ++i) by_root[find(i)].push_back(missed[i]);
+    // each pocket a chain along its main axis, a point kept where the chain so far
+    // is farther than δ/2 from it
+    std::vector<std::vector<Vec3d>> chains;
+    for (auto& [root, pts] : by_root) {
+      double mx = 0, my = 0;
+      for (const Vec3d& p : pts) { mx += p[0]; my += p[1]; }
+      mx /= double(pts.size());
+      my /= double(pts.size());
+      double sxx = 0, sxy = 0, syy = 0;
+      for (const Vec3d& p : pts) {
+        sxx += (p[0] - mx) * (p[0] - mx);
+        sxy += (p[0] - mx) * (p[1] - my);
+        syy += (p[1] - my) * (p[1] - my);
+      }
+      const double th = 0.5 * std::atan2(2 * sxy, sxx - syy);
+      const double ux = std::cos(th), uy = std::sin(th);
+      std::sort(pts.begin(), pts.end(), [&](const Vec3d& a, const Vec3d& b) {
+        return a[0] * ux + a[1] * uy < b[0] * ux + b[1] * uy;
+      });
+      std::vector<Vec3d> chain;
+      for (const Vec3d& p : pts)
+        if (chain.empty() || norm3(sub3(p, chain.back())) > 0.5 * delta_) chain.push_back(p);
+      chains.push_back(std::move(chain));
+    }
+    std::vector<char> driven(chains.size(), 0);
+    for (std::size_t it = 0; it < chains.size(); ++it) {
+      std::size_t best = chains.size();
+      bool reversed = false;
+      double bd = std::numeric_limits<double>::infinity();
+      for (std::size_t c = 0; c < chains.size(); ++c) {
+        if (driven[c]) continue;
+        const double d0 = norm3(sub3(chains[c].front(), cur_)), d1 = norm3(sub3(chains[c].back(), cur_));
+        if (std::min(d0, d1) < bd) { bd = std::min(d0, d1); best = c; reversed = d1 < d0; }
+      }
+      driven[best] = 1;
+      std::vector<Vec3d>& chain = chains[best];
+      if (reversed) std::reverse(chain.begin(), chain.end());
+      current_ = component_of(chain.front());
+      if (move_to(chain.front(), Path_tag::transfer, Path_tag::transfer, R) == Move::none) {
+        ++R.unreachable_lanes;
+        continue;
+      }
+      for (std::size_t j = 1; j < chain.size(); ++j)
+        if (move_to(chain[j], Path_tag::lane, Path_tag::lane, R) == Move::none) break;
+      ++R.lane_count;
+      ++R.pocket_count;
+    }
+  }
+
   enum class Move { direct, passage, none };
 
   /// Drives from the robot's position to p, in part `current_`: keeping the
@@ -916,6 +1038,7 @@ private:
       if (perimeter_) plan_perimeter(k, 0, tour ? 1 : comps_[k].loops.size(), R);
       plan_lanes(k, order, all, R);
     }
+    if (perimeter_) cover_missed_pockets(R);
     // what the user must know: moves below the clearance, and anything left out
     if (!R.passages.empty()) {
       double len = 0, below = 0, kept = clearance_;
