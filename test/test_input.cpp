@@ -233,6 +233,27 @@ TEST(BadInput, AbsurdHeaderCountsAreRefusedAtOnce) {
   EXPECT_NE(expect_refused(write_temp("bigface.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n1000000000 0 1 2\n"))
                 .find("a face claims 1000000000 vertices"),
             std::string::npos);
+  // Found by fuzz_mesh (session 8): CGAL sizes a PLY list by the count it reads, so a
+  // list count of 3e9 in a few bytes allocated gigabytes; and it read on without an
+  // end_header line.
+  const std::string ply_head = "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+                               "property float z\nelement face 1\nproperty list uint int vertex_indices\nend_header\n";
+  EXPECT_NE(expect_refused(write_temp("list.ply", ply_head + "0 0 0\n1 0 0\n0 1 0\n3000000000 0 1 2\n"))
+                .find("claims 3000000000 items"),
+            std::string::npos);
+  std::string ply_bin = "ply\nformat binary_little_endian 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+                    "property float z\nelement face 1\nproperty list uint int vertex_indices\nend_header\n";
+  ply_bin += std::string(36, '\0');              // three vertices at the origin
+  ply_bin += std::string("\x00\x5e\xd0\xb2", 4); // 3 000 000 000, little-endian
+  ply_bin += std::string(12, '\0');
+  EXPECT_NE(expect_refused(write_temp("list_bin.ply", ply_bin)).find("claims 3000000000 items"), std::string::npos);
+  EXPECT_NE(expect_refused(write_temp("no_end.ply", "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\n0\n"))
+                .find("no end_header"),
+            std::string::npos);
+  // the same list count that the file does hold is read
+  Surface_mesh ok;
+  EXPECT_NO_THROW(read_triangle_mesh(write_temp("list_ok.ply", ply_head + "0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n"), ok));
+  EXPECT_EQ(ok.number_of_faces(), 1u);
   // ... and dereferences a null pointer on a vertex coordinate that is not float or double.
   EXPECT_NE(expect_refused(data("bad/integer_coordinate.ply")).find("property 'y' of element 'vertex' has type 'uint8'"),
             std::string::npos);

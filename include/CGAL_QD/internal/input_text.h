@@ -210,6 +210,80 @@ inline void check_off_counts(const std::string& text, const std::string& name)
   sc.pos = save;
 }
 
+/// PLY lists: CGAL sizes a list by the count it reads before reading the items,
+/// so a count of 3e9 in a 1 kB file allocated gigabytes (found by fuzz_mesh). The
+/// body is walked as the header lays it out, element by element, and a list that
+/// claims more items than the rest of the body can hold (numbers in ASCII, bytes in
+/// binary) is refused. A body that ends early, or a count that is not a number, is
+/// left to CGAL, which refuses the file.
+template <class ElementList>
+void check_ply_lists(const std::string& text, std::size_t body_start, const std::string& format,
+                     const std::string& name, const ElementList& elements)
+{
+  for (const auto& e : elements)
+    if (!e.known) return; // CGAL refuses the type
+  const bool ascii = format == "ascii";
+  const bool little = format == "binary_little_endian";
+  if (!ascii && !little && format != "binary_big_endian") return;
+  auto refuse = [&](const std::string& element, unsigned long long count, unsigned long long room) {
+    throw invalid_input("'" + name + "': a list of element '" + element + "' claims " + std::to_string(count) +
+                        " items where the rest of the file holds at most " + std::to_string(room));
+  };
+  std::size_t p = body_start;
+  if (ascii) {
+    std::size_t tokens = 0; // an upper bound on the items any list can still hold
+    for (std::size_t i = p; i < text.size();) {
+      while (i < text.size() && std::isspace(static_cast<unsigned char>(text[i]))) ++i;
+      if (i >= text.size()) break;
+      ++tokens;
+      while (i < text.size() && !std::isspace(static_cast<unsigned char>(text[i]))) ++i;
+    }
+    auto next = [&](std::string& tok) {
+      while (p < text.size() && std::isspace(static_cast<unsigned char>(text[p]))) ++p;
+      const std::size_t b = p;
+      while (p < text.size() && !std::isspace(static_cast<unsigned char>(text[p]))) ++p;
+      tok.assign(text, b, p - b);
+      if (tokens > 0) --tokens;
+      return !tok.empty();
+    };
+    std::string tok;
+    for (const auto& e : elements)
+      for (unsigned long long k = 0; k < e.n; ++k) // bounded: each step consumes a token
+        for (const auto& prop : e.layout) {
+          if (!next(tok)) return;
+          if (!prop.list) continue;
+          unsigned long long count = 0;
+          bool over = false;
+          if (!parse_count(tok, count, over)) return;
+          if (over || count > tokens) refuse(e.name, count, tokens);
+          for (unsigned long long j = 0; j < count; ++j) next(tok);
+        }
+    return;
+  }
+  const unsigned char* bytes = reinterpret_cast<const unsigned char*>(text.data());
+  for (const auto& e : elements)
+    for (unsigned long long k = 0; k < e.n; ++k) // bounded: each step consumes a byte or more
+      for (const auto& prop : e.layout) {
+        const std::size_t room = text.size() - p;
+        if (!prop.list) {
+          if (std::size_t(prop.count_bytes) > room) return;
+          p += std::size_t(prop.count_bytes);
+          continue;
+        }
+        if (std::size_t(prop.count_bytes) > room) return;
+        unsigned long long count = 0;
+        for (int j = 0; j < prop.count_bytes; ++j) {
+          const unsigned long long byte = bytes[p + std::size_t(little ? prop.count_bytes - 1 - j : j)];
+          count = count << 8 | byte;
+        }
+        p += std::size_t(prop.count_bytes);
+        // a signed count with its top bit set is negative: CGAL would read it as huge
+        const unsigned long long rest = text.size() - p;
+        if (count > rest / std::size_t(prop.item_bytes)) refuse(e.name, count, rest / std::size_t(prop.item_bytes));
+        p += std::size_t(count) * std::size_t(prop.item_bytes);
+      }
+}
+
 /// PLY: the header, line by line as CGAL reads it, up to the line that starts
 /// with "end_header". Every property of every element takes at least one byte
 /// (a binary char; two for ASCII), so the sum of count x properties bounds the
@@ -220,7 +294,24 @@ inline void check_off_counts(const std::string& text, const std::string& name)
 inline void check_ply_counts(const std::string& text, const std::string& name)
 {
   if (text.compare(0, 3, "ply") != 0) return;
-  struct Element { std::string name, count; unsigned long long n; bool overflow; unsigned long long properties; };
+  // a property's bytes in a binary body: a scalar, or a list (count, then items)
+  struct Property { bool list; int count_bytes; int item_bytes; };
+  struct Element {
+    std::string name, count;
+    unsigned long long n;
+    bool overflow;
+    unsigned long long properties;
+    std::vector<Property> layout;
+    bool known; // every type is a PLY type: the body can be walked
+  };
+  auto type_bytes = [](const std::string& t) {
+    if (t == "char" || t == "int8" || t == "uchar" || t == "uint8") return 1;
+    if (t == "short" || t == "int16" || t == "ushort" || t == "uint16") return 2;
+    if (t == "int" || t == "int32" || t == "uint" || t == "uint32" || t == "float" || t == "float32") return 4;
+    if (t == "double" || t == "float64") return 8;
+    return 0;
+  };
+  std::string format;
   std::vector<Element> elements;
   std::size_t pos = 0, line_number = 0, body_start = std::string::npos;
   while (pos < text.size()) {
@@ -228,7 +319,12 @@ inline void check_ply_counts(const std::string& text, const std::string& name)
     if (eol == std::string::npos) eol = text.size();
     const std::string line = text.substr(pos, eol - pos);
     pos = eol + 1;
-    if (++line_number <= 2) continue; // "ply", then the format line
+    if (++line_number == 2) {
+      Header_scanner f{line};
+      std::string kw;
+      if (f.next(kw) && kw == "format") f.next(format);
+    }
+    if (line_number <= 2) continue; // "ply", then the format line
     Header_scanner sc{line};
     sc.comments = false;
     std::string kw, a, b;
@@ -236,7 +332,7 @@ inline void check_ply_counts(const std::string& text, const std::string& name)
     if (kw == "end_header") { body_start = (std::min)(pos, text.size()); break; }
     if (kw == "element") {
       if (!sc.next(a) || !sc.next(b)) continue; // CGAL refuses the line itself
-      Element e{a, b, 0, false, 0};
+      Element e{a, b, 0, false, 0, {}, true};
       if (!parse_count(b, e.n, e.overflow))
         throw invalid_input("'" + name + "': the PLY header gives element '" + a + "' the count '" + b +
                             "', which is not a non-negative integer");
@@ -249,12 +345,18 @@ inline void check_ply_counts(const std::string& text, const std::string& name)
       // CGAL reads these properties through a cast to the type it expects and
       // dereferences the null result of a wrong type (found by fuzz_mesh).
       std::string type, prop;
-      if (!sc.next(type) || !sc.next(prop)) continue;
+      if (!sc.next(type) || !sc.next(prop)) { elements.back().known = false; continue; }
       if (type == "list") { // "list COUNT_TYPE ITEM_TYPE NAME": a list where a number is read crashes too
         std::string item;
-        if (!sc.next(item)) continue;
+        if (!sc.next(item)) { elements.back().known = false; continue; }
+        const Property l{true, type_bytes(prop), type_bytes(item)};
+        elements.back().layout.push_back(l);
+        elements.back().known = elements.back().known && l.count_bytes > 0 && l.item_bytes > 0;
         type += " " + prop + " " + item;
         if (!sc.next(prop)) continue;
+      } else {
+        elements.back().layout.push_back({false, type_bytes(type), 0});
+        elements.back().known = elements.back().known && type_bytes(type) > 0;
       }
       const std::string& element = elements.back().name;
       auto refuse = [&](const char* wanted) {
@@ -268,7 +370,9 @@ inline void check_ply_counts(const std::string& text, const std::string& name)
       if (element == "halfedge" && (prop == "source" || prop == "target") && !uint) refuse("uint");
     }
   }
-  if (body_start == std::string::npos) return; // no end_header: CGAL reports the file as unreadable
+  // CGAL reads on without one, and then a list count in the data as its size
+  if (body_start == std::string::npos)
+    throw invalid_input("'" + name + "': the PLY header has no end_header line");
   const std::size_t body = text.size() - body_start;
   unsigned long long needed = 0;
   for (const Element& e : elements) {
@@ -277,6 +381,7 @@ inline void check_ply_counts(const std::string& text, const std::string& name)
       throw invalid_input(absurd_count_message(name, "PLY", e.name + " elements", e.count, body));
     needed += e.n * per;
   }
+  check_ply_lists(text, body_start, format, name, elements);
 }
 
 /// Binary STL: an 80-byte header, a 32-bit triangle count, 50 bytes per
