@@ -250,6 +250,17 @@ TEST(BadInput, AbsurdHeaderCountsAreRefusedAtOnce) {
   EXPECT_NE(expect_refused(write_temp("no_end.ply", "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\n0\n"))
                 .find("no end_header"),
             std::string::npos);
+  // and CGAL casts an OFF face's numbers, read as doubles, to size_t (undefined
+  // beyond its range, UBSan), and doubles the leading integer of the edge count
+  EXPECT_NE(expect_refused(write_temp("cast.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 4e19 0 1\n"))
+                .find("face 0 of the OFF file gives a vertex index 4e+19"),
+            std::string::npos);
+  EXPECT_NE(expect_refused(write_temp("cast2.off", "OFF\n3 1 0\n# a comment\n0 0 0\n1 0 0\n\n0 1 0\n-5 0 1 2\n"))
+                .find("the vertex count -5"),
+            std::string::npos);
+  EXPECT_NE(expect_refused(write_temp("edges.off", "OFF\n3 1 1111111111x\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n"))
+                .find("edges"),
+            std::string::npos);
   // the same list count that the file does hold is read
   Surface_mesh ok;
   EXPECT_NO_THROW(read_triangle_mesh(write_temp("list_ok.ply", ply_head + "0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n"), ok));

@@ -19,6 +19,8 @@
 #include <cstddef>
 #include <cstdint>
 #include <cstring>
+#include <sstream>
+#include <locale>
 #include <string>
 #include <system_error>
 #include <vector>
@@ -137,6 +139,52 @@ inline void check_binary_off_counts(const std::string& text, std::size_t pos, bo
     throw invalid_input(absurd_count_message(name, "binary OFF", "edges", std::to_string(ne), body));
 }
 
+/// ASCII OFF faces: CGAL reads a face line's numbers as doubles and casts the
+/// vertex count and the indices to size_t, which is undefined beyond its range
+/// (UBSan, fuzz_mesh: "3 4e19 0 1"). Its reader takes each vertex and each face
+/// from the next line that is not blank or a comment; the same walk here refuses
+/// such a number before CGAL casts it. A body that ends early is left to CGAL.
+inline void check_off_face_entries(const std::string& text, std::size_t pos, unsigned long long nv,
+                                   unsigned long long nf, const std::string& name)
+{
+  std::size_t p = text.find('\n', (std::min)(pos, text.size())); // the rest of the counts line
+  auto next_line = [&](std::string& line) {
+    for (;;) { // bounded: p only grows
+      while (p < text.size() && std::isspace(static_cast<unsigned char>(text[p]))) ++p;
+      if (p >= text.size()) return false;
+      std::size_t eol = text.find('\n', p);
+      if (eol == std::string::npos) eol = text.size();
+      const bool comment = text[p] == '#';
+      line.assign(text, p, eol - p);
+      p = eol;
+      if (!comment) return true;
+    }
+  };
+  if (p == std::string::npos) return;
+  std::string line;
+  for (unsigned long long v = 0; v < nv; ++v)
+    if (!next_line(line)) return;
+  const double beyond = 18446744073709551616.0; // 2^64
+  for (unsigned long long f = 0; f < nf; ++f) {
+    if (!next_line(line)) return;
+    line = line.substr(0, line.find('#'));
+    std::istringstream in(line);
+    in.imbue(std::locale::classic());
+    double d = 0, size = -1;
+    for (unsigned long long k = 0; in >> d; ++k) {
+      if (k == 0) size = d;
+      else if (k > size) break; // colours: CGAL does not cast them
+      if (!(d > -1 && d < beyond)) {
+        std::ostringstream msg;
+        msg.imbue(std::locale::classic());
+        msg << "'" << name << "': face " << f << " of the OFF file gives " << (k == 0 ? "the vertex count " : "a vertex index ")
+            << d << ", which is no count or index";
+        throw invalid_input(msg.str());
+      }
+    }
+  }
+}
+
 inline void check_off_counts(const std::string& text, const std::string& name)
 {
   {
@@ -203,11 +251,13 @@ inline void check_off_counts(const std::string& text, const std::string& name)
   const std::size_t save = sc.pos;
   if (sc.next(tok_e)) {
     const auto r = std::from_chars(tok_e.data(), tok_e.data() + tok_e.size(), ne);
-    if ((r.ec == std::errc::result_out_of_range || (r.ec == std::errc() && (ne < -(1ll << 30) || ne >= (1ll << 30)))) &&
-        r.ptr == tok_e.data() + tok_e.size())
+    // CGAL reads the leading integer of the token ("1111111111x" is 1111111111)
+    if (r.ptr != tok_e.data() &&
+        (r.ec == std::errc::result_out_of_range || (r.ec == std::errc() && (ne < -(1ll << 30) || ne >= (1ll << 30)))))
       throw invalid_input(absurd_count_message(name, "OFF", "edges", tok_e, body));
   }
   sc.pos = save;
+  check_off_face_entries(text, sc.pos, nv, nf, name);
 }
 
 /// PLY lists: CGAL sizes a list by the count it reads before reading the items,
