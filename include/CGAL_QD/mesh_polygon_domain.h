@@ -37,6 +37,7 @@
 #include <array>
 #include <cmath>
 #include <cstddef>
+#include <limits>
 #include <map>
 #include <sstream>
 #include <string>
@@ -74,6 +75,12 @@ struct Polygon_meshing_options {
   /// and grow from there at half the distance, up to the interior bound (`max_edge`,
   /// or the uniform edge of `target_faces`, without its count correction).
   double tool_radius = 0;
+  /// Refine where two rings (the outer ring and a hole, or two holes) come closer
+  /// than four edges: at least `gap_edges` edges across every such gap, graded at
+  /// half the distance. A gap narrower than a triangle joins the two rings in the
+  /// piecewise-linear forms, and the zeros between them are lost (7 holes: 10 zeros
+  /// instead of 12 on a 20 000-face mesh). 0 switches it off.
+  double gap_edges = 4;
 };
 
 namespace internal {
@@ -232,6 +239,66 @@ inline std::function<double(double, double)> tool_size_field(const Polygon_domai
   };
 }
 
+/// The edge bound near narrow gaps between rings: for each point p sampled along
+/// a ring (every `max_edge` / 2) whose distance g to another ring is below
+/// `gap_edges` × `max_edge`, at most g / `gap_edges` at p, growing at half the
+/// distance from p; `max_edge` elsewhere. Empty (no point) when no gap is narrow.
+class Gap_size_field {
+public:
+  Gap_size_field(const Polygon_domain& d, double max_edge, double gap_edges) : max_edge_(max_edge) {
+    if (!(gap_edges > 0) || !(max_edge > 0)) return;
+    using Segment = Kernel::Segment_3;
+    using Tree = CGAL::AABB_tree<CGAL::AABB_traits<Kernel, CGAL::AABB_segment_primitive<Kernel, std::vector<Segment>::const_iterator>>>;
+    std::vector<const std::vector<Point_2>*> rings{&d.outer};
+    for (const auto& h : d.holes) rings.push_back(&h);
+    if (rings.size() < 2) return;
+    std::vector<std::vector<Segment>> segs(rings.size());
+    for (std::size_t r = 0; r < rings.size(); ++r) {
+      const auto& R = *rings[r];
+      for (std::size_t i = 0; i < R.size(); ++i)
+        segs[r].emplace_back(Point_3(R[i].x(), R[i].y(), 0), Point_3(R[(i + 1) % R.size()].x(), R[(i + 1) % R.size()].y(), 0));
+    }
+    std::vector<std::unique_ptr<Tree>> trees;
+    for (auto& sg : segs) {
+      trees.push_back(std::make_unique<Tree>(sg.cbegin(), sg.cend()));
+      trees.back()->accelerate_distance_queries();
+    }
+    const double wide = gap_edges * max_edge;
+    cell_ = 2 * max_edge; // a point's bound reaches max_edge within 2 max_edge of it
+    for (std::size_t r = 0; r < rings.size(); ++r)
+      for (const Segment& e : segs[r]) {
+        const double len = std::sqrt(CGAL::to_double(e.squared_length()));
+        const std::size_t m = std::min<std::size_t>(1u << 20, std::max<std::size_t>(1, std::size_t(std::ceil(len / (0.5 * max_edge)))));
+        for (std::size_t k = 0; k < m; ++k) {
+          const Point_3 p = e.source() + (e.target() - e.source()) * (double(k) / double(m));
+          double g = std::numeric_limits<double>::infinity();
+          for (std::size_t o = 0; o < rings.size(); ++o)
+            if (o != r) g = std::min(g, std::sqrt(CGAL::to_double(trees[o]->squared_distance(p))));
+          if (g < wide) add({CGAL::to_double(p.x()), CGAL::to_double(p.y()), g / gap_edges});
+        }
+      }
+  }
+  bool empty() const { return grid_.empty(); }
+  double operator()(double x, double y) const {
+    double h = max_edge_;
+    const auto cx = std::int64_t(std::floor(x / cell_)), cy = std::int64_t(std::floor(y / cell_));
+    for (std::int64_t i = cx - 1; i <= cx + 1; ++i)
+      for (std::int64_t j = cy - 1; j <= cy + 1; ++j) {
+        const auto it = grid_.find({i, j});
+        if (it == grid_.end()) continue;
+        for (const auto& [px, py, size] : it->second) h = std::min(h, size + 0.5 * std::hypot(x - px, y - py));
+      }
+    return h;
+  }
+
+private:
+  void add(const std::array<double, 3>& p) {
+    grid_[{std::int64_t(std::floor(p[0] / cell_)), std::int64_t(std::floor(p[1] / cell_))}].push_back(p);
+  }
+  double max_edge_, cell_ = 1;
+  std::map<std::pair<std::int64_t, std::int64_t>, std::vector<std::array<double, 3>>> grid_;
+};
+
 /// Meshes a validated domain with edge bound `max_edge`: constraints, seeds,
 /// refinement, then the boundary-triangle splits.
 ///
@@ -264,10 +331,15 @@ inline void refine_domain_cdt(const Polygon_domain& d, double max_edge, const Po
   }
   for (const auto& ring : opt.constraint_rings) insert_ring(ring);
   // seeds_are_in_domain = false: the seeds mark the holes as outside.
+  const auto gaps = std::make_shared<Gap_size_field>(d, max_edge, opt.gap_edges);
   auto refine = [&]() {
-    if (opt.tool_radius > 0) {
-      const Graded_size_criteria_2<Mesh_cdt> graded(
-          opt.angle_bound, tool_size_field(d, opt.constraint_rings, opt.tool_radius, max_edge));
+    if (opt.tool_radius > 0 || !gaps->empty()) {
+      std::function<double(double, double)> size = [gaps](double x, double y) { return (*gaps)(x, y); };
+      if (opt.tool_radius > 0) {
+        const auto tool = tool_size_field(d, opt.constraint_rings, opt.tool_radius, max_edge);
+        size = [gaps, tool](double x, double y) { return std::min(tool(x, y), (*gaps)(x, y)); };
+      }
+      const Graded_size_criteria_2<Mesh_cdt> graded(opt.angle_bound, size);
       CGAL::refine_Delaunay_mesh_2(cdt, seeds.begin(), seeds.end(), graded, false);
     } else {
       CGAL::refine_Delaunay_mesh_2(cdt, seeds.begin(), seeds.end(), Mesh_criteria(opt.angle_bound, max_edge), false);
@@ -320,6 +392,9 @@ inline void check_meshing_options(const Polygon_meshing_options& opt)
   if (!(opt.tool_radius >= 0) || !std::isfinite(opt.tool_radius))
     throw invalid_argument("tool_radius must be a finite number >= 0 (0 = no grading), got " +
                            std::to_string(opt.tool_radius));
+  if (!(opt.gap_edges >= 0) || !std::isfinite(opt.gap_edges))
+    throw invalid_argument("gap_edges must be a finite number >= 0 (0 = no refinement at narrow gaps), got " +
+                           std::to_string(opt.gap_edges));
   if (!(opt.angle_bound >= 0 && opt.angle_bound <= 0.125))
     throw invalid_argument("angle_bound must be in [0, 0.125] (sin² of the smallest angle; 0.125 ≈ 20.7° is "
                            "the largest bound for which Delaunay refinement is known to terminate)");
