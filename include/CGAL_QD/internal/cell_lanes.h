@@ -129,7 +129,11 @@ private:
     const std::size_t main_lanes = raw.size();
     out.extra_transversals = add_lanes_for_missed_parts(D_, cell, builder_, spacer, vertical, dist_,
                                                         free_space_.free_face, opt_.miss, box_, raw, warnings);
-    const std::vector<Kept_spans> spans = needed_lane_parts(cell, T, raw, groups, main_lanes);
+    bool out_of_work = false;
+    const std::vector<Kept_spans> spans = needed_lane_parts(cell, T, raw, groups, main_lanes, out_of_work);
+    if (out_of_work)
+      warnings.push_back("cell " + std::to_string(cell) + ": the lane thinning reached its work bound (lanes winding "
+                         "in a few faces: is the mesh coarser than the tool radius?); some lanes are kept whole");
     double traced = 0, kept_length = 0;
     for (std::size_t k = 0; k < raw.size(); ++k) {
       const Lane& l = raw[k];
@@ -206,8 +210,8 @@ private:
   // routed hop from a lane end inside the cell to a mesh vertex came within 0.989 of
   // the clearance (shark), where straight planar moves keep it.
   std::vector<Kept_spans> needed_lane_parts(int cell, const Transversal& T, const std::vector<Lane>& raw,
-                                            const Lane_groups& groups,
-                                            std::size_t main_lanes) const {
+                                            const Lane_groups& groups, std::size_t main_lanes,
+                                            bool& out_of_work) const {
     std::vector<Kept_spans> spans(raw.size());
     for (std::size_t k = 0; k < raw.size(); ++k)
       if (raw[k].points.size() >= 2) spans[k] = {{0, raw[k].points.size() - 1}};
@@ -234,7 +238,7 @@ private:
       to.pass_above = (forward ? T.zero_at_end : T.zero_at_start) < 0 ? pass : nullptr;
       std::vector<std::vector<Vec3>> pts;
       for (std::size_t k = first; k < last; ++k) pts.push_back(raw[k].points);
-      const std::vector<Kept_spans> thinned = thin_lanes(pts, checks, to);
+      const std::vector<Kept_spans> thinned = thin_lanes(pts, checks, to, &out_of_work);
       std::copy(thinned.begin(), thinned.end(), spans.begin() + first);
     }
     return spans;

@@ -45,6 +45,12 @@ struct Lane_thinning_options {
   /// Where the first (last) lane runs along the boundary: the distance from a point to
   /// the perimeter pass, its neighbour below (above) (empty: the lane is kept whole).
   std::function<double(const Vec3&)> pass_below, pass_above;
+  /// Work bound: segment tests allowed per lane segment (the gap queries and the
+  /// coverage check together). Lanes that wind in a few faces (a leaf traced to its
+  /// step bound near a zero on a coarse mesh) put thousands of segments in one grid
+  /// cell, and every query there tests them all (seed 77 of the robustness suite ran
+  /// past 200 s here). Past the bound, the lanes not yet thinned are kept whole.
+  double work_per_segment = 2000;
 };
 
 /// Index intervals [first, last] of points of one lane that are kept.
@@ -101,7 +107,8 @@ inline Kept_spans spans_from_needed(const std::vector<Vec3>& pts, const std::vec
 /// `check_points`: points of the cell that must end within `miss_distance` of a kept
 /// part when some lane passes that near them.
 inline std::vector<Kept_spans> thin_lanes(const std::vector<std::vector<Vec3>>& lanes,
-                                          const std::vector<Vec3>& check_points, const Lane_thinning_options& opt) {
+                                          const std::vector<Vec3>& check_points, const Lane_thinning_options& opt,
+                                          bool* out_of_work = nullptr) {
   using namespace lane_density_detail;
   const std::size_t n = lanes.size();
   std::vector<Kept_spans> kept(n);
@@ -126,6 +133,13 @@ inline std::vector<Kept_spans> thin_lanes(const std::vector<std::vector<Vec3>>& 
   if (segs.empty()) return kept;
   const double cap = opt.target;
   const Segment_grid grid(segs, cap, cap, box);
+  const double budget = opt.work_per_segment * double(segs.size()) + 1e6;
+  double work = 0;
+  auto spent = [&]() {
+    if (work <= budget) return false;
+    if (out_of_work) *out_of_work = true;
+    return true;
+  };
   std::vector<char> seg_kept(segs.size(), 0);
   std::vector<std::size_t> first_seg(n + 1, 0);
   for (std::size_t i = 0; i < n; ++i) first_seg[i + 1] = first_seg[i] + (lanes[i].size() >= 2 ? lanes[i].size() - 1 : 0);
@@ -139,6 +153,7 @@ inline std::vector<Kept_spans> thin_lanes(const std::vector<std::vector<Vec3>>& 
     const Vec3d q = to3(p);
     double b2 = cap * cap, a2 = cap * cap;
     grid.for_each_candidate(q, [&](std::uint32_t id) {
+      ++work;
       if (!seg_kept[id] || seg_lane[id] == i) return;
       const double d2 = sq_dist_point_segment(q, segs[id]);
       if (seg_lane[id] < i) b2 = std::min(b2, d2);
@@ -175,12 +190,12 @@ inline std::vector<Kept_spans> thin_lanes(const std::vector<std::vector<Vec3>>& 
   };
   for (int level = top; level >= 0; --level)
     for (std::size_t i = 1; i + 1 < n; ++i)
-      if (level_of(i) == level && lanes[i].size() >= 2) thin(i, nullptr, nullptr);
+      if (level_of(i) == level && lanes[i].size() >= 2 && !spent()) thin(i, nullptr, nullptr);
   // the outermost lanes last, against the pass on their outer side: a lane that runs
   // along the boundary inside the band the pass sweeps is dropped where the next lane
   // is near enough
-  if (opt.pass_below && lanes[0].size() >= 2) thin(0, opt.pass_below, nullptr);
-  if (opt.pass_above && lanes[n - 1].size() >= 2) thin(n - 1, nullptr, opt.pass_above);
+  if (opt.pass_below && lanes[0].size() >= 2 && !spent()) thin(0, opt.pass_below, nullptr);
+  if (opt.pass_above && lanes[n - 1].size() >= 2 && !spent()) thin(n - 1, nullptr, opt.pass_above);
 
   // Coverage check: a check point far from every kept part, but near a dropped part of
   // some lane, gets that lane's part around the nearest point back.
@@ -195,10 +210,12 @@ inline std::vector<Kept_spans> thin_lanes(const std::vector<std::vector<Vec3>>& 
     std::vector<std::vector<char>> restore(n);
     bool changed = false;
     for (const Vec3& p : check_points) {
+      if (spent()) break;
       const Vec3d q = to3(p);
       double best_kept = opt.miss_distance * opt.miss_distance, best_any = restore_reach * restore_reach;
       std::uint32_t nearest = std::uint32_t(-1);
       any.for_each_candidate(q, [&](std::uint32_t id) {
+        ++work;
         const double d2 = sq_dist_point_segment(q, segs[id]);
         if (seg_kept[id]) best_kept = std::min(best_kept, d2);
         else if (d2 < best_any) { best_any = d2; nearest = id; }
