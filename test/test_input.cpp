@@ -261,6 +261,11 @@ TEST(BadInput, AbsurdHeaderCountsAreRefusedAtOnce) {
   EXPECT_NE(expect_refused(write_temp("edges.off", "OFF\n3 1 1111111111x\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n"))
                 .find("edges"),
             std::string::npos);
+  // ... and read on past a type it does not know ("floacommentperty"), to such a list
+  EXPECT_NE(expect_refused(write_temp("type.ply", "ply\nformat ascii 1.0\nelement vertex 1\nproperty floa x\n"
+                                                   "end_header\n0\n"))
+                .find("gives the type 'floa', which is not a PLY type"),
+            std::string::npos);
   // the same list count that the file does hold is read
   Surface_mesh ok;
   EXPECT_NO_THROW(read_triangle_mesh(write_temp("list_ok.ply", ply_head + "0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n"), ok));

@@ -270,8 +270,6 @@ template <class ElementList>
 void check_ply_lists(const std::string& text, std::size_t body_start, const std::string& format,
                      const std::string& name, const ElementList& elements)
 {
-  for (const auto& e : elements)
-    if (!e.known) return; // CGAL refuses the type
   const bool ascii = format == "ascii";
   const bool little = format == "binary_little_endian";
   if (!ascii && !little && format != "binary_big_endian") return;
@@ -352,7 +350,6 @@ inline void check_ply_counts(const std::string& text, const std::string& name)
     bool overflow;
     unsigned long long properties;
     std::vector<Property> layout;
-    bool known; // every type is a PLY type: the body can be walked
   };
   auto type_bytes = [](const std::string& t) {
     if (t == "char" || t == "int8" || t == "uchar" || t == "uint8") return 1;
@@ -382,7 +379,7 @@ inline void check_ply_counts(const std::string& text, const std::string& name)
     if (kw == "end_header") { body_start = (std::min)(pos, text.size()); break; }
     if (kw == "element") {
       if (!sc.next(a) || !sc.next(b)) continue; // CGAL refuses the line itself
-      Element e{a, b, 0, false, 0, {}, true};
+      Element e{a, b, 0, false, 0, {}};
       if (!parse_count(b, e.n, e.overflow))
         throw invalid_input("'" + name + "': the PLY header gives element '" + a + "' the count '" + b +
                             "', which is not a non-negative integer");
@@ -394,19 +391,25 @@ inline void check_ply_counts(const std::string& text, const std::string& name)
       ++elements.back().properties;
       // CGAL reads these properties through a cast to the type it expects and
       // dereferences the null result of a wrong type (found by fuzz_mesh).
+      // CGAL reads on past a type it does not know, and then a list count in the
+      // data as its size (fuzz_mesh): only PLY's types are accepted
+      auto not_a_type = [&](const std::string& t) {
+        throw invalid_input("'" + name + "': the PLY header's line " + std::to_string(line_number) + " gives the type '" +
+                            t + "', which is not a PLY type");
+      };
       std::string type, prop;
-      if (!sc.next(type) || !sc.next(prop)) { elements.back().known = false; continue; }
+      if (!sc.next(type) || !sc.next(prop)) not_a_type(type);
       if (type == "list") { // "list COUNT_TYPE ITEM_TYPE NAME": a list where a number is read crashes too
         std::string item;
-        if (!sc.next(item)) { elements.back().known = false; continue; }
-        const Property l{true, type_bytes(prop), type_bytes(item)};
-        elements.back().layout.push_back(l);
-        elements.back().known = elements.back().known && l.count_bytes > 0 && l.item_bytes > 0;
+        if (!sc.next(item)) not_a_type("list " + prop);
+        if (type_bytes(prop) == 0) not_a_type(prop);
+        if (type_bytes(item) == 0) not_a_type(item);
+        elements.back().layout.push_back({true, type_bytes(prop), type_bytes(item)});
         type += " " + prop + " " + item;
         if (!sc.next(prop)) continue;
       } else {
+        if (type_bytes(type) == 0) not_a_type(type);
         elements.back().layout.push_back({false, type_bytes(type), 0});
-        elements.back().known = elements.back().known && type_bytes(type) > 0;
       }
       const std::string& element = elements.back().name;
       auto refuse = [&](const char* wanted) {
