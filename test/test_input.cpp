@@ -208,6 +208,12 @@ std::string expect_refused(const std::string& file) {
   EXPECT_FALSE(msg.empty()) << file << " was accepted";
   return msg;
 }
+
+// `text`, written to the temporary file `file`, is refused with a message that says `why`.
+void expect_refused_saying(const std::string& file, const std::string& text, const std::string& why) {
+  const std::string msg = expect_refused(write_temp(file, text));
+  EXPECT_NE(msg.find(why), std::string::npos) << msg;
+}
 } // namespace
 
 TEST(BadInput, AbsurdHeaderCountsAreRefusedAtOnce) {
@@ -238,34 +244,23 @@ TEST(BadInput, AbsurdHeaderCountsAreRefusedAtOnce) {
   // end_header line.
   const std::string ply_head = "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
                                "property float z\nelement face 1\nproperty list uint int vertex_indices\nend_header\n";
-  EXPECT_NE(expect_refused(write_temp("list.ply", ply_head + "0 0 0\n1 0 0\n0 1 0\n3000000000 0 1 2\n"))
-                .find("claims 3000000000 items"),
-            std::string::npos);
+  expect_refused_saying("list.ply", ply_head + "0 0 0\n1 0 0\n0 1 0\n3000000000 0 1 2\n", "claims 3000000000 items");
   std::string ply_bin = "ply\nformat binary_little_endian 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
-                    "property float z\nelement face 1\nproperty list uint int vertex_indices\nend_header\n";
+                        "property float z\nelement face 1\nproperty list uint int vertex_indices\nend_header\n";
   ply_bin += std::string(36, '\0');              // three vertices at the origin
   ply_bin += std::string("\x00\x5e\xd0\xb2", 4); // 3 000 000 000, little-endian
   ply_bin += std::string(12, '\0');
-  EXPECT_NE(expect_refused(write_temp("list_bin.ply", ply_bin)).find("claims 3000000000 items"), std::string::npos);
-  EXPECT_NE(expect_refused(write_temp("no_end.ply", "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\n0\n"))
-                .find("no end_header"),
-            std::string::npos);
+  expect_refused_saying("list_bin.ply", ply_bin, "claims 3000000000 items");
+  expect_refused_saying("no_end.ply", "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\n0\n", "no end_header");
   // and CGAL casts an OFF face's numbers, read as doubles, to size_t (undefined
   // beyond its range, UBSan), and doubles the leading integer of the edge count
-  EXPECT_NE(expect_refused(write_temp("cast.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 4e19 0 1\n"))
-                .find("face 0 of the OFF file gives a vertex index 4e+19"),
-            std::string::npos);
-  EXPECT_NE(expect_refused(write_temp("cast2.off", "OFF\n3 1 0\n# a comment\n0 0 0\n1 0 0\n\n0 1 0\n-5 0 1 2\n"))
-                .find("the vertex count -5"),
-            std::string::npos);
-  EXPECT_NE(expect_refused(write_temp("edges.off", "OFF\n3 1 1111111111x\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n"))
-                .find("edges"),
-            std::string::npos);
+  expect_refused_saying("cast.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 4e19 0 1\n",
+                        "face 0 of the OFF file gives a vertex index 4e+19");
+  expect_refused_saying("cast2.off", "OFF\n3 1 0\n# a comment\n0 0 0\n1 0 0\n\n0 1 0\n-5 0 1 2\n", "the vertex count -5");
+  expect_refused_saying("edges.off", "OFF\n3 1 1111111111x\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n", "edges");
   // ... and read on past a type it does not know ("floacommentperty"), to such a list
-  EXPECT_NE(expect_refused(write_temp("type.ply", "ply\nformat ascii 1.0\nelement vertex 1\nproperty floa x\n"
-                                                   "end_header\n0\n"))
-                .find("gives the type 'floa', which is not a PLY type"),
-            std::string::npos);
+  expect_refused_saying("type.ply", "ply\nformat ascii 1.0\nelement vertex 1\nproperty floa x\nend_header\n0\n",
+                        "gives the type 'floa', which is not a PLY type");
   // the same list count that the file does hold is read
   Surface_mesh ok;
   EXPECT_NO_THROW(read_triangle_mesh(write_temp("list_ok.ply", ply_head + "0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n"), ok));
