@@ -673,8 +673,9 @@ private:
     const double link = 0.75 * delta_;
     std::vector<std::size_t> parent(missed.size());
     std::iota(parent.begin(), parent.end(), 0);
-    std::function<std::size_t(std::size_t)> find = [&](std::size_t i) {
-      return parent[i] == i ? i : parent[i] = find(parent[i]);
+    auto find = [&](std::size_t i) { // iterative, with path halving: no recursion depth
+      while (parent[i] != i) i = parent[i] = parent[parent[i]];
+      return i;
     };
     std::map<std::pair<std::int64_t, std::int64_t>, std::vector<std::size_t>> cells;
     auto key = [&](const Vec3d& p) {
