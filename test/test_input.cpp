@@ -258,6 +258,9 @@ TEST(BadInput, AbsurdHeaderCountsAreRefusedAtOnce) {
                         "face 0 of the OFF file gives a vertex index 4e+19");
   expect_refused_saying("cast2.off", "OFF\n3 1 0\n# a comment\n0 0 0\n1 0 0\n\n0 1 0\n-5 0 1 2\n", "the vertex count -5");
   expect_refused_saying("edges.off", "OFF\n3 1 1111111111x\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n", "edges");
+  // ... and an OFF keyword ends at its first byte that is no letter or digit, which
+  // CGAL drops: "OFF\x82" "402 99999999 ..." claims 99999999 faces (fuzz_mesh)
+  expect_refused_saying("byte.off", "OFF\x82" "402 99999999 9995653\n0 0 0\n", "claims");
   // ... and read on past a type it does not know ("floacommentperty"), to such a list
   expect_refused_saying("type.ply", "ply\nformat ascii 1.0\nelement vertex 1\nproperty floa x\nend_header\n0\n",
                         "gives the type 'floa', which is not a PLY type");

@@ -187,6 +187,8 @@ inline void check_off_face_entries(const std::string& text, std::size_t pos, uns
 
 inline void check_off_counts(const std::string& text, const std::string& name)
 {
+  std::size_t counts_at = std::string::npos; // where CGAL reads the counts, after its keyword
+  bool keyword_dimension = false;
   {
     // CGAL's OFF header: the keyword is a run of letters and digits, the character
     // that ends it is dropped, then (after blanks and comments) a digit starts the
@@ -213,13 +215,21 @@ inline void check_off_counts(const std::string& text, const std::string& name)
         while (e < text.size() && alnum(e)) ++e;
         if (e - p == 6 && text.compare(p, 6, "BINARY") == 0) return check_binary_off_counts(text, e, dimension, name);
       }
+      // "OFF\x82" "402 ...": the byte after the keyword is dropped, the counts follow
+      if (p < text.size() && std::isdigit(static_cast<unsigned char>(text[p]))) {
+        counts_at = p;
+        keyword_dimension = dimension;
+      }
     }
   }
   Header_scanner sc{text};
   std::string tok;
-  if (!sc.next(tok)) return;
-  bool dimension = false;
-  if (tok.size() >= 3 && tok.compare(tok.size() - 3, 3, "OFF") == 0) {
+  bool dimension = keyword_dimension;
+  if (counts_at != std::string::npos) {
+    sc.pos = counts_at;
+    if (!sc.next(tok)) return;
+  } else if (!sc.next(tok)) return;
+  else if (tok.size() >= 3 && tok.compare(tok.size() - 3, 3, "OFF") == 0) {
     dimension = tok.find('n') != std::string::npos;
     const std::size_t save = sc.pos;
     if (sc.next(tok) && tok.compare(0, 6, "BINARY") == 0) {
