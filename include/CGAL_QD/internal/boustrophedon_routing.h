@@ -226,14 +226,18 @@ public:
     const std::size_t n = loop.size();
     if (n < 3 || !(c > 0)) return loop;
     const double level = c * (1 + 1e-3); // a hair out, so that short chords of a corner's arc keep c
-    auto moved = [&](const Vec3d& s) {
-      const Vec3d v = nearest_boundary_point(s);
-      const Vec3d d = sub3(s, v);
+    // x moved along the ray from its nearest boundary point onto the level c: inward
+    // (the move keeps the clearance: the distance is 1-Lipschitz) and, with
+    // `outward`, also out of the clearance; x itself where that point is not clear
+    auto onto_level = [&](const Vec3d& x, bool outward) {
+      const Vec3d v = nearest_boundary_point(x);
+      const Vec3d d = sub3(x, v);
       const double len = norm3(d);
-      if (!(len > level)) return s;
-      const Vec3d m = {v[0] + d[0] * level / len, v[1] + d[1] * level / len, 0};
-      return segment_clear(s, m, c) ? m : s; // the nearest edge may lie beyond the grid's reach
+      if (!(len > 0) || (!outward && !(len > level))) return x;
+      const Vec3d y = {v[0] + d[0] * level / len, v[1] + d[1] * level / len, 0};
+      return (len > level ? segment_clear(x, y, c) : point_clear(y, c)) ? y : x; // the nearest edge may lie beyond the grid's reach
     };
+    auto moved = [&](const Vec3d& s) { return onto_level(s, false); };
     auto far_from_boundary = [&](const Vec3d& p) {
       return norm3(sub3(p, nearest_boundary_point(p))) > 1.002 * c;
     };
@@ -245,20 +249,12 @@ public:
     // moves jump from one corner's disk to another's): bent out by moving its own
     // midpoints onto the level c (out along their nearest boundary point's ray when
     // a chord of a corner's arc cuts into the clearance); all or nothing
-    auto onto_level = [&](const Vec3d& x) {
-      const Vec3d v = nearest_boundary_point(x);
-      const Vec3d d = sub3(x, v);
-      const double len = norm3(d);
-      if (!(len > 0)) return x;
-      const Vec3d y = {v[0] + d[0] * level / len, v[1] + d[1] * level / len, 0};
-      return (len > level ? segment_clear(x, y, c) : point_clear(y, c)) ? y : x;
-    };
     std::vector<Vec3d> bent;
     std::function<bool(const Vec3d&, const Vec3d&, int)> bend = [&](const Vec3d& a, const Vec3d& b, int depth) {
       const Vec3d mid{0.5 * (a[0] + b[0]), 0.5 * (a[1] + b[1]), 0};
       const bool clear = segment_clear(a, b, c);
       if (clear && !far_from_boundary(mid)) { bent.push_back(b); return true; }
-      const Vec3d m = onto_level(mid);
+      const Vec3d m = onto_level(mid, true);
       if (depth == 16 || m == mid) {
         if (clear) bent.push_back(b);
         return clear;
