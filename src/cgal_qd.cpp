@@ -180,7 +180,9 @@ int main(int argc, char** argv) {
                                                  "ring's diameter; 0: none");
   bool no_remesh = false;
   plan->add_flag("--no-remesh", no_remesh, "polygon domains: mesh uniformly (--max-edge, --target-faces) instead of "
-                                          "from the tool (edges of R/2 near the boundary, graded coarser inside)");
+                                          "from the tool (edges of R/2 near the boundary, graded coarser inside); "
+                                          "meshes: keep the input mesh (by default a mesh whose mean edge exceeds "
+                                          "R/2 is remeshed to edges of 0.45 R, its border kept)");
   std::string sweep_angle_text = "auto", objective = "length";
   plan->add_option("--sweep-angle", sweep_angle_text, "boustrophedon: direction of the sweep in degrees (lanes "
                                                       "perpendicular to it), or auto: the best of the outer ring's "

@@ -26,8 +26,9 @@ struct Input_options {
   /// plan, polygon domains: holes at most this wide become islands; negative: a
   /// tenth of the outer ring's diameter; 0: none
   double island_size = -1;
-  /// polygon domains: > 0, mesh for a tool of this radius (edges of radius / 2 near
-  /// the boundary, graded coarser inside; Polygon_meshing_options::tool_radius)
+  /// > 0: mesh for a tool of this radius. Polygon domains: edges of radius / 2 near
+  /// the boundary, graded coarser inside (Polygon_meshing_options::tool_radius);
+  /// meshes (plan): remeshed if coarser than radius / 2, border kept (remesh_for_tool)
   double tool_radius = 0;
 };
 

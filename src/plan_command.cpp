@@ -10,6 +10,7 @@
 #include <CGAL_QD/islands.h>
 #include <CGAL_QD/path_io.h>
 #include <CGAL_QD/plan_svg.h>
+#include <CGAL_QD/remesh_for_tool.h>
 #include <CGAL_QD/report_json.h>
 
 #include <chrono>
@@ -73,6 +74,13 @@ int run_plan_qd(const std::string& input, const Input_options& in_opt, const CGA
   CGAL_QD::Decomposition_options dopt;
   Progress_line progress(quiet);
   dopt.progress = [&progress](const std::string& stage) { progress.stage(stage); };
+  // Mesh inputs too coarse for the tool are remeshed (polygons were meshed for it).
+  std::optional<CGAL_QD::Tool_remeshing> remeshing;
+  const auto t_remesh = std::chrono::steady_clock::now();
+  if (!d.from_polygon && in_opt.tool_radius > 0) {
+    progress.stage("remeshing for the tool");
+    remeshing = CGAL_QD::remesh_for_tool(d.mesh, n.to_internal(in_opt.tool_radius));
+  }
   const auto t_decompose = std::chrono::steady_clock::now();
   auto S = CGAL_QD::decompose_surface(decomposed, dopt);
   progress.stage("lanes and tour");
@@ -115,6 +123,11 @@ int run_plan_qd(const std::string& input, const Input_options& in_opt, const CGA
     CGAL_QD::write_path(tmp.path, plan.path, w);
   }
   j["input"] = input;
+  if (remeshing) // (the reason's lengths are in the computation's units, see normalization)
+    j["remeshing"] = {{"done", remeshing->done}, {"mean_edge_before", n.to_input(remeshing->mean_edge)},
+                      {"mean_border_edge_before", n.to_input(remeshing->mean_border_edge)},
+                      {"target_edge", n.to_input(remeshing->target_edge)}, {"faces_before", remeshing->faces_before},
+                      {"faces_after", remeshing->faces_after}, {"why", remeshing->reason}};
   if (n.active()) j["normalization"] = {{"unit", n.unit}, {"why", "computed on the domain divided by unit; every "
                                                                   "length and area of this report is in input units"}};
   j["method"] = "quadratic_differential";
@@ -162,11 +175,15 @@ int run_plan_qd(const std::string& input, const Input_options& in_opt, const CGA
   for (std::size_t i = 0; i < plan.warnings.size() && i < 3; ++i) std::cerr << "cgal_qd: warning: " << plan.warnings[i] << "\n";
   if (plan.warnings.size() > 3) std::cerr << "cgal_qd: " << plan.warnings.size() - 3 << " more warnings in the report\n";
   j["timings"]["read_and_mesh"] = std::chrono::duration<double>(t_read - t0).count();
+  if (remeshing) j["timings"]["remesh"] = std::chrono::duration<double>(t_decompose - t_remesh).count();
   j["timings"]["decompose"] = std::chrono::duration<double>(t1 - t_decompose).count();
   j["timings"]["plan"] = std::chrono::duration<double>(t2 - t1).count();
   j["timings"]["measure"] = std::chrono::duration<double>(t3 - t2).count();
   j["timings"]["total"] = std::chrono::duration<double>(t3 - t0).count();
   if (!report_file.empty()) write_json_report(tmp.report, report_file, j);
+  if (remeshing && remeshing->done)
+    std::cout << "remeshed for the tool: " << remeshing->faces_before << " -> " << remeshing->faces_after
+              << " triangles, edges of " << n.to_input(remeshing->target_edge) << " (--no-remesh keeps the input mesh)\n";
   if (has_islands) std::cout << islands.islands.size() << " of " << d.polygon->holes.size() << " holes are islands (at most " << island_size << " across); ";
   std::cout << S.zeros.zeros.size() << " zeros, " << S.cells.cells.size() << " cells, " << plan.lanes << " lanes; path "
             << M.length << " long (" << M.length_ratio << " x the lower bound A/2delta), " << M.turns << " turns; coverage "

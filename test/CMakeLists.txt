@@ -45,6 +45,12 @@ add_test(NAME cli_islands COMMAND ${CMAKE_COMMAND}
   -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli_islands -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_islands.cmake)
 set_tests_properties(cli_islands PROPERTIES TIMEOUT 300)
 
+# Mesh inputs coarser than the tool are remeshed (issue 10, mesh from the tool).
+add_test(NAME cli_remesh COMMAND ${CMAKE_COMMAND}
+  -DCGAL_QD=$<TARGET_FILE:cgal_qd> -DDATA=${CGAL_QD_TEST_DATA_DIR}
+  -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli_remesh -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_remesh.cmake)
+set_tests_properties(cli_remesh PROPERTIES TIMEOUT 300)
+
 # `cgal_qd plan --method boustrophedon`: warnings, sweep angle, parts and passages in
 # the report (issue 12).
 add_test(NAME cli_boustrophedon COMMAND ${CMAKE_COMMAND}

@@ -1,15 +1,21 @@
 // Stage 1: reading meshes and understanding their topology.
 #include <CGAL_QD/default_types.h>
 #include <CGAL_QD/mesh_io.h>
+#include <CGAL_QD/remesh_for_tool.h>
 #include <CGAL_QD/topology.h>
+
+#include <CGAL/Polygon_mesh_processing/measure.h>
 
 #include <CGAL/Polyhedron_3.h>
 #include <CGAL/boost/graph/graph_traits_Polyhedron_3.h>
 
 #include <gtest/gtest.h>
 
+#include <array>
+#include <cmath>
 #include <cstdint>
 #include <fstream>
+#include <set>
 
 using namespace CGAL_QD;
 
@@ -251,6 +257,11 @@ TEST(BadInput, AbsurdHeaderCountsAreRefusedAtOnce) {
   ply_bin += std::string("\x00\x5e\xd0\xb2", 4); // 3 000 000 000, little-endian
   ply_bin += std::string(12, '\0');
   expect_refused_saying("list_bin.ply", ply_bin, "claims 3000000000 items");
+  // CGAL takes the format from the second line's second word, whatever the first
+  // ("fo2mat binary_little_endian 1.0": fuzz_mesh, session 9)
+  std::string tag = ply_bin;
+  tag.replace(tag.find("format"), 6, "fo2mat");
+  expect_refused_saying("tag_bin.ply", tag, "claims 3000000000 items");
   expect_refused_saying("no_end.ply", "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\n0\n", "no end_header");
   // and CGAL casts an OFF face's numbers, read as doubles, to size_t (undefined
   // beyond its range, UBSan), and doubles the leading integer of the edge count
@@ -379,4 +390,102 @@ TEST(Input, BundledMeshesPassTheGeometryChecks) {
     Surface_mesh m;
     EXPECT_NO_THROW(read_triangle_mesh(data(f), m)) << f;
   }
+}
+
+// ---- mesh from the tool (remesh_for_tool)
+
+namespace {
+
+// What remeshing must keep: the border as a set of points (every input border vertex
+// is still a border vertex, at the same place, and the border's length is the same),
+// the area (planar meshes), the topology; and what it must achieve: mean edge at most
+// half the tool radius, no triangle with three border vertices and fewer than three
+// border edges.
+template <class Mesh>
+void expect_remeshed_for(Mesh m, double radius, bool planar, const std::string& name) {
+  namespace PMP = CGAL::Polygon_mesh_processing;
+  const auto border_points = [](const Mesh& g) {
+    std::set<std::array<double, 3>> pts;
+    for (auto v : vertices(g))
+      if (CGAL::is_border(v, g)) pts.insert({get(CGAL::vertex_point, g, v).x(), get(CGAL::vertex_point, g, v).y(),
+                                              get(CGAL::vertex_point, g, v).z()});
+    return pts;
+  };
+  const auto border_length = [](const Mesh& g) {
+    double l = 0;
+    for (auto e : edges(g))
+      if (CGAL::is_border(e, g)) l += PMP::edge_length(e, g);
+    return l;
+  };
+  const auto before = border_points(m);
+  const double length_before = border_length(m), area_before = PMP::area(m);
+  const auto topo_before = compute_topology(m);
+  const Tool_remeshing r = remesh_for_tool(m, radius);
+  ASSERT_TRUE(r.done) << name << ": " << r.reason;
+  EXPECT_GT(r.mean_edge, 0.5 * radius) << name;
+  EXPECT_GT(r.faces_after, r.faces_before) << name;
+  EXPECT_EQ(r.faces_after, num_faces(m)) << name;
+  double sum = 0;
+  for (auto e : edges(m)) sum += PMP::edge_length(e, m);
+  EXPECT_LE(sum / double(num_edges(m)), 0.5 * radius) << name;
+  const auto after = border_points(m);
+  for (const auto& p : before) EXPECT_EQ(after.count(p), 1u) << name << ": a border vertex moved or went";
+  EXPECT_NEAR(border_length(m), length_before, 1e-9 * length_before) << name;
+  if (planar) EXPECT_NEAR(PMP::area(m), area_before, 1e-9 * area_before) << name;
+  else EXPECT_NEAR(PMP::area(m), area_before, 0.02 * area_before) << name;
+  for (auto f : faces(m)) {
+    int bv = 0, be = 0;
+    for (auto h : CGAL::halfedges_around_face(halfedge(f, m), m)) {
+      bv += CGAL::is_border(target(h, m), m) ? 1 : 0;
+      be += CGAL::is_border(opposite(h, m), m) ? 1 : 0;
+    }
+    EXPECT_FALSE(bv == 3 && be < 3) << name << ": a triangle with three border vertices";
+  }
+  const auto topo_after = compute_topology(m);
+  EXPECT_EQ(topo_after.genus, topo_before.genus) << name;
+  EXPECT_EQ(topo_after.boundary_loops.size(), topo_before.boundary_loops.size()) << name;
+}
+
+} // namespace
+
+TEST(RemeshForTool, CoarseMeshesAreRemeshedWithTheirBorderKept) {
+  // plane.off: a disk in the plane; blade.off: an annulus in 3D; torus.obj: closed.
+  Surface_mesh plane, blade, torus;
+  read_triangle_mesh(data("plane.off"), plane);
+  read_triangle_mesh(data("blade.off"), blade);
+  read_triangle_mesh(data("torus.obj"), torus);
+  const auto mean_edge = [](const Surface_mesh& m) {
+    double s = 0;
+    for (auto e : m.edges()) s += CGAL::Polygon_mesh_processing::edge_length(e, m);
+    return s / double(m.number_of_edges());
+  };
+  // a tool for which each mesh is twice too coarse
+  expect_remeshed_for(plane, mean_edge(plane), true, "plane.off");
+  expect_remeshed_for(blade, mean_edge(blade), false, "blade.off");
+  expect_remeshed_for(torus, mean_edge(torus), false, "torus.obj");
+  // The same on a Polyhedron_3 (any MutableFaceGraph).
+  CGAL::Polyhedron_3<Kernel> p;
+  read_triangle_mesh(data("plane.off"), p);
+  expect_remeshed_for(p, mean_edge(plane), true, "plane.off as Polyhedron_3");
+}
+
+TEST(RemeshForTool, FineMeshesAndHugeRemeshingsAreLeftAlone) {
+  Surface_mesh m;
+  read_triangle_mesh(data("plane.off"), m);
+  const std::size_t faces = num_faces(m);
+  double s = 0;
+  for (auto e : m.edges()) s += CGAL::Polygon_mesh_processing::edge_length(e, m);
+  const double edge = s / double(m.number_of_edges());
+  Tool_remeshing r = remesh_for_tool(m, 2.5 * edge); // edges of 0.4 radius: fine enough
+  EXPECT_FALSE(r.done);
+  EXPECT_EQ(num_faces(m), faces);
+  EXPECT_NE(r.reason.find("at most 0.5 x the tool radius"), std::string::npos) << r.reason;
+  Tool_remeshing_options few;
+  few.max_faces = 10 * faces; // a tool of a hundredth of the edge would need ~1e4 x the faces
+  r = remesh_for_tool(m, 0.01 * edge, few);
+  EXPECT_FALSE(r.done);
+  EXPECT_EQ(num_faces(m), faces);
+  EXPECT_NE(r.reason.find("not remeshed"), std::string::npos) << r.reason;
+  EXPECT_THROW(remesh_for_tool(m, -1.0), Error);
+  EXPECT_THROW(remesh_for_tool(m, std::nan("")), Error);
 }

@@ -16,6 +16,7 @@
 #include <CGAL_QD/default_types.h>
 #include <CGAL_QD/mesh_io.h>
 #include <CGAL_QD/mesh_polygon_domain.h>
+#include <CGAL_QD/remesh_for_tool.h>
 #include <CGAL_QD/synthetic_domains.h>
 
 #include <algorithm>
@@ -105,7 +106,8 @@ inline double largest_extent(const Surface_mesh& m) {
 /// Case `seed` (see the file comment). `data_dir` holds the shared meshes; `faces`
 /// is the target face count of the planar domains' meshes; `tool_mesh`: the planar
 /// domains are meshed for the tool as `cgal_qd plan` does (edges of radius/2 near the
-/// rings, `Polygon_meshing_options::tool_radius`), else uniformly. Throws what the
+/// rings, `Polygon_meshing_options::tool_radius`), else uniformly, and the meshes are
+/// remeshed if coarser than radius/2 (`remesh_for_tool`). Throws what the
 /// readers, the generator and the mesher throw.
 inline Case make_case(std::uint64_t seed, const std::string& data_dir, std::size_t faces = 20000,
                       bool tool_mesh = false) {
@@ -132,6 +134,7 @@ inline Case make_case(std::uint64_t seed, const std::string& data_dir, std::size
       mean_edge += std::sqrt(CGAL::squared_distance(c.mesh.point(c.mesh.vertex(e, 0)), c.mesh.point(c.mesh.vertex(e, 1))));
     mean_edge /= double(c.mesh.number_of_edges());
     c.radius = std::max(0.01 * c.size * std::sqrt(3.0), 2 * mean_edge);
+    if (tool_mesh) remesh_for_tool(c.mesh, c.radius); // as `cgal_qd plan` does
     return c;
   }
   Random_domain_options ro;

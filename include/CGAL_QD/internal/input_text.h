@@ -376,10 +376,10 @@ inline void check_ply_counts(const std::string& text, const std::string& name)
     if (eol == std::string::npos) eol = text.size();
     const std::string line = text.substr(pos, eol - pos);
     pos = eol + 1;
-    if (++line_number == 2) {
+    if (++line_number == 2) { // CGAL takes the second word, whatever the first is ("fo2mat")
       Header_scanner f{line};
-      std::string kw;
-      if (f.next(kw) && kw == "format") f.next(format);
+      std::string tag;
+      if (f.next(tag)) f.next(format);
     }
     if (line_number <= 2) continue; // "ply", then the format line
     Header_scanner sc{line};
