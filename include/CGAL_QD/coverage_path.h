@@ -90,6 +90,14 @@ struct Coverage_options {
   Lane_direction lane_direction = Lane_direction::automatic; ///< strips only; rings and cylinders keep closed leaves
   Lane_density lane_density = Lane_density::need; ///< guaranteed mode, open lanes of planar domains; step mode and surfaces keep whole leaves
   Path_objective objective = Path_objective::length; ///< which plan `Lane_direction::automatic` keeps; `turns` also keeps strips whole (no sub-strips)
+  /// Guaranteed mode, planar domains: an open lane ends where it comes within
+  /// c + delta (1 - margin) of the boundary, the inner edge of the perimeter pass's
+  /// swath, instead of on the clearance curve; the band below is the pass's. An end
+  /// is kept whole where the lane meets that level at a shallow angle (the cut would
+  /// be longer than twice the band) or where a point beside its cut part would be
+  /// left farther than delta (1 - margin) from every lane of its cell. Saves the
+  /// double sweep of the band at every lane end (session 9: 5-15 % of the length).
+  bool short_lane_ends = true;
   /// Planar domains: obstacles that were meshed through (see `split_islands()`),
   /// each a simple polygon in the xy plane. The decomposition ignores them; the
   /// path goes round them: lanes are cut at their clearance curves, turns and
@@ -218,6 +226,9 @@ inline Cell_lane_options cell_lane_options(const Coverage_options& opt, bool pla
   // (sub-strips shorten the lanes and add turns)
   o.sub_strips = opt.lane_density == Lane_density::need && opt.step <= 0 && planar && opt.objective == Path_objective::length;
   o.reorder_runs = o.thin;
+  // (the pass sweeps up to c + delta; straight turns between the shortened ends keep
+  // the clearance in the plane)
+  if (planar && opt.step <= 0 && opt.short_lane_ends) o.lane_end_clearance = c + o.spacing.side_target;
   return o;
 }
 
@@ -247,7 +258,8 @@ Coverage_plan plan_coverage_path_with(const Surface_decomposition<TriangleMesh>&
   // ---- lanes per cell, ordered along the cell's transversal
   const std::size_t nc = S.cells.cells.size();
   plan.cells.resize(nc);
-  const Cell_lane_planner planner(S, free_space, dist, cell_lane_options(opt, planar, per_strip_choice), box,
+  const Cell_lane_options lane_options = cell_lane_options(opt, planar, per_strip_choice);
+  const Cell_lane_planner planner(S, free_space, dist, lane_options, box,
                                   plan.warnings);
   std::vector<std::vector<std::vector<Lane>>> lanes(nc); // lanes[cell][k]: the runs of lane k
   std::vector<Transversal> transversals(nc);
@@ -289,7 +301,7 @@ Coverage_plan plan_coverage_path_with(const Surface_decomposition<TriangleMesh>&
                       std::vector<std::string>& warnings, std::vector<int>& visits) {
     std::vector<std::vector<int>> pass = lane_pass;
     for (std::size_t ci = 0; ci < nc; ++ci) pass[ci].resize(L[ci].size(), 0);
-    Path_assembler assembler(P, dist, c, planar, warnings);
+    Path_assembler assembler(P, dist, c, planar, warnings, lane_options.lane_end_clearance);
     visits.assign(nc, 0);
     for (const Cell_visit& v : cell_visits(S.cells, pass, transversals, tour)) {
       ++visits[v.cell];

@@ -60,24 +60,6 @@ inline std::vector<Seg3d> path_segments(const Coverage_path& path) {
   return segs;
 }
 
-/// Distance (capped at `cap`) from points to a set of segments, through a grid.
-class Segment_distance {
-public:
-  Segment_distance(std::vector<Seg3d> segs, double cap, const std::array<double, 6>& box)
-      : segs_(std::move(segs)), cap_(cap), grid_(segs_, cap, cap, box) {}
-  double operator()(const Vec3& p) const {
-    double best = cap_ * cap_;
-    const Vec3d q = {p.x(), p.y(), p.z()};
-    grid_.for_each_candidate(q, [&](std::uint32_t id) { best = std::min(best, sq_dist_point_segment(q, segs_[id])); });
-    return std::sqrt(best);
-  }
-
-private:
-  std::vector<Seg3d> segs_;
-  double cap_;
-  Segment_grid grid_;
-};
-
 } // namespace internal
 
 /// \brief Checks every vertex and face centroid of `mesh` against `path` for a tool

@@ -15,6 +15,7 @@
 #include <CGAL_QD/internal/run_order.h>
 #include <CGAL_QD/internal/sub_strips.h>
 
+
 #include <algorithm>
 #include <functional>
 #include <string>
@@ -33,6 +34,10 @@ struct Cell_lane_options {
   bool thin = false;             ///< need-based density (partial lanes); planar domains only
   bool sub_strips = false;       ///< strips split where the need changes (horizontal lanes, planar domains)
   bool reorder_runs = false;     ///< cells swept once: offer their runs nearest first (Cell_lanes::nearest_first)
+  /// Open lanes end where they come this near the boundary (0: at the clearance).
+  /// Planar domains end them at the inner edge of the perimeter pass's swath: the band
+  /// below is the pass's, and a lane driven into it only sweeps it again.
+  double lane_end_clearance = 0;
 };
 
 /// The lanes of a cell, each as its runs that keep the clearance, and what it took.
@@ -135,6 +140,7 @@ private:
       warnings.push_back("cell " + std::to_string(cell) + ": the lane thinning reached its work bound (lanes winding "
                          "in a few faces: is the mesh coarser than the tool radius?); some lanes are kept whole");
     double traced = 0, kept_length = 0;
+    std::vector<Shortened_run> shortened;
     for (std::size_t k = 0; k < raw.size(); ++k) {
       const Lane& l = raw[k];
       traced += l.length();
@@ -146,15 +152,101 @@ private:
         part.closed = l.closed && a == 0 && b + 1 == l.points.size();
         kept_length += part.length();
         // the interpolated cut point may sit a hair inside
-        for (Lane& run : trim_to_clearance(part, dist_, opt_.spacing.clearance * (1 + 1e-4), &free_space_.free_face))
-          if (std::find(run.faces.begin(), run.faces.end(), -1) == run.faces.end()) runs.push_back(std::move(run));
+        for (Lane& run : trim_to_clearance(part, dist_, opt_.spacing.clearance * (1 + 1e-4), &free_space_.free_face)) {
+          if (std::find(run.faces.begin(), run.faces.end(), -1) != run.faces.end()) continue;
+          if (shortening_ends()) {
+            Lane whole = run;
+            Run_end_cuts cuts = shorten_run_ends(run, dist_, opt_.lane_end_clearance, max_end_cut());
+            if (cuts.any()) shortened.push_back({out.lanes.size(), runs.size(), std::move(whole), std::move(cuts)});
+          }
+          runs.push_back(std::move(run));
+        }
       }
       if (spans[k].size() != 1 || spans[k].front().first != 0 || spans[k].front().second + 1 != l.points.size())
         ++out.partial_lanes;
       if (!runs.empty()) { out.lanes.push_back(std::move(runs)); out.pass.push_back(int(out.pass.size() % 2)); }
     }
     out.lane_length_kept = traced > 0 ? kept_length / traced : 1;
+    if (!shortened.empty()) restore_needed_ends(cell, out.lanes, shortened);
     return out;
+  }
+
+  // ---- lane ends at the inner edge of the perimeter pass's swath (planar domains)
+
+  struct Shortened_run {
+    std::size_t lane, run; // where it is in Cell_lanes::lanes
+    Lane whole;            // before shortening
+    Run_end_cuts cuts;
+  };
+  bool shortening_ends() const { return opt_.lane_end_clearance > opt_.spacing.clearance; }
+  // an end cut across the band at up to 60 degrees from its normal
+  double max_end_cut() const { return 2 * (opt_.lane_end_clearance - opt_.spacing.clearance); }
+
+  // The band below the lane ends is the perimeter pass's, but where the clearance
+  // curve bends (round a small island, in a corner) a point beyond a shortened end
+  // may be farther than the pass sweeps and than the next lane: such an end gets its
+  // cut part back. Measured on the cell's check points beyond the pass's swath.
+  void restore_needed_ends(int cell, std::vector<std::vector<Lane>>& lanes,
+                           const std::vector<Shortened_run>& shortened) const {
+    // (the margin of the lane spacing: the witnesses are samples, the lens's deepest
+    // point falls between them)
+    const double reach = opt_.spacing.side_target;
+    // The pass sweeps up to c + delta from the true clearance curve, but it drives the
+    // curve's chords, which round a small island lie up to a few hundredths of delta
+    // inside it: the points from half the margin below c + delta are checked too.
+    const double swept_by_pass =
+        opt_.spacing.clearance + 0.5 * (opt_.spacing.delta + opt_.spacing.side_target);
+    std::vector<Seg3d> kept, dropped;
+    std::vector<std::size_t> dropped_end; // 2 * record + end
+    auto add = [](std::vector<Seg3d>& segs, const std::vector<Vec3>& pts) {
+      for (std::size_t i = 0; i + 1 < pts.size(); ++i)
+        segs.push_back({{pts[i].x(), pts[i].y(), pts[i].z()}, {pts[i + 1].x(), pts[i + 1].y(), pts[i + 1].z()}});
+    };
+    for (const auto& runs : lanes)
+      for (const Lane& r : runs) add(kept, r.points);
+    for (std::size_t k = 0; k < shortened.size(); ++k)
+      for (int e = 0; e < 2; ++e) {
+        add(dropped, shortened[k].cuts.dropped[e]);
+        dropped_end.resize(dropped.size(), 2 * k + std::size_t(e));
+      }
+    const Segment_distance to_kept(std::move(kept), reach, box_), to_dropped(dropped, reach, box_);
+    // witnesses: the cell's check points, and points beside each cut part (the lens
+    // it swept may hold no check point)
+    std::vector<Vec3> witnesses = check_points(cell);
+    for (const Shortened_run& r : shortened)
+      for (const std::vector<Vec3>& cut : r.cuts.dropped)
+        for (std::size_t i = 0; i + 1 < cut.size(); ++i) {
+          const Vec3 t = cut[i + 1] - cut[i];
+          const Vec3 n = Vec3(-t.y(), t.x(), 0).normalized();
+          if (!n.allFinite()) continue;
+          for (const double f : {0.0, 0.5, 1.0})
+            for (const double side : {-0.6, 0.6, -0.9, 0.9})
+              witnesses.push_back(cut[i] + f * t + side * opt_.spacing.delta * n);
+        }
+    std::vector<char> restore(2 * shortened.size(), 0);
+    for (const Vec3& p : witnesses) {
+      if (!(dist_(p) > swept_by_pass)) continue;
+      const auto [d2, id] = to_dropped.squared_distance_and_nearest(p);
+      if (id < 0 || to_kept(p) < reach) continue;
+      restore[dropped_end[std::size_t(id)]] = 1;
+    }
+    for (std::size_t k = 0; k < shortened.size(); ++k) {
+      if (!restore[2 * k] && !restore[2 * k + 1]) continue;
+      Lane run = shortened[k].whole;
+      shorten_run_ends(run, dist_, opt_.lane_end_clearance, max_end_cut(), {!restore[2 * k], !restore[2 * k + 1]});
+      lanes[shortened[k].lane][shortened[k].run] = std::move(run);
+    }
+  }
+
+  // Points of the cell that its lanes must cover: its pieces' centroids beyond the
+  // band left to the perimeter pass, in the free space.
+  std::vector<Vec3> check_points(int cell) const {
+    std::vector<Vec3> checks;
+    for (int pi : D_.cells[cell].pieces) {
+      const Vec3 p = D_.pieces[pi].centroid();
+      if (dist_(p) > opt_.miss.perimeter_band && free_space_.free_face[D_.pieces[pi].face] >= 0) checks.push_back(p);
+    }
+    return checks;
   }
 
   // Horizontal lanes along the transversal, or vertical ones along the strip's middle
@@ -217,11 +309,7 @@ private:
       if (raw[k].points.size() >= 2) spans[k] = {{0, raw[k].points.size() - 1}};
     const bool open = std::none_of(raw.begin(), raw.begin() + main_lanes, [](const Lane& l) { return l.closed; });
     if (!opt_.thin || !open) return spans;
-    std::vector<Vec3> checks;
-    for (int pi : D_.cells[cell].pieces) {
-      const Vec3 p = D_.pieces[pi].centroid();
-      if (dist_(p) > opt_.miss.perimeter_band && free_space_.free_face[D_.pieces[pi].face] >= 0) checks.push_back(p);
-    }
+    const std::vector<Vec3> checks = check_points(cell);
     Lane_thinning_options to;
     to.target = opt_.spacing.target;
     to.extension = opt_.spacing.delta;

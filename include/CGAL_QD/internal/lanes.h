@@ -469,6 +469,52 @@ inline std::vector<Lane> trim_to_clearance(const Lane& lane, const Boundary_dist
   return runs;
 }
 
+/// What shorten_run_ends() cut off: per end (0: the first, 1: the last), the
+/// polyline dropped (empty: that end was kept).
+struct Run_end_cuts {
+  std::array<std::vector<Vec3>, 2> dropped;
+  bool any() const { return !dropped[0].empty() || !dropped[1].empty(); }
+};
+
+/// Cuts the ends of an open run back to where it comes within `level` of the
+/// boundary (a run of trim_to_clearance() ends at the clearance), each end (those of
+/// `ends` that are true) only if the part cut off is at most `max_cut` long: a run
+/// that meets the boundary at a shallow angle, or runs along it, keeps its end.
+inline Run_end_cuts shorten_run_ends(Lane& run, const Boundary_distance& dist, double level, double max_cut,
+                                     std::array<bool, 2> ends = {true, true}) {
+  Run_end_cuts cuts;
+  if (run.closed || run.points.size() < 2 || dist.empty()) return cuts;
+  auto cut_front = [&](std::vector<Vec3>& dropped) {
+    double d_prev = dist(run.points[0]), s = 0;
+    if (d_prev >= level) return;
+    for (std::size_t i = 1; i < run.points.size() && s <= max_cut; ++i) {
+      const double di = dist(run.points[i]), seg = (run.points[i] - run.points[i - 1]).norm();
+      if (di >= level) {
+        const double w = std::clamp((level - d_prev) / (di - d_prev), 0.0, 1.0);
+        if (s + w * seg > max_cut) return;
+        const Vec3 x = run.points[i - 1] + w * (run.points[i] - run.points[i - 1]);
+        dropped.assign(run.points.begin(), run.points.begin() + std::ptrdiff_t(i));
+        dropped.push_back(x);
+        run.points.erase(run.points.begin(), run.points.begin() + std::ptrdiff_t(i - 1));
+        run.faces.erase(run.faces.begin(), run.faces.begin() + std::ptrdiff_t(i - 1));
+        run.points[0] = x; // on the segment whose first point's face it keeps
+        return;
+      }
+      s += seg;
+      d_prev = di;
+    }
+  };
+  auto flip = [&]() {
+    std::reverse(run.points.begin(), run.points.end());
+    std::reverse(run.faces.begin(), run.faces.end());
+  };
+  if (ends[0]) cut_front(cuts.dropped[0]);
+  flip();
+  if (ends[1]) cut_front(cuts.dropped[1]);
+  flip();
+  return cuts;
+}
+
 } // namespace internal
 } // namespace CGAL_QD
 

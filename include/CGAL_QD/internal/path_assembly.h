@@ -79,10 +79,12 @@ struct Assembled_path {
 class Path_assembler {
 public:
   /// P: the mesh the path runs in (the free space); c: the clearance.
+  /// lane_end_clearance > c: the lanes end that far from the boundary (Cell_lane_options).
   Path_assembler(const Mesh_arrays& P, const Boundary_distance& dist, double c, bool planar,
-                 std::vector<std::string>& warnings)
+                 std::vector<std::string>& warnings, double lane_end_clearance = 0)
       : P_(P), dist_(dist), c_(c), planar_(planar), warnings_(warnings), router_(P, dist, c * (1 - 1e-9)),
-        curves_(P, dist, c), on_curve_(std::min(0.05 * c, 0.25 * P.mean_edge_length)), swept_(curves_.size(), 0) {}
+        curves_(P, dist, c), on_curve_(std::min(0.05 * c, 0.25 * P.mean_edge_length)),
+        lane_end_reach_(std::max(0.0, lane_end_clearance - c)), swept_(curves_.size(), 0) {}
 
   /// Drives one visit: its lanes (each as its runs that keep the clearance) in order,
   /// each from the end nearer to where the path is.
@@ -304,7 +306,25 @@ private:
   void sweep_if_new() {
     if (curves_.empty() || here_face_ < 0) return;
     const Curve_location a = curves_.locate(here_face_, here_);
-    if (a.distance <= on_curve_ && !swept_[a.curve]) sweep_perimeter(a);
+    if (a.distance <= on_curve_) {
+      if (!swept_[a.curve]) sweep_perimeter(a);
+      return;
+    }
+    // A lane end short of the clearance curve (lane_end_reach_): the nearest curve not
+    // yet swept within that reach is reached straight, swept, and the path goes on
+    // from there.
+    if (!(lane_end_reach_ > 0) || !(dist_(here_) <= c_ + 1.05 * lane_end_reach_ + on_curve_)) return;
+    Curve_location best;
+    for (std::size_t ci = 0; ci < curves_.size(); ++ci)
+      if (!swept_[ci]) {
+        const Curve_location b = curves_.nearest_on(int(ci), here_);
+        if (b.distance < best.distance) best = b;
+      }
+    if (!(best.distance <= 1.05 * lane_end_reach_ + on_curve_)) return;
+    connect(best.point, best.face, Path_tag::perimeter);
+    here_ = best.point;
+    here_face_ = best.face;
+    sweep_perimeter(best);
   }
 
   const Mesh_arrays& P_;
@@ -316,6 +336,7 @@ private:
   std::optional<Mesh_router> narrow_router_; // built when a move finds no route keeping the clearance
   Clearance_curves curves_;
   double on_curve_;
+  double lane_end_reach_; // how far short of the clearance curves the lanes end
   std::vector<char> swept_;
   std::vector<Vec3> way_;
   Assembled_path out_;

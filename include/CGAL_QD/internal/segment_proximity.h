@@ -15,6 +15,7 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <utility>
 #include <vector>
 
 namespace CGAL_QD {
@@ -243,6 +244,35 @@ private:
   std::vector<std::uint64_t> keys_;
   std::vector<std::size_t> offsets_;
   std::vector<std::uint32_t> ids_;
+};
+
+/// Distance (capped at `cap`) from points to a set of segments, through a grid.
+/// `P` is any point type with x(), y(), z().
+class Segment_distance {
+public:
+  Segment_distance(std::vector<Seg3d> segs, double cap, const std::array<double, 6>& box)
+      : segs_(std::move(segs)), cap_(cap), grid_(segs_, cap, cap, box) {}
+  template <class P>
+  double operator()(const P& p) const {
+    return std::sqrt(squared_distance_and_nearest(p).first);
+  }
+  /// The squared distance (capped at cap^2) and the nearest segment (-1 if none is
+  /// nearer than the cap).
+  template <class P>
+  std::pair<double, std::int64_t> squared_distance_and_nearest(const P& p) const {
+    std::pair<double, std::int64_t> best{cap_ * cap_, -1};
+    const Vec3d q = {p.x(), p.y(), p.z()};
+    grid_.for_each_candidate(q, [&](std::uint32_t id) {
+      const double d2 = sq_dist_point_segment(q, segs_[id]);
+      if (d2 < best.first) best = {d2, std::int64_t(id)};
+    });
+    return best;
+  }
+
+private:
+  std::vector<Seg3d> segs_;
+  double cap_;
+  Segment_grid grid_;
 };
 
 } // namespace internal
