@@ -262,6 +262,10 @@ TEST(BadInput, AbsurdHeaderCountsAreRefusedAtOnce) {
   std::string tag = ply_bin;
   tag.replace(tag.find("format"), 6, "fo2mat");
   expect_refused_saying("tag_bin.ply", tag, "claims 3000000000 items");
+  // ... and reads a count past the end of a binary body into a variable it never
+  // set: a binary body that ends early is refused (fuzz_mesh, session 9)
+  std::string cut = ply_bin.substr(0, ply_bin.size() - 16) + std::string("\x03", 1);
+  expect_refused_saying("cut_bin.ply", cut, "body ends after 37 bytes, inside element 'face' 1 of 1");
   expect_refused_saying("no_end.ply", "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\n0\n", "no end_header");
   // and CGAL casts an OFF face's numbers, read as doubles, to size_t (undefined
   // beyond its range, UBSan), and doubles the leading integer of the edge count

@@ -291,6 +291,26 @@ TEST(CoveragePath, NeedBasedDensityIsShorterWithTheSameGuarantee) {
   EXPECT_GT(partial, 0u); // the donut's strips converge at the holes
 }
 
+// Lane ends at the inner edge of the perimeter pass's swath (Coverage_options::
+// short_lane_ends): the band between the clearance curve and that edge is swept
+// once, by the pass, not again by every lane end. Every guarantee of plan_and_check
+// holds with it (the default, ThreeHoleDonut), no reachable point is missed, and the
+// path is shorter (measured: 8.7 %, 1.812 -> 1.655 x the lower bound).
+TEST(CoveragePath, ShortLaneEndsLeaveTheBandToThePass) {
+  Surface_mesh m = mesh_polygon_domain(three_hole_donut());
+  const auto S = decompose_surface(m);
+  Coverage_options o;
+  o.radius = 0.15;
+  const Coverage_plan short_ends = plan_coverage_path(S, o);
+  o.short_lane_ends = false;
+  const Coverage_plan long_ends = plan_coverage_path(S, o);
+  const double a = measure_coverage(m, short_ends.path, 0.15).length, b = measure_coverage(m, long_ends.path, 0.15).length;
+  std::cout << "short lane ends " << a << ", ends on the clearance curve " << b << "\n";
+  EXPECT_LT(a, 0.95 * b);
+  EXPECT_EQ(check_point_coverage(m, short_ends.path, 0.15, 0.01).uncovered_reachable, 0u);
+  EXPECT_EQ(check_point_coverage(m, long_ends.path, 0.15, 0.01).uncovered_reachable, 0u);
+}
+
 TEST(CoveragePath, LaneDirections) {
   Surface_mesh m = mesh_polygon_domain(three_hole_donut());
   const auto h = plan_and_check(m, 0.15, {0.995, true}, "donut horizontal", Lane_direction::horizontal);
@@ -393,7 +413,9 @@ TEST(CoveragePath, FieldsWithIslands) {
 // Sub-strips (DESIGN.md §3b, remedy 1): a field whose leaves fan out from a notch is
 // split along Re xi where the lanes it needs change, each part spaced on its own. The
 // guarantees of plan_and_check hold; the path is shorter than with partial lanes
-// alone; and no lane runs inside the band the perimeter pass sweeps.
+// alone (measured: 5.4 % at session 7; 2.1 % at session 9, since the lanes of both
+// end short of the clearance curve and the split saves less lane than it did); and
+// no lane runs inside the band the perimeter pass sweeps.
 TEST(CoveragePath, SubStripsShortenAFanningField) {
   const Field F = field_with_islands("nl_field_188_obstacles.wkt");
   const Island_split& split = F.split;
@@ -403,7 +425,7 @@ TEST(CoveragePath, SubStripsShortenAFanningField) {
                                       Lane_direction::horizontal, Lane_density::partial, &filled, split.islands);
   const auto need = plan_and_check(m, 1.5, {0.995, true, 2e-4, 0.01, true}, "nl sub-strips",
                                    Lane_direction::horizontal, Lane_density::need, &filled, split.islands);
-  EXPECT_LT(need.length, 0.97 * partial.length);
+  EXPECT_LT(need.length, 0.99 * partial.length);
   Coverage_options o;
   o.radius = 1.5;
   o.islands = split.islands;

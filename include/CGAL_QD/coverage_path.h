@@ -232,6 +232,16 @@ inline Cell_lane_options cell_lane_options(const Coverage_options& opt, bool pla
   return o;
 }
 
+// What the report says about a cell's lanes.
+inline void describe_cell_lanes(const Cell_lanes& cl, Cell_plan& cp) {
+  cp.vertical_lanes = cl.vertical;
+  cp.extra_transversals = cl.extra_transversals;
+  cp.partial_lanes = cl.partial_lanes;
+  cp.lane_length_kept = cl.lane_length_kept;
+  cp.lanes = cl.lanes.size();
+  cp.sub_strips = cl.sub_strips;
+}
+
 template <class TriangleMesh>
 Coverage_plan plan_coverage_path_with(const Surface_decomposition<TriangleMesh>& S, const Coverage_options& opt,
                                       bool per_strip_choice) {
@@ -265,24 +275,22 @@ Coverage_plan plan_coverage_path_with(const Surface_decomposition<TriangleMesh>&
   std::vector<Transversal> transversals(nc);
   std::vector<std::vector<int>> lane_pass(nc);
   std::vector<std::vector<std::vector<Lane>>> nearest_first(nc); // cells swept once: the runs nearest first, or empty
-  bool any_nearest_first = false;
+  std::vector<std::shared_ptr<Cell_lanes>> splits(nc);           // cells swept once: their sub-strips, if offered
+  bool any_nearest_first = false, any_split = false;
   for (std::size_t ci = 0; ci < nc; ++ci) {
     Cell_lanes cl = planner.plan(int(ci));
     Cell_plan& cp = plan.cells[ci];
     cp.kind = S.cells.cells[ci].kind;
     cp.transversal_length = cl.transversal.length();
     cp.closed_transversal = cl.transversal.closed;
-    cp.vertical_lanes = cl.vertical;
-    cp.extra_transversals = cl.extra_transversals;
-    cp.partial_lanes = cl.partial_lanes;
-    cp.lane_length_kept = cl.lane_length_kept;
-    cp.lanes = cl.lanes.size();
-    cp.sub_strips = cl.sub_strips;
+    describe_cell_lanes(cl, cp);
     lane_pass[ci] = std::move(cl.pass);
     plan.lanes += cl.lanes.size();
     lanes[ci] = std::move(cl.lanes);
     nearest_first[ci] = std::move(cl.nearest_first);
     any_nearest_first = any_nearest_first || !nearest_first[ci].empty();
+    splits[ci] = std::move(cl.split);
+    any_split = any_split || splits[ci];
     transversals[ci] = std::move(cl.transversal);
     if (plan.lanes > opt.max_lanes) throw invalid_argument("more than max_lanes lanes: the radius is too small for this domain");
     if (opt.progress) opt.progress(ci + 1, nc, plan.lanes);
@@ -293,38 +301,74 @@ Coverage_plan plan_coverage_path_with(const Surface_decomposition<TriangleMesh>&
     plan.lane_direction = vertical == 0 ? "horizontal" : vertical == strips ? "vertical" : "mixed";
   }
 
-  // ---- visits along the Euler tour of the doubled dual graph, then the path; where
-  // cells swept once offer their runs nearest first, the path is assembled both ways
-  // and the shorter kept (straight joins miss the turns round the boundary and the
-  // islands)
-  auto assemble = [&](const std::vector<std::vector<std::vector<Lane>>>& L, std::vector<Tour_step>& tour,
-                      std::vector<std::string>& warnings, std::vector<int>& visits) {
-    std::vector<std::vector<int>> pass = lane_pass;
-    for (std::size_t ci = 0; ci < nc; ++ci) pass[ci].resize(L[ci].size(), 0);
+  // ---- visits along the Euler tour of the doubled dual graph, then the path. Cells
+  // swept once may offer their runs nearest first and their sub-strips: the path is
+  // assembled with each (all such cells at once) and the shortest kept, since the
+  // straight joins that estimate them miss the turns round the boundary and the
+  // islands.
+  using Cell_runs = std::vector<std::vector<Lane>>;
+  auto assemble = [&](const std::vector<const Cell_runs*>& L, const std::vector<const std::vector<int>*>& pass_of,
+                      std::vector<Tour_step>& tour, std::vector<std::string>& warnings, std::vector<int>& visits) {
+    std::vector<std::vector<int>> pass(nc);
+    for (std::size_t ci = 0; ci < nc; ++ci) {
+      pass[ci] = *pass_of[ci];
+      pass[ci].resize(L[ci]->size(), 0);
+    }
     Path_assembler assembler(P, dist, c, planar, warnings, lane_options.lane_end_clearance);
     visits.assign(nc, 0);
     for (const Cell_visit& v : cell_visits(S.cells, pass, transversals, tour)) {
       ++visits[v.cell];
-      assembler.drive(v, L[v.cell], plan.cells[v.cell].vertical_lanes);
+      assembler.drive(v, *L[v.cell], plan.cells[v.cell].vertical_lanes);
     }
     return assembler.finish();
   };
+  // layout 0: the lanes as planned; 1: runs nearest first; 2: sub-strips; 3: both
+  auto layout = [&](int k, std::vector<const Cell_runs*>& L, std::vector<const std::vector<int>*>& pass) {
+    L.resize(nc);
+    pass.resize(nc);
+    for (std::size_t ci = 0; ci < nc; ++ci) {
+      const bool split = k >= 2 && splits[ci];
+      const Cell_runs& whole = split ? splits[ci]->lanes : lanes[ci];
+      const Cell_runs& reordered = split ? splits[ci]->nearest_first : nearest_first[ci];
+      L[ci] = (k % 2 == 1 && !reordered.empty()) ? &reordered : &whole;
+      pass[ci] = split ? &splits[ci]->pass : &lane_pass[ci];
+    }
+  };
   std::vector<std::string> assembly_warnings;
   std::vector<int> visits;
-  Assembled_path assembled = assemble(lanes, plan.tour, assembly_warnings, visits);
-  if (any_nearest_first) {
-    for (std::size_t ci = 0; ci < nc; ++ci)
-      if (nearest_first[ci].empty()) nearest_first[ci] = lanes[ci];
+  std::vector<const Cell_runs*> L;
+  std::vector<const std::vector<int>*> pass;
+  layout(0, L, pass);
+  Assembled_path assembled = assemble(L, pass, plan.tour, assembly_warnings, visits);
+  int kept = 0;
+  for (int k = 1; k < 4; ++k) {
+    const bool split_reordered =
+        std::any_of(splits.begin(), splits.end(), [](const auto& sp) { return sp && !sp->nearest_first.empty(); });
+    if ((k == 1 && !any_nearest_first) || (k >= 2 && !any_split) || (k == 3 && !split_reordered && !any_nearest_first))
+      continue;
+    layout(k, L, pass);
     std::vector<Tour_step> tour;
     std::vector<std::string> warnings;
     std::vector<int> other_visits;
-    Assembled_path other = assemble(nearest_first, tour, warnings, other_visits);
+    Assembled_path other = assemble(L, pass, tour, warnings, other_visits);
     if (other.path.length() < assembled.path.length()) {
       assembled = std::move(other);
       plan.tour = std::move(tour);
       assembly_warnings = std::move(warnings);
       visits = std::move(other_visits);
-      for (std::size_t ci = 0; ci < nc; ++ci) plan.cells[ci].lanes = nearest_first[ci].size();
+      kept = k;
+    }
+  }
+  if (kept != 0) {
+    layout(kept, L, pass);
+    plan.lanes = 0;
+    for (std::size_t ci = 0; ci < nc; ++ci) {
+      if (kept >= 2 && splits[ci]) {
+        describe_cell_lanes(*splits[ci], plan.cells[ci]);
+        plan.warnings.insert(plan.warnings.end(), splits[ci]->warnings.begin(), splits[ci]->warnings.end());
+      }
+      plan.lanes += kept >= 2 && splits[ci] ? splits[ci]->lanes.size() : lanes[ci].size();
+      if (kept % 2 == 1) plan.cells[ci].lanes = L[ci]->size();
     }
   }
   for (std::size_t ci = 0; ci < nc; ++ci) plan.cells[ci].visits = visits[ci];

@@ -17,6 +17,7 @@
 
 
 #include <algorithm>
+#include <memory>
 #include <functional>
 #include <string>
 #include <vector>
@@ -52,6 +53,12 @@ struct Cell_lanes {
   /// Cells swept once: the same runs, one per entry, in the order nearest first
   /// (run_order.h); else empty. The plan keeps whichever order assembles shorter.
   std::vector<std::vector<Lane>> nearest_first;
+  /// Cells swept once whose sub-strips are estimated not clearly longer to drive
+  /// (within 6 % by straight joins, which miss the turns round the boundary): the
+  /// cell split, for the plan to assemble too and keep if its path is shorter; its
+  /// warnings are in its `warnings`.
+  std::shared_ptr<Cell_lanes> split;
+  std::vector<std::string> warnings;
   bool vertical = false;
   int extra_transversals = 0;
   std::size_t partial_lanes = 0;
@@ -94,14 +101,17 @@ public:
     const Lane_groups one{{0, raw.size()}};
     Cell_lanes out = finish(cell, T, std::move(raw), one, vertical, whole_spacer, whole_warnings);
     if (groups.size() >= 2) {
-      // kept only if clearly cheaper to drive (by 6 %: the straight joins of the
-      // estimate miss turns round the boundary, about 5 % of a field's length): the
-      // estimate the split was chosen by sees neither the turns nor where a part's
-      // spacing falls back to the whole's
-      Cell_lanes split = finish(cell, T, std::move(parts), groups, false, split_spacer, split_warnings);
-      if (driving_length(split.lanes) < 0.94 * driving_length(out.lanes)) {
-        out = std::move(split);
-        whole_warnings = std::move(split_warnings);
+      // The estimate the split was chosen by sees neither the turns nor where a part's
+      // spacing falls back to the whole's; the straight joins here miss the turns round
+      // the boundary (about 5 % of a field's length). So a split that is not clearly
+      // longer is offered, and the assembled paths decide (nl_field_188, session 9:
+      // estimated 4 % shorter, assembled 2 % shorter).
+      auto split = std::make_shared<Cell_lanes>(finish(cell, T, std::move(parts), groups, false, split_spacer, split_warnings));
+      if (driving_length(split->lanes) < 1.06 * driving_length(out.lanes)) {
+        if (opt_.reorder_runs) offer_nearest_first(*split);
+        split->warnings = std::move(split_warnings);
+        split->transversal = T;
+        out.split = std::move(split);
       }
     }
     if (once && opt_.reorder_runs) offer_nearest_first(out);

@@ -274,8 +274,9 @@ inline void check_off_counts(const std::string& text, const std::string& name)
 /// so a count of 3e9 in a 1 kB file allocated gigabytes (found by fuzz_mesh). The
 /// body is walked as the header lays it out, element by element, and a list that
 /// claims more items than the rest of the body can hold (numbers in ASCII, bytes in
-/// binary) is refused. A body that ends early, or a count that is not a number, is
-/// left to CGAL, which refuses the file.
+/// binary) is refused, and so is a binary body that ends early. An ASCII body that
+/// ends early, or a count that is not a number, is left to CGAL, which refuses the
+/// file.
 template <class ElementList>
 void check_ply_lists(const std::string& text, std::size_t body_start, const std::string& format,
                      const std::string& name, const ElementList& elements)
@@ -319,16 +320,22 @@ void check_ply_lists(const std::string& text, std::size_t body_start, const std:
     return;
   }
   const unsigned char* bytes = reinterpret_cast<const unsigned char*>(text.data());
+  // CGAL reads a binary number past the end into a variable it never set, and then
+  // sizes a list by it (fuzz_mesh, session 9): a body that ends early is refused
+  auto truncated = [&](const std::string& element, unsigned long long k, unsigned long long n) {
+    throw invalid_input("'" + name + "': the binary PLY body ends after " + std::to_string(text.size() - body_start) +
+                        " bytes, inside element '" + element + "' " + std::to_string(k + 1) + " of " +
+                        std::to_string(n) + " (a truncated file?)");
+  };
   for (const auto& e : elements)
     for (unsigned long long k = 0; k < e.n; ++k) // bounded: each step consumes a byte or more
       for (const auto& prop : e.layout) {
         const std::size_t room = text.size() - p;
+        if (std::size_t(prop.count_bytes) > room) truncated(e.name, k, e.n);
         if (!prop.list) {
-          if (std::size_t(prop.count_bytes) > room) return;
           p += std::size_t(prop.count_bytes);
           continue;
         }
-        if (std::size_t(prop.count_bytes) > room) return;
         unsigned long long count = 0;
         for (int j = 0; j < prop.count_bytes; ++j) {
           const unsigned long long byte = bytes[p + std::size_t(little ? prop.count_bytes - 1 - j : j)];

@@ -104,7 +104,21 @@ public:
       for (std::size_t r = 0; r < runs.size(); ++r) {
         const bool first_of_visit = k == v.lanes.front() && r == 0;
         connect(runs[r].points.front(), runs[r].faces.front(), first_of_visit ? Path_tag::transfer : Path_tag::turn);
-        if (here_face_ < 0) { here_ = runs[r].points.front(); here_face_ = runs[r].faces.front(); sweep_if_new(); }
+        if (here_face_ < 0) {
+          // the path starts here; a lane end short of the clearance curve goes to the
+          // curve for its pass and comes back
+          here_ = runs[r].points.front();
+          here_face_ = runs[r].faces.front();
+          emit(here_, Path_tag::lane);
+          const Vec3 start = here_;
+          const int start_face = here_face_;
+          sweep_if_new();
+          if (here_ != start) {
+            connect(start, start_face, Path_tag::perimeter);
+            here_ = start;
+            here_face_ = start_face;
+          }
+        }
         for (const Vec3& q : runs[r].points) emit(q, Path_tag::lane);
         here_ = runs[r].points.back();
         here_face_ = runs[r].faces.back();
