@@ -266,6 +266,10 @@ TEST(BadInput, AbsurdHeaderCountsAreRefusedAtOnce) {
   // set: a binary body that ends early is refused (fuzz_mesh, session 9)
   std::string cut = ply_bin.substr(0, ply_bin.size() - 16) + std::string("\x03", 1);
   expect_refused_saying("cut_bin.ply", cut, "body ends after 37 bytes, inside element 'face' 1 of 1");
+  // CGAL takes the signature after leading whitespace: the checks must too (a
+  // property before any element crashed its reader behind "\v\vply")
+  expect_refused_saying("vt.ply", "\v\vply\nformat ascii 1.0\nemement vertex 2\nproperty float x\nend_header\n0\n",
+                        "before any element");
   expect_refused_saying("no_end.ply", "ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\n0\n", "no end_header");
   // and CGAL casts an OFF face's numbers, read as doubles, to size_t (undefined
   // beyond its range, UBSan), and doubles the leading integer of the edge count

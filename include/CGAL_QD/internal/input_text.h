@@ -358,7 +358,15 @@ void check_ply_lists(const std::string& text, std::size_t body_start, const std:
 /// 2^64 - 1).
 inline void check_ply_counts(const std::string& text, const std::string& name)
 {
-  if (text.compare(0, 3, "ply") != 0) return;
+  {
+    // CGAL reads the signature as the first word of the first line, after any
+    // whitespace ("\v\vply" is a PLY file: fuzz_mesh, session 9)
+    const std::string first = text.substr(0, text.find('\n'));
+    Header_scanner sc{first};
+    sc.comments = false;
+    std::string signature;
+    if (!sc.next(signature) || signature != "ply") return;
+  }
   // a property's bytes in a binary body: a scalar, or a list (count, then items)
   struct Property { bool list; int count_bytes; int item_bytes; };
   struct Element {
