@@ -11,10 +11,9 @@
 #include <CGAL_QD/mesh_io.h>
 #include <CGAL_QD/path_io.h>
 #include <CGAL_QD/plan_svg.h>
+#include <CGAL_QD/remesh_for_tool.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
-#include <CGAL/Polygon_mesh_processing/measure.h>
-#include <CGAL/Polygon_mesh_processing/remesh.h>
 #include <CGAL/Polyhedron_3.h>
 #include <CGAL/boost/graph/graph_traits_Polyhedron_3.h>
 
@@ -38,12 +37,9 @@ int main(int argc, char** argv) {
     // A mesh with edges longer than the tool radius does not resolve the lane spacing
     // (on eight.off, mean edge 0.07 for a radius of 0.03, 3 % of the surface is
     // missed): remesh it to edges of about half the radius first.
-    double edges = 0;
-    for (auto e : CGAL::edges(surface)) edges += CGAL::Polygon_mesh_processing::edge_length(e, surface);
-    if (edges / double(CGAL::num_edges(surface)) > 0.5 * radius) {
-      CGAL::Polygon_mesh_processing::isotropic_remeshing(CGAL::faces(surface), 0.5 * radius, surface);
-      std::cout << "remeshed to edges of " << 0.5 * radius << ": " << CGAL::num_faces(surface) << " triangles\n";
-    }
+    const CGAL_QD::Tool_remeshing remeshing = CGAL_QD::remesh_for_tool(surface, radius);
+    if (remeshing.done)
+      std::cout << "remeshed to edges of " << remeshing.target_edge << ": " << CGAL::num_faces(surface) << " triangles\n";
     auto decomposition = CGAL_QD::decompose_surface(surface);
     std::cout << CGAL_QD::to_string(decomposition.topology.surface_class) << ", genus "
               << decomposition.topology.genus << ": " << decomposition.phi.construction << "\n"

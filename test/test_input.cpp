@@ -404,6 +404,13 @@ TEST(Input, BundledMeshesPassTheGeometryChecks) {
 
 namespace {
 
+template <class Mesh>
+double mean_edge_length(const Mesh& m) {
+  double sum = 0;
+  for (auto e : edges(m)) sum += CGAL::Polygon_mesh_processing::edge_length(e, m);
+  return sum / double(num_edges(m));
+}
+
 // What remeshing must keep: the border as a set of points (every input border vertex
 // is still a border vertex, at the same place, and the border's length is the same),
 // the area (planar meshes), the topology; and what it must achieve: mean edge at most
@@ -433,9 +440,7 @@ void expect_remeshed_for(Mesh m, double radius, bool planar, const std::string& 
   EXPECT_GT(r.mean_edge, 0.5 * radius) << name;
   EXPECT_GT(r.faces_after, r.faces_before) << name;
   EXPECT_EQ(r.faces_after, num_faces(m)) << name;
-  double sum = 0;
-  for (auto e : edges(m)) sum += PMP::edge_length(e, m);
-  EXPECT_LE(sum / double(num_edges(m)), 0.5 * radius) << name;
+  EXPECT_LE(mean_edge_length(m), 0.5 * radius) << name;
   const auto after = border_points(m);
   for (const auto& p : before) EXPECT_EQ(after.count(p), 1u) << name << ": a border vertex moved or went";
   EXPECT_NEAR(border_length(m), length_before, 1e-9 * length_before) << name;
@@ -462,28 +467,21 @@ TEST(RemeshForTool, CoarseMeshesAreRemeshedWithTheirBorderKept) {
   read_triangle_mesh(data("plane.off"), plane);
   read_triangle_mesh(data("blade.off"), blade);
   read_triangle_mesh(data("torus.obj"), torus);
-  const auto mean_edge = [](const Surface_mesh& m) {
-    double s = 0;
-    for (auto e : m.edges()) s += CGAL::Polygon_mesh_processing::edge_length(e, m);
-    return s / double(m.number_of_edges());
-  };
   // a tool for which each mesh is twice too coarse
-  expect_remeshed_for(plane, mean_edge(plane), true, "plane.off");
-  expect_remeshed_for(blade, mean_edge(blade), false, "blade.off");
-  expect_remeshed_for(torus, mean_edge(torus), false, "torus.obj");
+  expect_remeshed_for(plane, mean_edge_length(plane), true, "plane.off");
+  expect_remeshed_for(blade, mean_edge_length(blade), false, "blade.off");
+  expect_remeshed_for(torus, mean_edge_length(torus), false, "torus.obj");
   // The same on a Polyhedron_3 (any MutableFaceGraph).
   CGAL::Polyhedron_3<Kernel> p;
   read_triangle_mesh(data("plane.off"), p);
-  expect_remeshed_for(p, mean_edge(plane), true, "plane.off as Polyhedron_3");
+  expect_remeshed_for(p, mean_edge_length(plane), true, "plane.off as Polyhedron_3");
 }
 
 TEST(RemeshForTool, FineMeshesAndHugeRemeshingsAreLeftAlone) {
   Surface_mesh m;
   read_triangle_mesh(data("plane.off"), m);
   const std::size_t faces = num_faces(m);
-  double s = 0;
-  for (auto e : m.edges()) s += CGAL::Polygon_mesh_processing::edge_length(e, m);
-  const double edge = s / double(m.number_of_edges());
+  const double edge = mean_edge_length(m);
   Tool_remeshing r = remesh_for_tool(m, 2.5 * edge); // edges of 0.4 radius: fine enough
   EXPECT_FALSE(r.done);
   EXPECT_EQ(num_faces(m), faces);

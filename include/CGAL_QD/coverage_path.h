@@ -269,8 +269,7 @@ Coverage_plan plan_coverage_path_with(const Surface_decomposition<TriangleMesh>&
   const std::size_t nc = S.cells.cells.size();
   plan.cells.resize(nc);
   const Cell_lane_options lane_options = cell_lane_options(opt, planar, per_strip_choice);
-  const Cell_lane_planner planner(S, free_space, dist, lane_options, box,
-                                  plan.warnings);
+  const Cell_lane_planner planner(S, free_space, dist, lane_options, box, plan.warnings);
   std::vector<std::vector<std::vector<Lane>>> lanes(nc); // lanes[cell][k]: the runs of lane k
   std::vector<Transversal> transversals(nc);
   std::vector<std::vector<int>> lane_pass(nc);
@@ -341,9 +340,9 @@ Coverage_plan plan_coverage_path_with(const Surface_decomposition<TriangleMesh>&
   layout(0, L, pass);
   Assembled_path assembled = assemble(L, pass, plan.tour, assembly_warnings, visits);
   int kept = 0;
+  const bool split_reordered =
+      std::any_of(splits.begin(), splits.end(), [](const auto& sp) { return sp && !sp->nearest_first.empty(); });
   for (int k = 1; k < 4; ++k) {
-    const bool split_reordered =
-        std::any_of(splits.begin(), splits.end(), [](const auto& sp) { return sp && !sp->nearest_first.empty(); });
     if ((k == 1 && !any_nearest_first) || (k >= 2 && !any_split) || (k == 3 && !split_reordered && !any_nearest_first))
       continue;
     layout(k, L, pass);

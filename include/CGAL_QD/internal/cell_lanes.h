@@ -15,10 +15,9 @@
 #include <CGAL_QD/internal/run_order.h>
 #include <CGAL_QD/internal/sub_strips.h>
 
-
 #include <algorithm>
-#include <memory>
 #include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -145,7 +144,9 @@ private:
     out.extra_transversals = add_lanes_for_missed_parts(D_, cell, builder_, spacer, vertical, dist_,
                                                         free_space_.free_face, opt_.miss, box_, raw, warnings);
     bool out_of_work = false;
-    const std::vector<Kept_spans> spans = needed_lane_parts(cell, T, raw, groups, main_lanes, out_of_work);
+    // (needed by the thinning and by the shortened ends)
+    const std::vector<Vec3> checks = opt_.thin || shortening_ends() ? check_points(cell) : std::vector<Vec3>();
+    const std::vector<Kept_spans> spans = needed_lane_parts(T, raw, groups, main_lanes, checks, out_of_work);
     if (out_of_work)
       warnings.push_back("cell " + std::to_string(cell) + ": the lane thinning reached its work bound (lanes winding "
                          "in a few faces: is the mesh coarser than the tool radius?); some lanes are kept whole");
@@ -177,7 +178,7 @@ private:
       if (!runs.empty()) { out.lanes.push_back(std::move(runs)); out.pass.push_back(int(out.pass.size() % 2)); }
     }
     out.lane_length_kept = traced > 0 ? kept_length / traced : 1;
-    if (!shortened.empty()) restore_needed_ends(cell, out.lanes, shortened);
+    if (!shortened.empty()) restore_needed_ends(checks, out.lanes, shortened);
     return out;
   }
 
@@ -196,7 +197,7 @@ private:
   // curve bends (round a small island, in a corner) a point beyond a shortened end
   // may be farther than the pass sweeps and than the next lane: such an end gets its
   // cut part back. Measured on the cell's check points beyond the pass's swath.
-  void restore_needed_ends(int cell, std::vector<std::vector<Lane>>& lanes,
+  void restore_needed_ends(const std::vector<Vec3>& checks, std::vector<std::vector<Lane>>& lanes,
                            const std::vector<Shortened_run>& shortened) const {
     // (the margin of the lane spacing: the witnesses are samples, the lens's deepest
     // point falls between them)
@@ -208,21 +209,17 @@ private:
         opt_.spacing.clearance + 0.5 * (opt_.spacing.delta + opt_.spacing.side_target);
     std::vector<Seg3d> kept, dropped;
     std::vector<std::size_t> dropped_end; // 2 * record + end
-    auto add = [](std::vector<Seg3d>& segs, const std::vector<Vec3>& pts) {
-      for (std::size_t i = 0; i + 1 < pts.size(); ++i)
-        segs.push_back({{pts[i].x(), pts[i].y(), pts[i].z()}, {pts[i + 1].x(), pts[i + 1].y(), pts[i + 1].z()}});
-    };
     for (const auto& runs : lanes)
-      for (const Lane& r : runs) add(kept, r.points);
+      for (const Lane& r : runs) append_polyline_segments(kept, r.points);
     for (std::size_t k = 0; k < shortened.size(); ++k)
       for (int e = 0; e < 2; ++e) {
-        add(dropped, shortened[k].cuts.dropped[e]);
+        append_polyline_segments(dropped, shortened[k].cuts.dropped[e]);
         dropped_end.resize(dropped.size(), 2 * k + std::size_t(e));
       }
     const Segment_distance to_kept(std::move(kept), reach, box_), to_dropped(dropped, reach, box_);
     // witnesses: the cell's check points, and points beside each cut part (the lens
     // it swept may hold no check point)
-    std::vector<Vec3> witnesses = check_points(cell);
+    std::vector<Vec3> witnesses = checks;
     for (const Shortened_run& r : shortened)
       for (const std::vector<Vec3>& cut : r.cuts.dropped)
         for (std::size_t i = 0; i + 1 < cut.size(); ++i) {
@@ -252,10 +249,8 @@ private:
   // band left to the perimeter pass, in the free space.
   std::vector<Vec3> check_points(int cell) const {
     std::vector<Vec3> checks;
-    for (int pi : D_.cells[cell].pieces) {
-      const Vec3 p = D_.pieces[pi].centroid();
-      if (dist_(p) > opt_.miss.perimeter_band && free_space_.free_face[D_.pieces[pi].face] >= 0) checks.push_back(p);
-    }
+    for (int pi : D_.cells[cell].pieces)
+      if (lanes_must_cover(D_, pi, dist_, free_space_.free_face, opt_.miss)) checks.push_back(D_.pieces[pi].centroid());
     return checks;
   }
 
@@ -311,15 +306,15 @@ private:
   // (ordered across) on its own. Planar domains only for now: on curved surfaces the
   // routed hop from a lane end inside the cell to a mesh vertex came within 0.989 of
   // the clearance (shark), where straight planar moves keep it.
-  std::vector<Kept_spans> needed_lane_parts(int cell, const Transversal& T, const std::vector<Lane>& raw,
+  std::vector<Kept_spans> needed_lane_parts(const Transversal& T, const std::vector<Lane>& raw,
                                             const Lane_groups& groups, std::size_t main_lanes,
+                                            const std::vector<Vec3>& checks,
                                             bool& out_of_work) const {
     std::vector<Kept_spans> spans(raw.size());
     for (std::size_t k = 0; k < raw.size(); ++k)
       if (raw[k].points.size() >= 2) spans[k] = {{0, raw[k].points.size() - 1}};
     const bool open = std::none_of(raw.begin(), raw.begin() + main_lanes, [](const Lane& l) { return l.closed; });
     if (!opt_.thin || !open) return spans;
-    const std::vector<Vec3> checks = check_points(cell);
     Lane_thinning_options to;
     to.target = opt_.spacing.target;
     to.extension = opt_.spacing.delta;

@@ -27,6 +27,13 @@ struct Miss_rule {
   double grid_cell = 0;      ///< cell size of the distance grid (about the lane gap)
 };
 
+/// Whether the lanes must cover piece `pi`'s centroid: it is outside the islands and
+/// beyond the band left to the perimeter pass.
+inline bool lanes_must_cover(const Cell_decomposition& D, int pi, const Boundary_distance& dist,
+                             const std::vector<int>& free_face, const Miss_rule& rule) {
+  return free_face[D.pieces[pi].face] >= 0 && dist(D.pieces[pi].centroid()) > rule.perimeter_band;
+}
+
 /// The piece centroids of `cell` that `lanes` miss (outside the islands and the
 /// perimeter band), farthest first, with their distance to the lanes.
 inline std::vector<std::pair<double, int>> uncovered_points(const Cell_decomposition& D, int cell,
@@ -34,17 +41,12 @@ inline std::vector<std::pair<double, int>> uncovered_points(const Cell_decomposi
                                                             const std::vector<int>& free_face, const Miss_rule& rule,
                                                             const std::array<double, 6>& box) {
   std::vector<Seg3d> segs;
-  for (const Lane& l : lanes)
-    for (std::size_t i = 0; i + 1 < l.points.size(); ++i)
-      segs.push_back({{l.points[i].x(), l.points[i].y(), l.points[i].z()},
-                      {l.points[i + 1].x(), l.points[i + 1].y(), l.points[i + 1].z()}});
+  for (const Lane& l : lanes) append_polyline_segments(segs, l.points);
   const Segment_distance to_lanes(std::move(segs), rule.grid_cell, box);
   std::vector<std::pair<double, int>> far;
   for (int pi : D.cells[cell].pieces) {
-    const Vec3 p = D.pieces[pi].centroid();
-    const double d = to_lanes(p);
-    if (d > rule.miss_distance && dist(p) > rule.perimeter_band && free_face[D.pieces[pi].face] >= 0)
-      far.push_back({d, pi});
+    const double d = to_lanes(D.pieces[pi].centroid());
+    if (d > rule.miss_distance && lanes_must_cover(D, pi, dist, free_face, rule)) far.push_back({d, pi});
   }
   std::sort(far.rbegin(), far.rend());
   return far;

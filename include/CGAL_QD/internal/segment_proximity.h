@@ -246,6 +246,13 @@ private:
   std::vector<std::uint32_t> ids_;
 };
 
+/// Appends the segments of the polyline `pts` (points with x(), y(), z()) to `segs`.
+template <class Points>
+void append_polyline_segments(std::vector<Seg3d>& segs, const Points& pts) {
+  for (std::size_t i = 0; i + 1 < pts.size(); ++i)
+    segs.push_back({{pts[i].x(), pts[i].y(), pts[i].z()}, {pts[i + 1].x(), pts[i + 1].y(), pts[i + 1].z()}});
+}
+
 /// Distance (capped at `cap`) from points to a set of segments, through a grid.
 /// `P` is any point type with x(), y(), z().
 class Segment_distance {
