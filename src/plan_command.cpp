@@ -178,6 +178,7 @@ int run_plan_qd(const std::string& input, const Input_options& in_opt, const CGA
   if (remeshing) j["timings"]["remesh"] = std::chrono::duration<double>(t_decompose - t_remesh).count();
   j["timings"]["decompose"] = std::chrono::duration<double>(t1 - t_decompose).count();
   j["timings"]["plan"] = std::chrono::duration<double>(t2 - t1).count();
+  for (const auto& [stage, seconds] : plan.timings) j["timings"]["plan_" + stage] = seconds;
   j["timings"]["measure"] = std::chrono::duration<double>(t3 - t2).count();
   j["timings"]["total"] = std::chrono::duration<double>(t3 - t0).count();
   if (!report_file.empty()) write_json_report(tmp.report, report_file, j);

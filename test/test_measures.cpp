@@ -494,6 +494,51 @@ TEST(Measures, ErrorBoundHoldsOnTheAnalyticSquare) {
             1.5 * measure_coverage(dom, path, delta).coverage_error_bound);
 }
 
+// The middle of a gap a little narrower than 2 delta is covered, but only 0.05 delta
+// deep: the Lipschitz test leaves every piece there open. The exact test
+// (triangle_covered: two lanes on either side of a line through the piece) closes
+// them, so the pieces are no more than the samples plus the edge of the covered
+// region, and the bound shrinks to that edge.
+TEST(Measures, GapMiddlesAreCoveredWithoutRefinement) {
+  // lanes 1.9 delta apart that run on beyond the square, so that the covered region
+  // has no edge inside it: every piece is certain, none is split
+  const double d = 0.5, W = 10;
+  Coverage_path path;
+  bool right = true;
+  for (double y = -0.45 * d; y < W + d; y += 1.9 * d, right = !right) {
+    const Point_3 a(right ? -2 * d : W + 2 * d, y, 0), b(right ? W + 2 * d : -2 * d, y, 0);
+    if (!path.points.empty()) add_run(path, path.points.back(), a, d / 2, Path_tag::turn);
+    add_run(path, a, b, d / 2, Path_tag::lane);
+  }
+  const Surface_mesh dom = square_mesh(W, 40);
+  for (const Measure_options& o : {Measure_options{}, report_measure_options(d)}) {
+    const Coverage_measures m = measure_coverage(dom, path, d, o);
+    EXPECT_NEAR(m.coverage_rate, 1.0, 1e-9);
+    // (a few pieces near a lane, whose corners are nearest to two segments of it and
+    // one of the next lane, are still split; the Lipschitz test alone split every
+    // piece along every gap's middle, more than the samples)
+    EXPECT_LT(m.coverage_error_bound, 1e-3 * W * W);
+    if (o.overlap_refine_depth == 0) EXPECT_LT(double(m.leaf_count), 1.1 * double(m.sample_count));
+  }
+
+  // and the test itself: a piece across the middle line is covered, one across a
+  // gap wider than 2 delta is not, nor one that a third lane's end reaches into
+  Coverage_path two;
+  add_run(two, Point_3(0, 0, 0), Point_3(4, 0, 0), 0.5, Path_tag::lane);
+  two.start_robot();
+  add_run(two, Point_3(0, 1.9 * d, 0), Point_3(4, 1.9 * d, 0), 0.5, Path_tag::lane);
+  const internal::Path_segments P(two, true);
+  std::vector<std::uint32_t> all(P.size());
+  for (std::uint32_t i = 0; i < P.size(); ++i) all[i] = i;
+  const std::array<internal::Vec3d, 3> across = {{{2.0, 0.6 * d, 0}, {2.4, 1.3 * d, 0}, {1.7, 1.35 * d, 0}}};
+  EXPECT_TRUE(internal::triangle_covered(P, across, d, all));
+  EXPECT_FALSE(internal::triangle_covered(P, across, 0.9 * d, all));
+  const std::array<internal::Vec3d, 3> beyond_end = {{{4.2, 0.6 * d, 0}, {4.6, 1.3 * d, 0}, {4.1, 1.35 * d, 0}}};
+  EXPECT_FALSE(internal::triangle_covered(P, beyond_end, d, all));
+  const std::array<internal::Vec3d, 3> inside_one = {{{1.0, 0.1 * d, 0}, {1.3, 0.2 * d, 0}, {1.1, -0.3 * d, 0}}};
+  EXPECT_TRUE(internal::triangle_covered(P, inside_one, d, all));
+}
+
 namespace {
 
 /// The measures `cgal_qd plan` reports (report_measure_options) against a much finer

@@ -546,19 +546,24 @@ TEST(CoveragePath, RobotsSplitTheTourIntoEqualParts) {
   }
   EXPECT_NEAR(sum, whole, 1e-9 * whole);
   // the union is the one-robot path: robot r + 1 starts where robot r stopped; the
-  // progress counts every cell of both plans of the automatic direction, in order,
-  // and ends with the lanes of the kept plan (the mixed one, or the horizontal)
+  // progress counts every cell, in order, then (automatic direction) the strips that
+  // prefer vertical lanes once more, and ends with the lanes of the kept plan (the
+  // mixed one, or the horizontal)
   o.robots = 1;
   std::vector<std::array<std::size_t, 3>> calls;
   o.progress = [&](std::size_t done, std::size_t cells, std::size_t lanes) { calls.push_back({done, cells, lanes}); };
   const Coverage_plan one_plan = plan_coverage_path(S, o);
   const Coverage_path& one = one_plan.path;
-  ASSERT_EQ(calls.size(), 2 * S.cells.cells.size());
+  const std::size_t nc = S.cells.cells.size();
+  std::size_t strips = 0;
+  for (const Cell& c : S.cells.cells) strips += c.kind == Cell_kind::strip;
+  ASSERT_GE(calls.size(), nc);
+  ASSERT_LE(calls.size(), nc + strips);
   for (std::size_t k = 0; k < calls.size(); ++k) {
     EXPECT_EQ(calls[k][0], k + 1);
-    EXPECT_EQ(calls[k][1], calls.size());
+    EXPECT_EQ(calls[k][1], k < nc ? nc : calls.size());
   }
-  EXPECT_TRUE(calls.back()[2] == one_plan.lanes || calls[S.cells.cells.size() - 1][2] == one_plan.lanes);
+  EXPECT_TRUE(calls.back()[2] == one_plan.lanes || calls[nc - 1][2] == one_plan.lanes);
   std::vector<Point_3> joined;
   for (std::size_t r = 0; r < 3; ++r) {
     const auto [b, e] = P.path.robot_range(r);

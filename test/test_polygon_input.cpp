@@ -695,6 +695,9 @@ TEST(SyntheticDomains, ExampleFilesMatchTheirGenerators)
   EXPECT_EQ(donut.holes, three_hole_donut().holes);
   EXPECT_EQ(read_polygon_domain(examples_data + "/four_hole_domain.wkt").holes, four_hole_domain().holes);
   EXPECT_EQ(read_polygon_domain(examples_data + "/five_hole_domain.wkt").holes, five_hole_domain().holes);
+  const Polygon_domain km2 = read_polygon_domain(examples_data + "/square_kilometre_field.wkt");
+  EXPECT_EQ(km2.outer, square_kilometre_field().outer);
+  EXPECT_EQ(km2.holes, square_kilometre_field().holes);
   Surface_mesh terrain;
   ASSERT_TRUE(CGAL::IO::read_OFF(examples_data + "/terrain_three_lakes.off", terrain));
   EXPECT_GT(terrain.number_of_faces(), 6000u);

@@ -14,7 +14,9 @@
 /// standing for its area. Deterministic and stratified: an area's error is
 /// confined to the sub-triangles cut by the edge of the covered region. Those are
 /// recognized (a segment or vertex of the path at a distance within the
-/// sub-triangle's radius of δ from its centroid) and split in four, `refine_depth`
+/// sub-triangle's radius of δ from its centroid, unless one segment, or two segments
+/// on either side of a line through it, cover it whole: `triangle_covered()` in
+/// internal/pass_counting.h) and split in four, `refine_depth`
 /// times, which resolves the edge of the covered region 2^depth times finer. Without
 /// that step a sampling lattice aligned with the path (a structured mesh under a
 /// boustrophedon) repeats the same lattice error at every lane end and the error
@@ -27,7 +29,8 @@
 /// near it, gives the same counts and is kept to cross-check (`Measure_algorithm`).
 ///
 /// Error. The distance to the path is 1-Lipschitz, so a leaf whose centroid is
-/// farther than its radius ρ from the distance δ is covered or uncovered as a whole;
+/// farther than its radius ρ from the distance δ is covered or uncovered as a whole,
+/// and so is a leaf that one or two segments cover whole (above);
 /// the area of the other leaves bounds the error of the covered area
 /// (`Coverage_measures::coverage_error_bound`, ≈ perimeter of the swept region ×
 /// 2ρ at the finest level).
@@ -142,16 +145,17 @@ struct Measure_options {
   bool keep_samples = false;
 };
 
-/// \brief Options for measures that cost about one decomposition (what `cgal_qd`
-/// reports): base spacing δ/2, refined 3 times at the edge of the covered region
+/// \brief Options for measures that cost less than one decomposition (what `cgal_qd`
+/// reports): base spacing δ, refined 4 times at the edge of the covered region
 /// (pieces of δ/16) and not at the edge of the overlap. Against the defaults (δ/4,
-/// 4 and 2 times) this is 4–7× cheaper; measured on the three-hole donut (δ = 0.15)
-/// and a 6 800 m² field (δ = 1.5) the coverage moved by 0.0003 and 0.003 points, the
-/// overlap by 0.3 and 0.05 points, while the stated bound grows to about 0.4 %.
+/// 4 and 2 times) this is 4–10× cheaper. Measured against a fine evaluation on the
+/// three-hole donut, the four-hole domain and a field (test_measures): coverage equal
+/// to 5e-6, overlap to 0.2 points. (Session 10: δ/2 and 3 times before; with the
+/// exact test for pieces between two lanes the coarser base costs no accuracy.)
 inline Measure_options report_measure_options(double radius) {
   Measure_options o;
-  o.sample_spacing = radius / 2;
-  o.refine_depth = 3;
+  o.sample_spacing = radius;
+  o.refine_depth = 4;
   o.overlap_refine_depth = 0;
   return o;
 }
@@ -254,6 +258,12 @@ public:
       }
       std::sort(out.begin(), out.end());
     }
+  }
+
+  /// Whether the whole triangle `t` is within δ of the path (`triangle_covered()`),
+  /// from the segments `ids` within δ + ρ of its centroid.
+  bool covers(const Triangle3d& t, const std::vector<std::uint32_t>& ids) const {
+    return triangle_covered(P_, t, r_, ids);
   }
 
   /// Keeps the ids of `in` within `reach` of `c`.
@@ -432,7 +442,8 @@ void evaluate_subtriangle(const Path_proximity& prox, std::size_t f, const Trian
   if (parent) prox.filter(c, prox.radius() + rho, *parent, ids);
   else prox.gather(c, prox.radius() + rho, ids);
   const unsigned n = prox.passes(c, ids);
-  const bool uncertain = coverage_uncertain(prox.distance(c, ids), prox.radius(), rho);
+  const double d = prox.distance(c, ids);
+  const bool uncertain = coverage_uncertain(d, prox.radius(), rho) && !(d <= prox.radius() && prox.covers(t, ids));
   if (int(level) >= R.max_depth() || !R.split(int(level), uncertain, n, prox.extrema(c, rho, ids))) {
     ++leaves;
     leaf(f, c, triangle_area(t), n, uncertain);

@@ -49,13 +49,16 @@
 #include <CGAL_QD/internal/free_space.h>
 #include <CGAL_QD/internal/path_assembly.h>
 #include <CGAL_QD/internal/path_routing.h>
+#include <CGAL_QD/internal/path_space.h>
 #include <CGAL_QD/path.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <functional>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace CGAL_QD {
@@ -105,8 +108,8 @@ struct Coverage_options {
   std::vector<std::vector<Point_2>> islands;
   /// Called after the lanes of each cell are traced, with the cells done, the cells in
   /// all and the lanes so far: progress on big domains (the lanes are most of the
-  /// plan's time). `Lane_direction::automatic` plans twice: the cells of both plans
-  /// are counted (twice the cell count in all), the lanes are those of the current plan.
+  /// plan's time). `Lane_direction::automatic` plans the strips that prefer vertical
+  /// lanes a second time, after the others: they are counted once more in both counts.
   std::function<void(std::size_t cells_done, std::size_t cells, std::size_t lanes)> progress;
 };
 
@@ -144,6 +147,10 @@ struct Coverage_plan {
   /// The mesh the path runs in: the decomposed mesh without the faces inside the
   /// islands (the decomposed mesh itself when there are none). Pictures draw it.
   std::shared_ptr<const internal::Mesh_arrays> free_space;
+  /// Seconds per stage: "path_space" (the free space, the distance to its boundary,
+  /// the clearance curves, the router), "lanes", "assembly" (all layouts and lane
+  /// directions tried, the robots' split).
+  std::vector<std::pair<std::string, double>> timings;
 };
 
 namespace internal {
@@ -195,7 +202,7 @@ inline void warn_if_coarse_near_boundary(const Mesh_arrays& P, const Boundary_di
                        "Polygon_meshing_options::tool_radius)");
 }
 
-inline Cell_lane_options cell_lane_options(const Coverage_options& opt, bool planar, bool per_strip_choice) {
+inline Cell_lane_options cell_lane_options(const Coverage_options& opt, bool planar) {
   const double delta = opt.radius, c = opt.clearance < 0 ? delta : opt.clearance;
   Cell_lane_options o;
   o.spacing.delta = delta;
@@ -219,9 +226,6 @@ inline Cell_lane_options cell_lane_options(const Coverage_options& opt, bool pla
   // d is chordal, so only half the clearance is left.
   o.miss.perimeter_band = planar && opt.step <= 0 ? c + 0.97 * o.spacing.side_target : 0.5 * c;
   o.miss.grid_cell = 2 * o.spacing.target;
-  o.vertical = opt.lane_direction == Lane_direction::vertical;
-  o.horizontal_only = opt.lane_direction == Lane_direction::horizontal;
-  o.per_strip_choice = per_strip_choice;
   o.thin = opt.lane_density != Lane_density::full && opt.step <= 0 && planar;
   // (sub-strips shorten the lanes and add turns)
   o.sub_strips = opt.lane_density == Lane_density::need && opt.step <= 0 && planar && opt.objective == Path_objective::length;
@@ -242,140 +246,128 @@ inline void describe_cell_lanes(const Cell_lanes& cl, Cell_plan& cp) {
   cp.sub_strips = cl.sub_strips;
 }
 
+// Seconds since `t`, and `t` moved to now.
+inline double lap(std::chrono::steady_clock::time_point& t) {
+  const auto now = std::chrono::steady_clock::now();
+  const double s = std::chrono::duration<double>(now - t).count();
+  t = now;
+  return s;
+}
+
+// The lanes of every cell: horizontal, or the vertical lanes `vertical[ci]` holds.
+// Cells listed in `only` are planned (the others are left as they are in `cells`).
+inline void plan_cells(const Cell_lane_planner& planner, const std::vector<Spaced_lanes>& vertical,
+                       const std::vector<std::size_t>& only, const Coverage_options& opt,
+                       std::vector<Cell_lanes>& cells, std::size_t progress_done, std::size_t progress_total) {
+  std::size_t lanes = 0;
+  for (const Cell_lanes& cl : cells) lanes += cl.lanes.size();
+  for (std::size_t i = 0; i < only.size(); ++i) {
+    const std::size_t ci = only[i];
+    lanes -= cells[ci].lanes.size();
+    cells[ci] = planner.plan(int(ci), vertical.empty() ? nullptr : &vertical[ci]);
+    lanes += cells[ci].lanes.size();
+    if (lanes > opt.max_lanes) throw invalid_argument("more than max_lanes lanes: the radius is too small for this domain");
+    if (opt.progress) opt.progress(progress_done + i + 1, progress_total, lanes);
+  }
+}
+
+// What the report says of each cell and of the lane directions.
+inline void describe_cells(const Cell_decomposition& D, const std::vector<Cell_lanes>& cells, Coverage_plan& plan) {
+  plan.cells.assign(cells.size(), Cell_plan());
+  plan.lanes = 0;
+  std::size_t vertical = 0, strips = 0;
+  for (std::size_t ci = 0; ci < cells.size(); ++ci) {
+    Cell_plan& cp = plan.cells[ci];
+    cp.kind = D.cells[ci].kind;
+    cp.transversal_length = cells[ci].transversal.length();
+    cp.closed_transversal = cells[ci].transversal.closed;
+    describe_cell_lanes(cells[ci], cp);
+    plan.lanes += cells[ci].lanes.size();
+    vertical += cp.vertical_lanes;
+    strips += cp.kind == Cell_kind::strip;
+  }
+  plan.lane_direction = vertical == 0 ? "horizontal" : vertical == strips ? "vertical" : "mixed";
+}
+
+// The path through the cells' lanes: the visits along the Euler tour of the doubled
+// dual graph. Cells swept once may offer their runs nearest first and their
+// sub-strips: the path is assembled with each (all such cells at once) and the
+// shortest kept, since the straight joins that estimate them miss the turns round
+// the boundary and the islands.
 template <class TriangleMesh>
-Coverage_plan plan_coverage_path_with(const Surface_decomposition<TriangleMesh>& S, const Coverage_options& opt,
-                                      bool per_strip_choice) {
-  check_coverage_options(opt);
-  const Mesh_arrays& A = S.arrays();
-  const double delta = opt.radius, c = opt.clearance < 0 ? delta : opt.clearance;
-  const std::array<double, 6> box = bounding_box(A);
-  const double diag = (Vec3(box[3], box[4], box[5]) - Vec3(box[0], box[1], box[2])).norm();
-  if (delta > 0.5 * diag) throw invalid_argument("the tool radius is larger than the domain");
-  const bool planar = S.topology.planar;
+Coverage_plan assemble_plan(const Surface_decomposition<TriangleMesh>& S, Path_space& space,
+                            const Cell_lane_options& lane_options, const std::vector<Cell_lanes>& cells,
+                            const Coverage_options& opt) {
+  const std::size_t nc = cells.size();
   Coverage_plan plan;
   plan.spacing = opt.step > 0 ? "step" : "guaranteed";
-  // Lanes are traced on the decomposed mesh A; the path runs in the free space P,
-  // which is A without its islands (the same mesh when there are none).
-  const Free_space free_space = make_free_space(S.mesh.arrays, opt.islands);
-  if (free_space.has_islands() && !planar)
-    throw invalid_argument("islands are planar polygons: they apply to planar domains only");
-  const Mesh_arrays& P = *free_space.arrays;
-  plan.free_space = free_space.arrays;
-  // (far enough for the lane spacing to see the boundary within c + 2 delta)
-  const Boundary_distance dist(P, std::max(2 * std::max(c, delta), c + 2 * delta) + P.mean_edge_length);
-  warn_if_coarse_near_boundary(P, dist, c, delta, plan.warnings);
-
-  // ---- lanes per cell, ordered along the cell's transversal
-  const std::size_t nc = S.cells.cells.size();
-  plan.cells.resize(nc);
-  const Cell_lane_options lane_options = cell_lane_options(opt, planar, per_strip_choice);
-  const Cell_lane_planner planner(S, free_space, dist, lane_options, box, plan.warnings);
-  std::vector<std::vector<std::vector<Lane>>> lanes(nc); // lanes[cell][k]: the runs of lane k
+  plan.free_space = space.free_space().arrays;
+  describe_cells(S.cells, cells, plan);
   std::vector<Transversal> transversals(nc);
-  std::vector<std::vector<int>> lane_pass(nc);
-  std::vector<std::vector<std::vector<Lane>>> nearest_first(nc); // cells swept once: the runs nearest first, or empty
-  std::vector<std::shared_ptr<Cell_lanes>> splits(nc);           // cells swept once: their sub-strips, if offered
-  bool any_nearest_first = false, any_split = false;
-  for (std::size_t ci = 0; ci < nc; ++ci) {
-    Cell_lanes cl = planner.plan(int(ci));
-    Cell_plan& cp = plan.cells[ci];
-    cp.kind = S.cells.cells[ci].kind;
-    cp.transversal_length = cl.transversal.length();
-    cp.closed_transversal = cl.transversal.closed;
-    describe_cell_lanes(cl, cp);
-    lane_pass[ci] = std::move(cl.pass);
-    plan.lanes += cl.lanes.size();
-    lanes[ci] = std::move(cl.lanes);
-    nearest_first[ci] = std::move(cl.nearest_first);
-    any_nearest_first = any_nearest_first || !nearest_first[ci].empty();
-    splits[ci] = std::move(cl.split);
-    any_split = any_split || splits[ci];
-    transversals[ci] = std::move(cl.transversal);
-    if (plan.lanes > opt.max_lanes) throw invalid_argument("more than max_lanes lanes: the radius is too small for this domain");
-    if (opt.progress) opt.progress(ci + 1, nc, plan.lanes);
-  }
-  {
-    std::size_t vertical = 0, strips = 0;
-    for (const Cell_plan& cp : plan.cells) { vertical += cp.vertical_lanes; strips += cp.kind == Cell_kind::strip; }
-    plan.lane_direction = vertical == 0 ? "horizontal" : vertical == strips ? "vertical" : "mixed";
-  }
-
-  // ---- visits along the Euler tour of the doubled dual graph, then the path. Cells
-  // swept once may offer their runs nearest first and their sub-strips: the path is
-  // assembled with each (all such cells at once) and the shortest kept, since the
-  // straight joins that estimate them miss the turns round the boundary and the
-  // islands.
-  using Cell_runs = std::vector<std::vector<Lane>>;
-  auto assemble = [&](const std::vector<const Cell_runs*>& L, const std::vector<const std::vector<int>*>& pass_of,
-                      std::vector<Tour_step>& tour, std::vector<std::string>& warnings, std::vector<int>& visits) {
+  for (std::size_t ci = 0; ci < nc; ++ci) transversals[ci] = cells[ci].transversal;
+  // layout 0: the lanes as planned; 1: runs nearest first; 2: sub-strips; 3: both
+  auto layout_of = [&](int k, std::size_t ci) -> const Cell_lanes& {
+    return k >= 2 && cells[ci].split ? *cells[ci].split : cells[ci];
+  };
+  auto runs_of = [&](int k, std::size_t ci) -> const std::vector<std::vector<Lane>>& {
+    const Cell_lanes& cl = layout_of(k, ci);
+    return k % 2 == 1 && !cl.nearest_first.empty() ? cl.nearest_first : cl.lanes;
+  };
+  struct Layout {
+    Assembled_path assembled;
+    std::vector<Tour_step> tour;
+    std::vector<std::string> warnings;
+    std::vector<int> visits;
+  };
+  auto assemble = [&](int k) {
+    Layout out;
     std::vector<std::vector<int>> pass(nc);
     for (std::size_t ci = 0; ci < nc; ++ci) {
-      pass[ci] = *pass_of[ci];
-      pass[ci].resize(L[ci]->size(), 0);
+      pass[ci] = layout_of(k, ci).pass;
+      pass[ci].resize(runs_of(k, ci).size(), 0);
     }
-    Path_assembler assembler(P, dist, c, planar, warnings, lane_options.lane_end_clearance);
-    visits.assign(nc, 0);
-    for (const Cell_visit& v : cell_visits(S.cells, pass, transversals, tour)) {
-      ++visits[v.cell];
-      assembler.drive(v, *L[v.cell], plan.cells[v.cell].vertical_lanes);
+    Path_assembler assembler(space, S.topology.planar, out.warnings, lane_options.lane_end_clearance);
+    out.visits.assign(nc, 0);
+    for (const Cell_visit& v : cell_visits(S.cells, pass, transversals, out.tour)) {
+      ++out.visits[v.cell];
+      assembler.drive(v, runs_of(k, v.cell), plan.cells[v.cell].vertical_lanes);
     }
-    return assembler.finish();
+    out.assembled = assembler.finish();
+    return out;
   };
-  // layout 0: the lanes as planned; 1: runs nearest first; 2: sub-strips; 3: both
-  auto layout = [&](int k, std::vector<const Cell_runs*>& L, std::vector<const std::vector<int>*>& pass) {
-    L.resize(nc);
-    pass.resize(nc);
-    for (std::size_t ci = 0; ci < nc; ++ci) {
-      const bool split = k >= 2 && splits[ci];
-      const Cell_runs& whole = split ? splits[ci]->lanes : lanes[ci];
-      const Cell_runs& reordered = split ? splits[ci]->nearest_first : nearest_first[ci];
-      L[ci] = (k % 2 == 1 && !reordered.empty()) ? &reordered : &whole;
-      pass[ci] = split ? &splits[ci]->pass : &lane_pass[ci];
-    }
-  };
-  std::vector<std::string> assembly_warnings;
-  std::vector<int> visits;
-  std::vector<const Cell_runs*> L;
-  std::vector<const std::vector<int>*> pass;
-  layout(0, L, pass);
-  Assembled_path assembled = assemble(L, pass, plan.tour, assembly_warnings, visits);
+  const bool any_nearest_first =
+      std::any_of(cells.begin(), cells.end(), [](const Cell_lanes& cl) { return !cl.nearest_first.empty(); });
+  const bool any_split = std::any_of(cells.begin(), cells.end(), [](const Cell_lanes& cl) { return bool(cl.split); });
+  const bool split_reordered = std::any_of(cells.begin(), cells.end(), [](const Cell_lanes& cl) {
+    return cl.split && !cl.split->nearest_first.empty();
+  });
+  Layout best = assemble(0);
   int kept = 0;
-  const bool split_reordered =
-      std::any_of(splits.begin(), splits.end(), [](const auto& sp) { return sp && !sp->nearest_first.empty(); });
   for (int k = 1; k < 4; ++k) {
     if ((k == 1 && !any_nearest_first) || (k >= 2 && !any_split) || (k == 3 && !split_reordered && !any_nearest_first))
       continue;
-    layout(k, L, pass);
-    std::vector<Tour_step> tour;
-    std::vector<std::string> warnings;
-    std::vector<int> other_visits;
-    Assembled_path other = assemble(L, pass, tour, warnings, other_visits);
-    if (other.path.length() < assembled.path.length()) {
-      assembled = std::move(other);
-      plan.tour = std::move(tour);
-      assembly_warnings = std::move(warnings);
-      visits = std::move(other_visits);
-      kept = k;
-    }
+    Layout other = assemble(k);
+    if (other.assembled.path.length() < best.assembled.path.length()) { best = std::move(other); kept = k; }
   }
+  for (const Cell_lanes& cl : cells) plan.warnings.insert(plan.warnings.end(), cl.warnings.begin(), cl.warnings.end());
   if (kept != 0) {
-    layout(kept, L, pass);
     plan.lanes = 0;
     for (std::size_t ci = 0; ci < nc; ++ci) {
-      if (kept >= 2 && splits[ci]) {
-        describe_cell_lanes(*splits[ci], plan.cells[ci]);
-        plan.warnings.insert(plan.warnings.end(), splits[ci]->warnings.begin(), splits[ci]->warnings.end());
+      if (kept >= 2 && cells[ci].split) {
+        describe_cell_lanes(*cells[ci].split, plan.cells[ci]);
+        plan.warnings.insert(plan.warnings.end(), cells[ci].split->warnings.begin(), cells[ci].split->warnings.end());
       }
-      plan.lanes += kept >= 2 && splits[ci] ? splits[ci]->lanes.size() : lanes[ci].size();
-      if (kept % 2 == 1) plan.cells[ci].lanes = L[ci]->size();
+      plan.lanes += layout_of(kept, ci).lanes.size();
+      if (kept % 2 == 1) plan.cells[ci].lanes = runs_of(kept, ci).size();
     }
   }
-  for (std::size_t ci = 0; ci < nc; ++ci) plan.cells[ci].visits = visits[ci];
-  plan.warnings.insert(plan.warnings.end(), assembly_warnings.begin(), assembly_warnings.end());
-  plan.path = std::move(assembled.path);
-  plan.segment_pass = std::move(assembled.segment_pass);
-  plan.narrow_passages = assembled.narrow_passages;
-  plan.narrow_passage_length = assembled.narrow_passage_length;
+  for (std::size_t ci = 0; ci < nc; ++ci) plan.cells[ci].visits = best.visits[ci];
+  plan.tour = std::move(best.tour);
+  plan.warnings.insert(plan.warnings.end(), best.warnings.begin(), best.warnings.end());
+  plan.path = std::move(best.assembled.path);
+  plan.segment_pass = std::move(best.assembled.segment_pass);
+  plan.narrow_passages = best.assembled.narrow_passages;
+  plan.narrow_passage_length = best.assembled.narrow_passage_length;
   if (plan.path.points.size() < 2) throw invalid_argument("no lane fits in the domain with this radius and clearance");
   if (plan.narrow_passages > 0)
     plan.warnings.push_back(std::to_string(plan.narrow_passages) + " moves pass necks narrower than twice the "
@@ -384,6 +376,20 @@ Coverage_plan plan_coverage_path_with(const Surface_decomposition<TriangleMesh>&
   split_among_robots(plan.path, opt.robots, &plan.segment_pass);
   return plan;
 }
+
+// Strips that take vertical lanes: every strip that has any (Lane_direction::vertical),
+// or (automatic) those where they need clearly fewer lanes than the horizontal ones
+// (below 0.8 times): the horizontal lanes' turns follow the boundary, which is cheap.
+inline std::vector<Spaced_lanes> choose_vertical_lanes(const Cell_lane_planner& planner, const Cell_decomposition& D,
+                                                       const std::vector<Cell_lanes>& horizontal, bool all) {
+  std::vector<Spaced_lanes> vertical(D.cells.size());
+  for (std::size_t ci = 0; ci < D.cells.size(); ++ci) {
+    if (D.cells[ci].kind != Cell_kind::strip) continue;
+    Spaced_lanes v = planner.vertical_lanes(int(ci));
+    if (all || double(v.lanes.size()) < 0.8 * double(horizontal[ci].spaced_lanes)) vertical[ci] = std::move(v);
+  }
+  return vertical;
+}
 } // namespace internal
 
 /// \brief Plans one continuous coverage path (or `robots` paths) on a decomposed surface.
@@ -391,32 +397,70 @@ Coverage_plan plan_coverage_path_with(const Surface_decomposition<TriangleMesh>&
 /// With `Lane_direction::automatic` each strip takes vertical lanes where they need
 /// clearly fewer lanes (below 0.8 times the horizontal count); the result is kept only
 /// if the whole path is then shorter (or, `Path_objective::turns`, has fewer turns)
-/// than with horizontal lanes everywhere, so planning costs about twice as much.
-/// `Coverage_plan::lane_direction` says which won.
+/// than with horizontal lanes everywhere, so where a strip prefers vertical lanes the
+/// path is assembled twice. `Coverage_plan::lane_direction` says which won.
 template <class TriangleMesh>
 Coverage_plan plan_coverage_path(const Surface_decomposition<TriangleMesh>& S, const Coverage_options& opt) {
+  using namespace internal;
+  check_coverage_options(opt);
+  auto clock = std::chrono::steady_clock::now();
+  std::vector<std::pair<std::string, double>> timings;
+  const Mesh_arrays& A = S.arrays();
+  const double delta = opt.radius, c = opt.clearance < 0 ? delta : opt.clearance;
+  const std::array<double, 6> box = bounding_box(A);
+  const double diag = (Vec3(box[3], box[4], box[5]) - Vec3(box[0], box[1], box[2])).norm();
+  if (delta > 0.5 * diag) throw invalid_argument("the tool radius is larger than the domain");
+  const bool planar = S.topology.planar;
+  if (!opt.islands.empty() && !planar)
+    throw invalid_argument("islands are planar polygons: they apply to planar domains only");
+  // Lanes are traced on the decomposed mesh; the path runs in the free space, which is
+  // that mesh without its islands (the same mesh when there are none).
+  Path_space space(S.mesh.arrays, opt.islands, c, delta);
+  std::vector<std::string> mesh_warnings;
+  warn_if_coarse_near_boundary(space.mesh(), space.distance(), c, delta, mesh_warnings);
+  timings.emplace_back("path_space", lap(clock));
+
+  const std::size_t nc = S.cells.cells.size();
+  const Cell_lane_options lane_options = cell_lane_options(opt, planar);
+  const Cell_lane_planner planner(S, space.free_space(), space.distance(), lane_options, box);
   // the step mode reproduces the paper, whose lanes are horizontal
-  if (opt.lane_direction != Lane_direction::automatic || opt.step > 0) {
-    Coverage_options o = opt;
-    if (opt.step > 0 && opt.lane_direction == Lane_direction::automatic) o.lane_direction = Lane_direction::horizontal;
-    return internal::plan_coverage_path_with(S, o, false);
+  const Lane_direction direction = opt.step > 0 && opt.lane_direction == Lane_direction::automatic
+                                       ? Lane_direction::horizontal : opt.lane_direction;
+  std::vector<std::size_t> every_cell(nc);
+  for (std::size_t ci = 0; ci < nc; ++ci) every_cell[ci] = ci;
+  std::vector<Cell_lanes> horizontal(nc);
+  std::vector<Spaced_lanes> vertical;
+  std::vector<std::size_t> vertical_cells;
+  if (direction != Lane_direction::vertical) plan_cells(planner, {}, every_cell, opt, horizontal, 0, nc);
+  if (direction != Lane_direction::horizontal) {
+    vertical = choose_vertical_lanes(planner, S.cells, horizontal, direction == Lane_direction::vertical);
+    for (std::size_t ci = 0; ci < nc; ++ci)
+      if (!vertical[ci].lanes.empty() || direction == Lane_direction::vertical) vertical_cells.push_back(ci);
   }
-  Coverage_options horizontal = opt, mixed = opt;
-  horizontal.lane_direction = Lane_direction::horizontal;
-  if (opt.progress) { // one count over both plans
-    horizontal.progress = [&opt](std::size_t done, std::size_t cells, std::size_t lanes) {
-      opt.progress(done, 2 * cells, lanes);
-    };
-    mixed.progress = [&opt](std::size_t done, std::size_t cells, std::size_t lanes) {
-      opt.progress(cells + done, 2 * cells, lanes);
-    };
+  std::vector<Cell_lanes> mixed;
+  if (!vertical_cells.empty()) {
+    mixed = horizontal; // the cells that keep horizontal lanes
+    const std::size_t done = direction == Lane_direction::vertical ? 0 : nc;
+    plan_cells(planner, vertical, vertical_cells, opt, mixed, done, done + vertical_cells.size());
   }
-  Coverage_plan H = internal::plan_coverage_path_with(S, horizontal, false);
-  Coverage_plan M = internal::plan_coverage_path_with(S, mixed, true);
-  if (M.lane_direction == "horizontal") return H;
-  const bool better = opt.objective == Path_objective::turns ? internal::path_turns(M.path) < internal::path_turns(H.path)
-                                                             : M.path.length() < H.path.length();
-  return better ? M : H;
+  timings.emplace_back("lanes", lap(clock));
+
+  Coverage_plan plan;
+  if (direction == Lane_direction::vertical) {
+    plan = assemble_plan(S, space, lane_options, mixed, opt);
+  } else {
+    plan = assemble_plan(S, space, lane_options, horizontal, opt);
+    if (direction == Lane_direction::automatic && !vertical_cells.empty()) {
+      Coverage_plan M = assemble_plan(S, space, lane_options, mixed, opt);
+      const bool better = opt.objective == Path_objective::turns ? path_turns(M.path) < path_turns(plan.path)
+                                                                 : M.path.length() < plan.path.length();
+      if (better) plan = std::move(M);
+    }
+  }
+  plan.warnings.insert(plan.warnings.begin(), mesh_warnings.begin(), mesh_warnings.end());
+  timings.emplace_back("assembly", lap(clock));
+  plan.timings = std::move(timings);
+  return plan;
 }
 
 } // namespace CGAL_QD

@@ -28,9 +28,6 @@ namespace internal {
 struct Cell_lane_options {
   Lane_spacing_rule spacing;
   Miss_rule miss;
-  bool vertical = false;         ///< vertical lanes in every strip
-  bool horizontal_only = false;  ///< never vertical lanes
-  bool per_strip_choice = false; ///< vertical lanes in strips where they need clearly fewer lanes
   bool thin = false;             ///< need-based density (partial lanes); planar domains only
   bool sub_strips = false;       ///< strips split where the need changes (horizontal lanes, planar domains)
   bool reorder_runs = false;     ///< cells swept once: offer their runs nearest first (Cell_lanes::nearest_first)
@@ -54,67 +51,104 @@ struct Cell_lanes {
   std::vector<std::vector<Lane>> nearest_first;
   /// Cells swept once whose sub-strips are estimated not clearly longer to drive
   /// (within 6 % by straight joins, which miss the turns round the boundary): the
-  /// cell split, for the plan to assemble too and keep if its path is shorter; its
-  /// warnings are in its `warnings`.
+  /// cell split, for the plan to assemble too and keep if its path is shorter.
   std::shared_ptr<Cell_lanes> split;
+  /// What the spacing and the thinning of these lanes warned of (the split: its own).
   std::vector<std::string> warnings;
+  /// Lanes the spacing gave, before the safety net and the thinning (the lane count a
+  /// strip's direction is chosen by).
+  std::size_t spaced_lanes = 0;
   bool vertical = false;
   int extra_transversals = 0;
   std::size_t partial_lanes = 0;
   double lane_length_kept = 1;
 };
 
+/// Spaced lanes and what their spacing warned of.
+struct Spaced_lanes {
+  std::vector<Lane> lanes;
+  std::vector<std::string> warnings;
+};
+
+/// Lays out the lanes of one cell at a time; the cells are independent. Horizontal
+/// lanes by default; a strip may be given vertical ones (`vertical_lanes`), the
+/// plan deciding where (coverage_path.h).
 class Cell_lane_planner {
 public:
   template <class Mesh>
   Cell_lane_planner(const Surface_decomposition<Mesh>& S, const Free_space& free_space, const Boundary_distance& dist,
-                    const Cell_lane_options& opt, const std::array<double, 6>& box, std::vector<std::string>& warnings)
-      : D_(S.cells), A_(S.arrays()), builder_(S), spacer_(builder_, opt.spacing, dist, free_space.free_face, warnings),
-        free_space_(free_space), dist_(dist), opt_(opt), box_(box), warnings_(warnings) {}
+                    const Cell_lane_options& opt, const std::array<double, 6>& box)
+      : D_(S.cells), A_(S.arrays()), builder_(S), free_space_(free_space), dist_(dist), opt_(opt), box_(box) {}
 
   const Lane_builder& builder() const { return builder_; }
 
-  Cell_lanes plan(int cell) const {
+  /// A strip's vertical lanes: gradient lines of h spaced along its middle leaf, which
+  /// runs from one boundary arc to the other; none for other cells.
+  Spaced_lanes vertical_lanes(int cell) const {
+    Spaced_lanes out;
+    if (D_.cells[cell].kind != Cell_kind::strip) return out;
+    const Transversal T = builder_.transversal(cell);
+    if (T.length() <= 0) return out;
+    const Transversal guide = as_guide(A_, builder_.leaf_through(T.at(0.5 * T.length())));
+    const Lane_spacer spacer(builder_, opt_.spacing, dist_, free_space_.free_face, out.warnings);
+    if (guide.length() > 0) spacer.space(cell, guide, out.lanes, true);
+    return out;
+  }
+
+  /// The lanes of `cell`: the horizontal ones, or the `vertical` lanes given (when
+  /// there are any).
+  Cell_lanes plan(int cell, const Spaced_lanes* vertical_given = nullptr) const {
     Transversal T = builder_.transversal(cell);
     if (T.length() <= 0) {
-      warnings_.push_back("cell " + std::to_string(cell) + ": no transversal (too thin)");
       Cell_lanes none;
+      none.warnings.push_back("cell " + std::to_string(cell) + ": no transversal (too thin)");
       none.transversal = std::move(T);
       return none;
     }
+    const bool vertical = vertical_given && !vertical_given->lanes.empty();
     // Sub-strips are tried in strips swept once (off the dual graph, e.g. a field with
     // islands only): there the parts are driven one after the other.
     const Cell& c = D_.cells[cell];
     const bool once = c.kind == Cell_kind::strip && c.zeros.size() != 1 && c.zeros.size() != 2;
-    const bool try_split = opt_.sub_strips && once;
+    const bool try_split = opt_.sub_strips && once && !vertical;
     const Lane_window everywhere;
-    bool vertical = false;
-    std::vector<Lane> raw = spaced_lanes(cell, T, vertical, try_split ? &everywhere : nullptr);
+    std::vector<std::string> whole_warnings;
+    const Lane_spacer whole_spacer(builder_, opt_.spacing, dist_, free_space_.free_face, whole_warnings);
+    std::vector<Lane> raw;
+    if (vertical) {
+      raw = vertical_given->lanes;
+      whole_warnings = vertical_given->warnings;
+    } else {
+      whole_spacer.space(cell, T, raw, false, try_split ? &everywhere : nullptr);
+    }
+    const std::size_t spaced = raw.size();
     std::vector<Lane> parts;
     Lane_groups groups;
     std::vector<std::string> split_warnings;
     const Lane_spacer split_spacer(builder_, opt_.spacing, dist_, free_space_.free_face, split_warnings);
-    if (try_split && !vertical) parts = split_into_sub_strips(cell, T, raw, split_spacer, groups);
-    std::vector<std::string> whole_warnings;
-    const Lane_spacer whole_spacer(builder_, opt_.spacing, dist_, free_space_.free_face, whole_warnings);
+    if (try_split) parts = split_into_sub_strips(cell, T, raw, split_spacer, groups);
     const Lane_groups one{{0, raw.size()}};
-    Cell_lanes out = finish(cell, T, std::move(raw), one, vertical, whole_spacer, whole_warnings);
+    const std::vector<std::pair<int, Vec3>> must_cover =
+        points_lanes_must_cover(D_, cell, dist_, free_space_.free_face, opt_.miss);
+    Cell_lanes out = finish(cell, T, std::move(raw), one, vertical, must_cover, whole_spacer, whole_warnings);
+    out.spaced_lanes = spaced;
     if (groups.size() >= 2) {
       // The estimate the split was chosen by sees neither the turns nor where a part's
       // spacing falls back to the whole's; the straight joins here miss the turns round
       // the boundary (about 5 % of a field's length). So a split that is not clearly
       // longer is offered, and the assembled paths decide (nl_field_188, session 9:
       // estimated 4 % shorter, assembled 2 % shorter).
-      auto split = std::make_shared<Cell_lanes>(finish(cell, T, std::move(parts), groups, false, split_spacer, split_warnings));
+      auto split = std::make_shared<Cell_lanes>(finish(cell, T, std::move(parts), groups, false, must_cover, split_spacer, split_warnings));
       if (driving_length(split->lanes) < 1.06 * driving_length(out.lanes)) {
         if (opt_.reorder_runs) offer_nearest_first(*split);
         split->warnings = std::move(split_warnings);
         split->transversal = T;
+        split->spaced_lanes = spaced;
         out.split = std::move(split);
       }
     }
     if (once && opt_.reorder_runs) offer_nearest_first(out);
-    warnings_.insert(warnings_.end(), whole_warnings.begin(), whole_warnings.end());
+    out.warnings = std::move(whole_warnings);
     out.transversal = std::move(T);
     return out;
   }
@@ -136,16 +170,19 @@ private:
   // The safety net's lanes added, the lanes thinned (each group on its own) and cut
   // into the runs that keep the clearance.
   Cell_lanes finish(int cell, const Transversal& T, std::vector<Lane> raw, const Lane_groups& groups, bool vertical,
-                    const Lane_spacer& spacer, std::vector<std::string>& warnings) const {
+                    const std::vector<std::pair<int, Vec3>>& must_cover, const Lane_spacer& spacer,
+                    std::vector<std::string>& warnings) const {
     Cell_lanes out;
     out.vertical = vertical;
     out.sub_strips = groups.size();
     const std::size_t main_lanes = raw.size();
-    out.extra_transversals = add_lanes_for_missed_parts(D_, cell, builder_, spacer, vertical, dist_,
-                                                        free_space_.free_face, opt_.miss, box_, raw, warnings);
+    out.extra_transversals =
+        add_lanes_for_missed_parts(cell, must_cover, builder_, spacer, vertical, opt_.miss, box_, raw, warnings);
     bool out_of_work = false;
     // (needed by the thinning and by the shortened ends)
-    const std::vector<Vec3> checks = opt_.thin || shortening_ends() ? check_points(cell) : std::vector<Vec3>();
+    std::vector<Vec3> checks;
+    if (opt_.thin || shortening_ends())
+      for (const auto& fp : must_cover) checks.push_back(fp.second);
     const std::vector<Kept_spans> spans = needed_lane_parts(T, raw, groups, main_lanes, checks, out_of_work);
     if (out_of_work)
       warnings.push_back("cell " + std::to_string(cell) + ": the lane thinning reached its work bound (lanes winding "
@@ -245,34 +282,6 @@ private:
     }
   }
 
-  // Points of the cell that its lanes must cover: its pieces' centroids beyond the
-  // band left to the perimeter pass, in the free space.
-  std::vector<Vec3> check_points(int cell) const {
-    std::vector<Vec3> checks;
-    for (int pi : D_.cells[cell].pieces)
-      if (lanes_must_cover(D_, pi, dist_, free_space_.free_face, opt_.miss)) checks.push_back(D_.pieces[pi].centroid());
-    return checks;
-  }
-
-  // Horizontal lanes along the transversal, or vertical ones along the strip's middle
-  // leaf (which runs from one boundary arc to the other) where asked or, per strip,
-  // where they need clearly fewer lanes: the horizontal lanes' turns follow the
-  // boundary, which is cheap.
-  std::vector<Lane> spaced_lanes(int cell, const Transversal& T, bool& vertical, const Lane_window* window) const {
-    const bool strip = D_.cells[cell].kind == Cell_kind::strip;
-    std::vector<Lane> raw;
-    if (!opt_.vertical || !strip) spacer_.space(cell, T, raw, false, window);
-    vertical = false;
-    if (opt_.horizontal_only || !strip) return raw;
-    const Transversal guide = as_guide(A_, builder_.leaf_through(T.at(0.5 * T.length())));
-    std::vector<Lane> lanes;
-    if (guide.length() > 0) spacer_.space(cell, guide, lanes, true);
-    const bool take = !lanes.empty() && (opt_.vertical || (opt_.per_strip_choice && double(lanes.size()) < 0.8 * double(raw.size())));
-    if (!take) return raw;
-    vertical = true;
-    return lanes;
-  }
-
   // Sub-strips where they save lane length (sub_strips.h): each part spaced on its own
   // within its window of Re xi, its lanes cut to it; the parts in driving order, every
   // other one backwards along the guide, so that each part starts on the side where
@@ -340,12 +349,10 @@ private:
   const Cell_decomposition& D_;
   const Mesh_arrays& A_;
   Lane_builder builder_;
-  Lane_spacer spacer_;
   const Free_space& free_space_;
   const Boundary_distance& dist_;
   Cell_lane_options opt_;
   std::array<double, 6> box_;
-  std::vector<std::string>& warnings_;
 };
 
 } // namespace internal

@@ -27,55 +27,81 @@ struct Miss_rule {
   double grid_cell = 0;      ///< cell size of the distance grid (about the lane gap)
 };
 
-/// Whether the lanes must cover piece `pi`'s centroid: it is outside the islands and
-/// beyond the band left to the perimeter pass.
-inline bool lanes_must_cover(const Cell_decomposition& D, int pi, const Boundary_distance& dist,
-                             const std::vector<int>& free_face, const Miss_rule& rule) {
-  return free_face[D.pieces[pi].face] >= 0 && dist(D.pieces[pi].centroid()) > rule.perimeter_band;
+/// The points of `cell` its lanes must cover: the centroids of its pieces outside the
+/// islands and beyond the band left to the perimeter pass, each with its face.
+inline std::vector<std::pair<int, Vec3>> points_lanes_must_cover(const Cell_decomposition& D, int cell,
+                                                                 const Boundary_distance& dist,
+                                                                 const std::vector<int>& free_face,
+                                                                 const Miss_rule& rule) {
+  std::vector<std::pair<int, Vec3>> out;
+  for (int pi : D.cells[cell].pieces) {
+    const Vec3 p = D.pieces[pi].centroid();
+    if (free_face[D.pieces[pi].face] >= 0 && dist(p) > rule.perimeter_band) out.push_back({D.pieces[pi].face, p});
+  }
+  return out;
 }
 
-/// The piece centroids of `cell` that `lanes` miss (outside the islands and the
-/// perimeter band), farthest first, with their distance to the lanes.
-inline std::vector<std::pair<double, int>> uncovered_points(const Cell_decomposition& D, int cell,
-                                                            const std::vector<Lane>& lanes, const Boundary_distance& dist,
-                                                            const std::vector<int>& free_face, const Miss_rule& rule,
-                                                            const std::array<double, 6>& box) {
+/// The points of `must_cover` that `lanes` miss, farthest first, with their distance to
+/// the lanes (capped at the rule's grid cell, about a lane gap).
+inline std::vector<std::pair<double, std::size_t>> uncovered_points(const std::vector<std::pair<int, Vec3>>& must_cover,
+                                                                    const std::vector<Lane>& lanes, const Miss_rule& rule,
+                                                                    const std::array<double, 6>& box) {
   std::vector<Seg3d> segs;
   for (const Lane& l : lanes) append_polyline_segments(segs, l.points);
-  const Segment_distance to_lanes(std::move(segs), rule.grid_cell, box);
-  std::vector<std::pair<double, int>> far;
-  for (int pi : D.cells[cell].pieces) {
-    const double d = to_lanes(D.pieces[pi].centroid());
-    if (d > rule.miss_distance && lanes_must_cover(D, pi, dist, free_face, rule)) far.push_back({d, pi});
+  // Most points are covered: a grid as fine as the miss distance answers "is a lane
+  // that near" from a few candidates, and stops at the first; the distances of the
+  // missed points come from a coarser grid that reaches farther.
+  const Segment_grid near(segs, rule.miss_distance, rule.miss_distance, box);
+  const double miss2 = rule.miss_distance * rule.miss_distance;
+  std::vector<std::size_t> missed;
+  for (std::size_t i = 0; i < must_cover.size(); ++i) {
+    const Vec3& p = must_cover[i].second;
+    const Vec3d q = {p.x(), p.y(), p.z()};
+    bool covered = false;
+    near.for_each_candidate(q, [&](std::uint32_t id) { covered = covered || sq_dist_point_segment(q, segs[id]) <= miss2; });
+    if (!covered) missed.push_back(i);
   }
+  std::vector<std::pair<double, std::size_t>> far;
+  if (missed.empty()) return far;
+  const Segment_distance to_lanes(std::move(segs), rule.grid_cell, box);
+  for (std::size_t i : missed) far.push_back({to_lanes(must_cover[i].second), i});
   std::sort(far.rbegin(), far.rend());
   return far;
 }
 
-/// Adds to `raw` lanes for the parts of `cell` that its lanes miss, a guide at a time
-/// through the farthest missed point (a transversal, or a leaf for vertical lanes),
-/// keeping the lanes that reach a missed point; at most `max_rounds` guides. Returns
-/// the number of guides used; warns when a missed part gets no lane.
-inline int add_lanes_for_missed_parts(const Cell_decomposition& D, int cell, const Lane_builder& builder,
-                                      const Lane_spacer& spacer, bool vertical, const Boundary_distance& dist,
-                                      const std::vector<int>& free_face, const Miss_rule& rule,
-                                      const std::array<double, 6>& box, std::vector<Lane>& raw,
+/// Adds to `raw` lanes for the points of `must_cover` that its lanes miss, a guide at a
+/// time through the farthest missed point (a transversal, or a leaf for vertical
+/// lanes), keeping the lanes that reach a missed point; at most `max_rounds` guides.
+/// Returns the number of guides used; warns when a missed part gets no lane.
+inline int add_lanes_for_missed_parts(int cell, const std::vector<std::pair<int, Vec3>>& must_cover,
+                                      const Lane_builder& builder, const Lane_spacer& spacer, bool vertical,
+                                      const Miss_rule& rule, const std::array<double, 6>& box, std::vector<Lane>& raw,
                                       std::vector<std::string>& warnings, int max_rounds = 8) {
   int rounds = 0;
   for (; rounds < max_rounds; ++rounds) {
-    const auto far = uncovered_points(D, cell, raw, dist, free_face, rule, box);
+    const auto far = uncovered_points(must_cover, raw, rule, box);
     if (far.empty()) break;
-    const Face_piece& piece = D.pieces[far.front().second];
-    const Transversal T2 = vertical ? as_guide(builder.arrays(), builder.leaf_through({piece.face, piece.centroid()}))
-                                    : builder.transversal_through(cell, piece.face, piece.centroid());
+    const auto& [face, p] = must_cover[far.front().second];
+    const Transversal T2 = vertical ? as_guide(builder.arrays(), builder.leaf_through({face, p}))
+                                    : builder.transversal_through(cell, face, p);
     std::vector<Lane> extra;
     spacer.space(cell, T2, extra, vertical);
+    // (the missed points as zero-length segments: which of them a lane point reaches)
+    std::vector<Seg3d> missed;
+    for (const auto& [d, i] : far) {
+      const Vec3& q = must_cover[i].second;
+      missed.push_back({{q.x(), q.y(), q.z()}, {q.x(), q.y(), q.z()}});
+    }
+    const Segment_grid near_missed(missed, rule.reach_distance, rule.reach_distance, box);
     std::size_t kept = 0;
     for (Lane& l : extra) {
       bool reaches = false;
-      for (std::size_t k = 0; k < far.size() && !reaches; ++k)
-        for (const Vec3& q : l.points)
-          if ((q - D.pieces[far[k].second].centroid()).norm() <= rule.reach_distance) { reaches = true; break; }
+      for (std::size_t k = 0; k < l.points.size() && !reaches; ++k) {
+        const Vec3d q = {l.points[k].x(), l.points[k].y(), l.points[k].z()};
+        near_missed.for_each_candidate(q, [&](std::uint32_t id) {
+          reaches = reaches || sq_dist_point_segment(q, missed[id]) <= rule.reach_distance * rule.reach_distance;
+        });
+      }
       if (reaches) { raw.push_back(std::move(l)); ++kept; }
     }
     if (kept == 0) {

@@ -226,11 +226,22 @@ void sweep_samples(const Path_segments& P, double r, std::vector<Sweep_sample> S
   std::vector<Sweep_state> st;
   std::vector<Sweep_sample> next;
   Sample_buckets B;
+  // The segments near a sample whose coverage the Lipschitz test leaves open, for the
+  // exact test (`triangle_covered()`): a grid built for the first level's reach,
+  // the largest.
+  Segment_grid near_segments;
+  std::vector<std::uint32_t> ids;
   for (int level = 0; !S.empty(); ++level) {
     const bool can_split = level < R.max_depth();
     double rho_max = 0;
     for (const Sweep_sample& q : S) rho_max = std::max(rho_max, q.rho);
     const double reach = r + rho_max;
+    if (level == 0) {
+      std::array<double, 6> box = {1e300, 1e300, 1e300, -1e300, -1e300, -1e300};
+      for (const Sweep_sample& q : S)
+        for (int k = 0; k < 3; ++k) { box[k] = std::min(box[k], q.c[k]); box[k + 3] = std::max(box[k + 3], q.c[k]); }
+      near_segments = Segment_grid(P.segs, reach, reach, box);
+    }
     // cells of reach/4: the rows of a segment then offer about twice the samples
     // within reach, and the grid stays small
     B.rebuild(S, 0.25 * reach);
@@ -238,7 +249,15 @@ void sweep_samples(const Path_segments& P, double r, std::vector<Sweep_sample> S
     next.clear();
     for (std::size_t k = 0; k < st.size(); ++k) {
       const Sweep_sample& q = S[B.points()[k].sample];
-      const bool uncertain = coverage_uncertain(std::sqrt(st[k].d2), r, q.rho);
+      bool uncertain = coverage_uncertain(std::sqrt(st[k].d2), r, q.rho);
+      if (uncertain && st[k].d2 <= r * r) {
+        ids.clear();
+        const double lim = (r + q.rho) * (r + q.rho);
+        near_segments.for_each_candidate(q.c, [&](std::uint32_t id) {
+          if (sq_dist_point_segment(q.c, P.segs[id]) <= lim) ids.push_back(id);
+        });
+        uncertain = !triangle_covered(P, q.t, r, ids);
+      }
       if (can_split && R.split(level, uncertain, st[k].passes, st[k].extrema)) {
         for (const Triangle3d& kid : split4(q.t)) next.emplace_back(q.face, kid);
       } else {

@@ -19,6 +19,7 @@
 #include <CGAL_QD/path.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -94,6 +95,67 @@ inline unsigned extrema_near(const Path_segments& P, std::uint32_t id, const Vec
   }
   if (P.robot_end(id) && near(norm3(cb)) && -dot3(cb, d) >= 0) ++n;
   return n;
+}
+
+/// Whether every point of the triangle `t` is within δ (`r`) of the path, decided
+/// exactly from `ids`, a superset of the segments within δ + ρ of its centroid (ρ its
+/// radius about the centroid). The distance to one segment is convex, so a convex
+/// polygon lies within δ of a segment exactly when its vertices do. The triangle is
+/// covered if one segment covers it, or if a line cuts it into two parts each covered
+/// by one segment; the line tried is the one through the points of two edges where
+/// the nearer of two segments changes (between two neighbouring lanes: the middle
+/// line of their gap), but any line would prove it. False when neither holds (three
+/// passes meet there, or a point is not covered): the triangle is then refined or
+/// counted uncertain.
+///
+/// Why: the 1-Lipschitz test |d(c) − δ| < ρ does not tell a piece on the middle line
+/// of a gap a little narrower than 2δ (every gap of a guaranteed-spacing plan, at
+/// 2δ(1 − m)) from one on the edge of the covered region; such pieces were split down
+/// to the margin's size, 3.6 leaves per sample on a field of a square kilometre.
+template <class Ids>
+bool triangle_covered(const Path_segments& P, const std::array<Vec3d, 3>& t, double r, const Ids& ids) {
+  const double r2 = r * r;
+  auto d2 = [&](std::uint32_t id, const Vec3d& p) { return sq_dist_point_segment(p, P.segs[id]); };
+  std::uint32_t nearest[3];
+  for (int k = 0; k < 3; ++k) {
+    double best = std::numeric_limits<double>::infinity();
+    for (std::uint32_t id : ids) {
+      const double d = d2(id, t[k]);
+      if (d < best) { best = d; nearest[k] = id; }
+    }
+    if (!(best <= r2)) return false;
+  }
+  for (int k = 0; k < 3; ++k)
+    if (d2(nearest[k], t[0]) <= r2 && d2(nearest[k], t[1]) <= r2 && d2(nearest[k], t[2]) <= r2) return true;
+  for (int i = 0; i < 3; ++i)
+    for (int j = i + 1; j < 3; ++j) {
+      const std::uint32_t seg[2] = {nearest[i], nearest[j]};
+      if (seg[0] == seg[1]) continue;
+      int side[3];
+      for (int k = 0; k < 3; ++k) side[k] = d2(seg[0], t[k]) <= d2(seg[1], t[k]) ? 0 : 1;
+      // the point of edge (u, v), whose ends are on different sides, where the two
+      // distances are equal (bisection: any point of the edge would do for the proof)
+      Vec3d cut[2];
+      int cuts = 0;
+      for (int u = 0; u < 3; ++u) {
+        const int v = (u + 1) % 3;
+        if (side[u] == side[v]) continue;
+        Vec3d lo = t[u], hi = t[v]; // lo on side[u]
+        for (int it = 0; it < 16; ++it) {
+          const Vec3d mid = lerp3(lo, hi, 0.5);
+          ((d2(seg[0], mid) <= d2(seg[1], mid) ? 0 : 1) == side[u] ? lo : hi) = mid;
+        }
+        cut[cuts++] = lerp3(lo, hi, 0.5);
+      }
+      bool covered = cuts == 2;
+      for (int part = 0; part < 2 && covered; ++part) {
+        covered = d2(seg[part], cut[0]) <= r2 && d2(seg[part], cut[1]) <= r2;
+        for (int k = 0; k < 3 && covered; ++k)
+          if (side[k] == part) covered = d2(seg[part], t[k]) <= r2;
+      }
+      if (covered) return true;
+    }
+  return false;
 }
 
 /// Whether a sample is split, and how deep, at the edge of the covered region and at

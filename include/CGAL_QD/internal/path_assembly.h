@@ -16,13 +16,11 @@
 
 #include <CGAL_QD/cells.h>
 #include <CGAL_QD/euler_tour.h>
-#include <CGAL_QD/internal/clearance_curves.h>
 #include <CGAL_QD/internal/lanes.h>
-#include <CGAL_QD/internal/path_routing.h>
+#include <CGAL_QD/internal/path_space.h>
 #include <CGAL_QD/path.h>
 
 #include <algorithm>
-#include <optional>
 #include <string>
 #include <vector>
 
@@ -78,13 +76,14 @@ struct Assembled_path {
 
 class Path_assembler {
 public:
-  /// P: the mesh the path runs in (the free space); c: the clearance.
-  /// lane_end_clearance > c: the lanes end that far from the boundary (Cell_lane_options).
-  Path_assembler(const Mesh_arrays& P, const Boundary_distance& dist, double c, bool planar,
-                 std::vector<std::string>& warnings, double lane_end_clearance = 0)
-      : P_(P), dist_(dist), c_(c), planar_(planar), warnings_(warnings), router_(P, dist, c * (1 - 1e-9)),
-        curves_(P, dist, c), on_curve_(std::min(0.05 * c, 0.25 * P.mean_edge_length)),
-        lane_end_reach_(std::max(0.0, lane_end_clearance - c)), swept_(curves_.size(), 0) {}
+  /// `space`: where the path runs (the free space, its clearance curves and routers).
+  /// lane_end_clearance > the clearance: the lanes end that far from the boundary
+  /// (Cell_lane_options).
+  Path_assembler(Path_space& space, bool planar, std::vector<std::string>& warnings, double lane_end_clearance = 0)
+      : P_(space.mesh()), dist_(space.distance()), c_(space.clearance()), planar_(planar), warnings_(warnings),
+        space_(space), router_(space.router()), curves_(space.clearance_curves()),
+        on_curve_(std::min(0.05 * c_, 0.25 * P_.mean_edge_length)),
+        lane_end_reach_(std::max(0.0, lane_end_clearance - c_)), swept_(curves_.size(), 0) {}
 
   /// Drives one visit: its lanes (each as its runs that keep the clearance) in order,
   /// each from the end nearer to where the path is.
@@ -252,8 +251,7 @@ private:
   // The free space at the clearance is disconnected here (a neck narrower than twice
   // the clearance): go through the neck along its middle, never outside.
   void pass_neck(int r_from, int r_to, const Vec3& to) {
-    if (!narrow_router_) narrow_router_.emplace(P_, dist_, c_, true);
-    const std::vector<int> n = narrow_router_->route(r_from, r_to);
+    const std::vector<int> n = space_.narrow_router().route(r_from, r_to);
     if (n.empty()) { warnings_.push_back("no route inside the domain; joined straight"); return; }
     ++out_.narrow_passages;
     out_.narrow_passage_length += route_length(n, to);
@@ -346,9 +344,9 @@ private:
   double c_;
   bool planar_;
   std::vector<std::string>& warnings_;
-  Mesh_router router_;
-  std::optional<Mesh_router> narrow_router_; // built when a move finds no route keeping the clearance
-  Clearance_curves curves_;
+  Path_space& space_;
+  Mesh_router& router_;
+  const Clearance_curves& curves_;
   double on_curve_;
   double lane_end_reach_; // how far short of the clearance curves the lanes end
   std::vector<char> swept_;

@@ -101,8 +101,8 @@ inline double union_length(std::vector<std::pair<double, double>>& iv) {
 /// of this point / this segment". Each segment is cut into chunks no longer than a
 /// cell and every chunk's bounding box, grown by `margin`, is registered in the
 /// cells it overlaps; so a point's own cell lists every segment within `margin` of
-/// it. Stored as a sorted (cell, segment) array (compressed rows), which is compact
-/// and cache friendly for the sampled queries. Only the parts of segments near
+/// it. Stored as compressed rows: one per cell when the cells are few against the
+/// entries, else one per non-empty cell with the sorted cell keys beside them. Only the parts of segments near
 /// `box` are registered, which bounds the grid even when a path wanders far away.
 class Segment_grid {
 public:
@@ -122,45 +122,58 @@ public:
     if (!(cell_ > 0)) cell_ = 1;
     for (int k = 0; k < 3; ++k) n_[k] = std::max<std::int64_t>(1, std::int64_t(std::ceil((hi_[k] - lo_[k]) / cell_)));
 
-    std::vector<std::pair<std::uint64_t, std::uint32_t>> entries;
-    for (std::size_t id = 0; id < segs.size(); ++id) {
-      double t0, t1;
-      if (!clip_to_box(segs[id], t0, t1)) continue;
-      const Vec3d a = lerp3(segs[id].a, segs[id].b, t0), b = lerp3(segs[id].a, segs[id].b, t1);
-      const double len = norm3(sub3(b, a));
-      const std::size_t m = std::max<std::size_t>(1, std::size_t(std::ceil(len / cell_)));
-      for (std::size_t c = 0; c < m; ++c) {
-        const Vec3d p = lerp3(a, b, double(c) / m), q = lerp3(a, b, double(c + 1) / m);
-        for_cells(p, q, margin, [&](std::uint64_t key) { entries.emplace_back(key, std::uint32_t(id)); });
+    // Every chunk's cells, visited twice: once to count, once to fill. A segment's
+    // chunks may share a cell; such repeats are dropped as the cells are filled.
+    auto for_each_entry = [&](auto&& f) {
+      for (std::size_t id = 0; id < segs.size(); ++id) {
+        double t0, t1;
+        if (!clip_to_box(segs[id], t0, t1)) continue;
+        const Vec3d a = lerp3(segs[id].a, segs[id].b, t0), b = lerp3(segs[id].a, segs[id].b, t1);
+        const double len = norm3(sub3(b, a));
+        const std::size_t m = std::max<std::size_t>(1, std::size_t(std::ceil(len / cell_)));
+        for (std::size_t c = 0; c < m; ++c) {
+          const Vec3d p = lerp3(a, b, double(c) / m), q = lerp3(a, b, double(c + 1) / m);
+          for_cells(p, q, margin, [&](std::uint64_t key) { f(key, std::uint32_t(id)); });
+        }
       }
-    }
-    keys_.reserve(entries.size());
-    ids_.reserve(entries.size());
+    };
+    std::size_t entries = 0;
+    for_each_entry([&](std::uint64_t, std::uint32_t) { ++entries; });
     const std::uint64_t cells = std::uint64_t(n_[0]) * std::uint64_t(n_[1]) * std::uint64_t(n_[2]);
-    if (cells <= std::max<std::uint64_t>(4096, 4 * entries.size())) {
-      // Few cells (a lane, a cell's boundary): a counting sort by cell. It keeps the
-      // entries' order, in which one segment's repeated entries are adjacent.
-      std::vector<std::uint32_t> start(cells + 1, 0);
-      for (const auto& e : entries) ++start[e.first + 1];
-      for (std::uint64_t c = 0; c < cells; ++c) start[c + 1] += start[c];
-      std::vector<std::uint32_t> sorted(entries.size()), next(start.begin(), start.end() - 1);
-      for (const auto& [k, id] : entries) sorted[next[k]++] = id;
+    dense_ = cells <= std::max<std::uint64_t>(4096, 4 * std::uint64_t(entries));
+    if (dense_) {
+      // Few cells (a lane, a cell's boundary, a field at the lane gap): rows indexed
+      // by cell, filled by a counting sort; no (cell, segment) pairs are stored.
+      offsets_.assign(cells + 1, 0);
+      for_each_entry([&](std::uint64_t key, std::uint32_t) { ++offsets_[key + 1]; });
+      for (std::uint64_t c = 0; c < cells; ++c) offsets_[c + 1] += offsets_[c];
+      ids_.resize(entries);
+      std::vector<std::size_t> fill(offsets_.begin(), offsets_.end() - 1);
+      for_each_entry([&](std::uint64_t key, std::uint32_t id) {
+        if (fill[key] == offsets_[key] || ids_[fill[key] - 1] != id) ids_[fill[key]++] = id;
+      });
+      // close the gaps the dropped repeats left
+      std::size_t out = 0;
       for (std::uint64_t c = 0; c < cells; ++c) {
-        if (start[c] == start[c + 1]) continue;
-        keys_.push_back(c);
-        offsets_.push_back(ids_.size());
-        for (std::uint32_t j = start[c]; j < start[c + 1]; ++j)
-          if (ids_.size() == offsets_.back() || ids_.back() != sorted[j]) ids_.push_back(sorted[j]);
+        const std::size_t begin = offsets_[c], end = fill[c];
+        offsets_[c] = out;
+        for (std::size_t j = begin; j < end; ++j) ids_[out++] = ids_[j];
       }
+      offsets_[cells] = out;
+      ids_.resize(out);
+      ids_.shrink_to_fit();
     } else {
-      std::sort(entries.begin(), entries.end());
-      entries.erase(std::unique(entries.begin(), entries.end()), entries.end());
-      for (const auto& [k, id] : entries) {
+      std::vector<std::pair<std::uint64_t, std::uint32_t>> pairs;
+      pairs.reserve(entries);
+      for_each_entry([&](std::uint64_t key, std::uint32_t id) { pairs.emplace_back(key, id); });
+      std::sort(pairs.begin(), pairs.end());
+      pairs.erase(std::unique(pairs.begin(), pairs.end()), pairs.end());
+      for (const auto& [k, id] : pairs) {
         if (keys_.empty() || keys_.back() != k) { keys_.push_back(k); offsets_.push_back(ids_.size()); }
         ids_.push_back(id);
       }
+      offsets_.push_back(ids_.size());
     }
-    offsets_.push_back(ids_.size());
   }
 
   /// Calls `f(id)` once for every segment registered in the cell of `p` (a superset
@@ -173,10 +186,8 @@ public:
       if (!(u >= 0) || u >= double(n_[k])) return;
       i[k] = std::int64_t(u);
     }
-    const std::uint64_t key = pack(i[0], i[1], i[2]);
-    const auto it = std::lower_bound(keys_.begin(), keys_.end(), key);
-    if (it == keys_.end() || *it != key) return;
-    const std::size_t c = std::size_t(it - keys_.begin());
+    const std::size_t c = row(pack(i[0], i[1], i[2]));
+    if (c == no_row) return;
     for (std::size_t j = offsets_[c]; j < offsets_[c + 1]; ++j) f(ids_[j]);
   }
 
@@ -189,10 +200,8 @@ public:
     for (std::size_t c = 0; c < m; ++c) {
       const Vec3d p = lerp3(s.a, s.b, double(c) / m), q = lerp3(s.a, s.b, double(c + 1) / m);
       for_cells(p, q, extra, [&](std::uint64_t key) {
-        const auto it = std::lower_bound(keys_.begin(), keys_.end(), key);
-        if (it == keys_.end() || *it != key) return;
-        const std::size_t ci = std::size_t(it - keys_.begin());
-        out.insert(out.end(), ids_.begin() + offsets_[ci], ids_.begin() + offsets_[ci + 1]);
+        const std::size_t ci = row(key);
+        if (ci != no_row) out.insert(out.end(), ids_.begin() + offsets_[ci], ids_.begin() + offsets_[ci + 1]);
       });
     }
     std::sort(out.begin(), out.end());
@@ -202,6 +211,15 @@ public:
   std::size_t entry_count() const { return ids_.size(); }
 
 private:
+  static constexpr std::size_t no_row = std::size_t(-1);
+  // The row of `offsets_` of a cell: the cell itself (dense), or its rank among the
+  // non-empty cells (sparse); `no_row` if it is empty.
+  std::size_t row(std::uint64_t key) const {
+    if (dense_) return offsets_[key] == offsets_[key + 1] ? no_row : std::size_t(key);
+    const auto it = std::lower_bound(keys_.begin(), keys_.end(), key);
+    return it == keys_.end() || *it != key ? no_row : std::size_t(it - keys_.begin());
+  }
+
   std::uint64_t pack(std::int64_t i, std::int64_t j, std::int64_t k) const {
     return std::uint64_t((i * n_[1] + j) * n_[2] + k);
   }
@@ -241,8 +259,9 @@ private:
   double margin_ = 0, cell_ = 1;
   double lo_[3] = {0, 0, 0}, hi_[3] = {0, 0, 0};
   std::int64_t n_[3] = {1, 1, 1};
-  std::vector<std::uint64_t> keys_;
-  std::vector<std::size_t> offsets_;
+  bool dense_ = false;
+  std::vector<std::uint64_t> keys_;  // sparse: the non-empty cells, ascending
+  std::vector<std::size_t> offsets_; // per cell (dense) or non-empty cell (sparse): where its ids start
   std::vector<std::uint32_t> ids_;
 };
 
