@@ -122,8 +122,10 @@ public:
     if (!(cell_ > 0)) cell_ = 1;
     for (int k = 0; k < 3; ++k) n_[k] = std::max<std::int64_t>(1, std::int64_t(std::ceil((hi_[k] - lo_[k]) / cell_)));
 
-    // Every chunk's cells, visited twice: once to count, once to fill. A segment's
-    // chunks may share a cell; such repeats are dropped as the cells are filled.
+    // Every chunk's cells are visited once to count them all (which decides the
+    // layout), then, dense, once more per cell and once to fill; sparse, once to
+    // collect the (cell, segment) pairs. A segment's chunks may share a cell; such
+    // repeats are dropped.
     auto for_each_entry = [&](auto&& f) {
       for (std::size_t id = 0; id < segs.size(); ++id) {
         double t0, t1;
