@@ -19,6 +19,7 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Boost 1.74 REQUIRED)
 find_package(PROJ REQUIRED CONFIG)
 find_package(nlohmann_json 3 REQUIRED CONFIG)
+find_package(Threads REQUIRED)
 
 include(GNUInstallDirs)
 
@@ -29,7 +30,7 @@ target_include_directories(CGAL_QD INTERFACE
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_compile_features(CGAL_QD INTERFACE cxx_std_17)
-target_link_libraries(CGAL_QD INTERFACE CGAL::CGAL Eigen3::Eigen PROJ::proj nlohmann_json::nlohmann_json)
+target_link_libraries(CGAL_QD INTERFACE CGAL::CGAL Eigen3::Eigen PROJ::proj nlohmann_json::nlohmann_json Threads::Threads)
 target_compile_definitions(CGAL_QD INTERFACE CGAL_EIGEN3_ENABLED)
 
 # Optional: CHOLMOD (SuiteSparse, Debian libsuitesparse-dev) for

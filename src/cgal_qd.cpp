@@ -161,6 +161,8 @@ int main(int argc, char** argv) {
   plan->add_option("--clearance", clearance_text, "distance kept from the boundary (default: the radius)");
   plan->add_option("--step", step_text, "lanes every STEP along each cell's transversal (paper's density step) "
                                         "instead of the guaranteed-coverage spacing");
+  plan->add_option("--threads", copt.threads, "threads for the meshing, the lanes and the measures (0: one per "
+                                              "core); the outputs do not depend on it");
   plan->add_option("--robots", copt.robots, "split the path into K contiguous parts of nearly equal length")
       ->check(CLI::PositiveNumber);
   std::string lanes = "auto";

@@ -56,14 +56,14 @@ CGAL_QD::Surface_mesh mesh_polygon_input(const CGAL_QD::Polygon_domain& poly, co
   return mesh;
 }
 
-Loaded_domain load_domain(const std::string& path, const Input_options& opt) {
+Loaded_domain load_domain(const std::string& path, const Input_options& opt, bool mesh_polygon) {
   Loaded_domain d;
   if (CGAL_QD::is_mesh_file(path)) {
     CGAL_QD::read_triangle_mesh(path, d.mesh);
     return d;
   }
   CGAL_QD::Polygon_domain poly = CGAL_QD::read_polygon_domain(path, polygon_read_options(opt));
-  d.mesh = mesh_polygon_input(poly, opt, path);
+  if (mesh_polygon) d.mesh = mesh_polygon_input(poly, opt, path);
   d.from_polygon = true;
   if (poly.projection) {
     d.geographic = true;

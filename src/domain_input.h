@@ -43,7 +43,9 @@ struct Loaded_domain {
   std::optional<CGAL_QD::Polygon_domain> polygon; // planar inputs: the domain, in the mesh's coordinates
 };
 
-Loaded_domain load_domain(const std::string& path, const Input_options& opt);
+/// Reads `path`; a polygon domain is meshed unless `mesh_polygon` is false (the
+/// caller then meshes `polygon` with `mesh_polygon_input`, e.g. alongside another mesh).
+Loaded_domain load_domain(const std::string& path, const Input_options& opt, bool mesh_polygon = true);
 
 /// The mesh of a polygon domain read from `path`, meshed with `opt` at the
 /// normalized scale and scaled back; `constraint_rings` (islands) are meshed through.

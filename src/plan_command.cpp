@@ -8,6 +8,7 @@
 #include <CGAL_QD/coverage_path.h>
 #include <CGAL_QD/decompose_surface.h>
 #include <CGAL_QD/islands.h>
+#include <CGAL_QD/internal/parallel_for.h>
 #include <CGAL_QD/path_io.h>
 #include <CGAL_QD/plan_svg.h>
 #include <CGAL_QD/remesh_for_tool.h>
@@ -43,8 +44,7 @@ int run_plan_qd(const std::string& input, const Input_options& in_opt, const CGA
   Output_files outputs;
   const Plan_outputs tmp = reserve_plan_outputs(outputs, input, out_path, svg, report_file);
   auto t0 = std::chrono::steady_clock::now();
-  Loaded_domain d = load_domain(input, in_opt);
-  check_tool_fits(d.mesh, opt.radius, opt.clearance);
+  Loaded_domain d = load_domain(input, in_opt, false);
   // Small holes become islands: the decomposition runs on the domain with them
   // meshed through, the path goes round them, the measures are taken on the domain.
   CGAL_QD::Island_split islands;
@@ -53,9 +53,16 @@ int run_plan_qd(const std::string& input, const Input_options& in_opt, const CGA
   if (d.polygon && in_opt.island_size != 0) {
     island_size = in_opt.island_size < 0 ? 0.1 * CGAL_QD::outer_diameter(*d.polygon) : in_opt.island_size;
     islands = CGAL_QD::split_islands(*d.polygon, island_size);
-    if (!islands.islands.empty()) filled = mesh_polygon_input(islands.domain, in_opt, input, islands.islands);
   }
   const bool has_islands = !islands.islands.empty();
+  if (d.polygon) {
+    // the two meshes are independent: one per core
+    CGAL_QD::internal::parallel_for(has_islands ? 2 : 1, opt.threads, [&](std::size_t k) {
+      if (k == 0) d.mesh = mesh_polygon_input(*d.polygon, in_opt, input);
+      else filled = mesh_polygon_input(islands.domain, in_opt, input, islands.islands);
+    });
+  }
+  check_tool_fits(d.mesh, opt.radius, opt.clearance);
   auto t_read = std::chrono::steady_clock::now();
   // The computation runs on the domain scaled by a power of two (see Normalization);
   // `iopt` holds the tool in those units, every output is scaled back.
@@ -91,8 +98,9 @@ int run_plan_qd(const std::string& input, const Input_options& in_opt, const CGA
   CGAL_QD::Coverage_plan plan = CGAL_QD::plan_coverage_path(S, iopt);
   auto t2 = std::chrono::steady_clock::now();
   progress.stage("measuring the path");
-  CGAL_QD::Coverage_measures M = CGAL_QD::measure_coverage(d.mesh, plan.path, iopt.radius,
-                                                            CGAL_QD::report_measure_options(iopt.radius));
+  CGAL_QD::Measure_options measure_options = CGAL_QD::report_measure_options(iopt.radius);
+  measure_options.threads = opt.threads;
+  CGAL_QD::Coverage_measures M = CGAL_QD::measure_coverage(d.mesh, plan.path, iopt.radius, measure_options);
   auto t3 = std::chrono::steady_clock::now();
   std::optional<CGAL_QD::Point_coverage> point_check;
   if (check) {

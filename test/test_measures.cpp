@@ -518,7 +518,9 @@ TEST(Measures, GapMiddlesAreCoveredWithoutRefinement) {
     // one of the next lane, are still split; the Lipschitz test alone split every
     // piece along every gap's middle, more than the samples)
     EXPECT_LT(m.coverage_error_bound, 1e-3 * W * W);
-    if (o.overlap_refine_depth == 0) EXPECT_LT(double(m.leaf_count), 1.1 * double(m.sample_count));
+    if (o.overlap_refine_depth == 0) {
+      EXPECT_LT(double(m.leaf_count), 1.1 * double(m.sample_count));
+    }
   }
 
   // and the test itself: a piece across the middle line is covered, one across a

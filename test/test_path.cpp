@@ -264,6 +264,32 @@ TEST(CoveragePath, ThreeHoleDonut) {
   EXPECT_LT(M.length_ratio, 2.5);
 }
 
+// The plan is a property of the domain and the tool, not of the mesh: the donut meshed
+// for the tool with three interior densities gives lengths within 5 % of each other.
+// Before the transversal of a strip had to join its two zeros (lanes.h), the middle
+// mesh took one that ran into the outer boundary short of a side, the safety net
+// filled the band left between that side and the first lane, and the path was 2.14
+// times the lower bound against 1.66 on the others.
+TEST(CoveragePath, TheDonutsPlanDoesNotDependOnTheMesh) {
+  std::vector<double> ratios;
+  for (const std::size_t faces : {6000u, 8613u, 20000u}) {
+    Polygon_meshing_options mo;
+    mo.tool_radius = 0.15;
+    mo.target_faces = faces;
+    const Surface_mesh m = mesh_polygon_domain(three_hole_donut(), mo);
+    const auto S = decompose_surface(m);
+    Coverage_options o;
+    o.radius = 0.15;
+    const Coverage_plan P = plan_coverage_path(S, o);
+    std::size_t extra = 0;
+    for (const Cell_plan& c : P.cells) extra += c.extra_transversals;
+    EXPECT_EQ(extra, 0u) << faces << " faces: the safety net had to add lanes";
+    ratios.push_back(measure_coverage(m, P.path, 0.15).length_ratio);
+  }
+  const auto [lo, hi] = std::minmax_element(ratios.begin(), ratios.end());
+  EXPECT_LT(*hi, 1.05 * *lo) << "length ratios " << ratios[0] << ", " << ratios[1] << ", " << ratios[2];
+}
+
 // Partial lanes (DESIGN.md §3b, remedy 1): where the leaves of a strip converge, a
 // lane is kept only where its neighbours leave a gap above 2 delta (1 - m). Every
 // guarantee of plan_and_check still holds (no reachable point missed), and the path
@@ -573,6 +599,42 @@ TEST(CoveragePath, RobotsSplitTheTourIntoEqualParts) {
     joined.insert(joined.end(), P.path.points.begin() + b + (r > 0 ? 1 : 0), P.path.points.begin() + e);
   }
   EXPECT_EQ(joined, one.points);
+}
+
+// The lanes run on two threads (cells side by side; a field's single strip and its
+// sub-strips), the measures too (bands of the sample grid): the results must be those
+// of one thread, bit for bit, or the same input would give different files.
+TEST(CoveragePath, ThreadsDoNotChangeThePlanOrItsMeasures) {
+  Surface_mesh donut = mesh_polygon_domain(three_hole_donut());
+  const auto D = decompose_surface(donut);
+  const Field F = field_with_islands("nl_field_188_obstacles.wkt");
+  const auto S = decompose_surface(F.filled);
+  struct Case { const Surface_decomposition<Surface_mesh>* S; const Surface_mesh* mesh; double radius;
+                std::vector<std::vector<Point_2>> islands; };
+  for (const Case& c : {Case{&D, &donut, 0.2, {}}, Case{&S, &F.domain, 1.5, F.split.islands}}) {
+    Coverage_options o;
+    o.radius = c.radius;
+    o.islands = c.islands;
+    o.threads = 1;
+    const Coverage_plan one = plan_coverage_path(*c.S, o);
+    o.threads = 2;
+    const Coverage_plan two = plan_coverage_path(*c.S, o);
+    ASSERT_GT(one.path.points.size(), 100u);
+    EXPECT_EQ(one.path.points, two.path.points);
+    EXPECT_EQ(one.path.tags, two.path.tags);
+    EXPECT_EQ(one.lanes, two.lanes);
+    EXPECT_EQ(one.warnings, two.warnings);
+    Measure_options mo = report_measure_options(c.radius);
+    mo.threads = 1;
+    const Coverage_measures m1 = measure_coverage(*c.mesh, one.path, c.radius, mo);
+    mo.threads = 2;
+    const Coverage_measures m2 = measure_coverage(*c.mesh, one.path, c.radius, mo);
+    EXPECT_GT(m1.sample_count, 20000u); // enough for two bands
+    EXPECT_EQ(m1.covered_area, m2.covered_area);
+    EXPECT_EQ(m1.overlap_area, m2.overlap_area);
+    EXPECT_EQ(m1.coverage_error_bound, m2.coverage_error_bound);
+    EXPECT_EQ(m1.leaf_count, m2.leaf_count);
+  }
 }
 
 TEST(CoveragePath, StepModeFollowsTheStep) {

@@ -143,6 +143,9 @@ struct Measure_options {
   int overlap_refine_depth = 2;
   /// `coverage_field()` only: also return every sample (for pictures).
   bool keep_samples = false;
+  /// Sweep algorithm: threads that share the samples (0: one per core). The
+  /// measures do not depend on it.
+  unsigned threads = 0;
 };
 
 /// \brief Options for measures that cost less than one decomposition (what `cgal_qd`
@@ -522,7 +525,8 @@ void evaluate_samples(const Domain_triangles& D, const std::vector<int>& k, cons
     sweep_samples(Path_segments(path, D.planar), radius, std::move(S), refinement, run.leaves,
                   [&](const Sweep_sample& q, const Sweep_state& x, bool uncertain) {
                     leaf(q.face, q.c, triangle_area(q.t), x.passes, uncertain);
-                  });
+                  },
+                  opt.threads);
     return;
   }
   // every sub-triangle has circumradius (about its centroid) below the spacing

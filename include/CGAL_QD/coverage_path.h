@@ -49,6 +49,7 @@
 #include <CGAL_QD/internal/free_space.h>
 #include <CGAL_QD/internal/path_assembly.h>
 #include <CGAL_QD/internal/path_routing.h>
+#include <CGAL_QD/internal/parallel_for.h>
 #include <CGAL_QD/internal/path_space.h>
 #include <CGAL_QD/path.h>
 
@@ -57,6 +58,7 @@
 #include <cmath>
 #include <functional>
 #include <memory>
+#include <mutex>
 #include <string>
 #include <utility>
 #include <vector>
@@ -89,6 +91,9 @@ struct Coverage_options {
   double step = 0;          ///< > 0: lanes every `step` along the transversal (paper's epsilon mode)
   double margin = 0.05;     ///< guaranteed mode: lane gaps are <= 2 delta (1 - margin)
   std::size_t robots = 1;   ///< split the path into this many contiguous parts of nearly equal length
+  /// Threads for the lanes (cells, or a strip and its sub-strips, side by side; 0: one
+  /// per core). The plan does not depend on it.
+  unsigned threads = 0;
   std::size_t max_lanes = 200000; ///< bound on the total number of lanes
   Lane_direction lane_direction = Lane_direction::automatic; ///< strips only; rings and cylinders keep closed leaves
   Lane_density lane_density = Lane_density::need; ///< guaranteed mode, open lanes of planar domains; step mode and surfaces keep whole leaves
@@ -255,20 +260,27 @@ inline double lap(std::chrono::steady_clock::time_point& t) {
 }
 
 // The lanes of every cell: horizontal, or the vertical lanes `vertical[ci]` holds.
-// Cells listed in `only` are planned (the others are left as they are in `cells`).
+// Cells listed in `only` are planned (the others are left as they are in `cells`),
+// one per thread (a single cell: its sub-strips on a thread of their own). Each cell's
+// lanes depend on that cell only, so the result does not depend on the threads; the
+// lane bound is checked as cells finish, which throws whenever the total exceeds it.
 inline void plan_cells(const Cell_lane_planner& planner, const std::vector<Spaced_lanes>& vertical,
                        const std::vector<std::size_t>& only, const Coverage_options& opt,
                        std::vector<Cell_lanes>& cells, std::size_t progress_done, std::size_t progress_total) {
-  std::size_t lanes = 0;
+  std::size_t lanes = 0, done = 0;
   for (const Cell_lanes& cl : cells) lanes += cl.lanes.size();
-  for (std::size_t i = 0; i < only.size(); ++i) {
+  std::mutex progress;
+  const unsigned inner = only.size() == 1 ? opt.threads : 1;
+  parallel_for(only.size(), opt.threads, [&](std::size_t i) {
     const std::size_t ci = only[i];
+    Cell_lanes planned = planner.plan(int(ci), vertical.empty() ? nullptr : &vertical[ci], inner);
+    std::lock_guard<std::mutex> lock(progress);
+    lanes += planned.lanes.size();
     lanes -= cells[ci].lanes.size();
-    cells[ci] = planner.plan(int(ci), vertical.empty() ? nullptr : &vertical[ci]);
-    lanes += cells[ci].lanes.size();
+    cells[ci] = std::move(planned);
     if (lanes > opt.max_lanes) throw invalid_argument("more than max_lanes lanes: the radius is too small for this domain");
-    if (opt.progress) opt.progress(progress_done + i + 1, progress_total, lanes);
-  }
+    if (opt.progress) opt.progress(progress_done + ++done, progress_total, lanes);
+  });
 }
 
 // What the report says of each cell and of the lane directions.

@@ -18,6 +18,7 @@
 #include <CGAL_QD/default_types.h>
 #include <CGAL_QD/exceptions.h>
 #include <CGAL_QD/polygon_domain.h>
+#include <CGAL_QD/internal/segment_proximity.h>
 
 #include <CGAL/Constrained_Delaunay_triangulation_2.h>
 #include <CGAL/Delaunay_mesh_face_base_2.h>
@@ -216,26 +217,34 @@ private:
 };
 
 /// The edge bound of a mesh for a tool of radius `delta`: delta/2 within 2 delta of
-/// the rings, then growing at half the distance, up to `interior`.
+/// the rings, then growing at half the distance, up to `interior`. The distance is
+/// asked of a grid as wide as the distance beyond which the bound is `interior`:
+/// the refinement asks it of every triangle it makes, and a closest-point query in
+/// an AABB tree made the meshing of a field a third slower.
 inline std::function<double(double, double)> tool_size_field(const Polygon_domain& d,
                                                               const std::vector<std::vector<Point_2>>& more_rings,
                                                               double delta, double interior) {
-  using Segment = Kernel::Segment_3;
-  using Tree = CGAL::AABB_tree<CGAL::AABB_traits<Kernel, CGAL::AABB_segment_primitive<Kernel, std::vector<Segment>::const_iterator>>>;
-  auto segments = std::make_shared<std::vector<Segment>>();
+  auto segments = std::make_shared<std::vector<Seg3d>>();
+  std::array<double, 6> box = {1e300, 1e300, 0, -1e300, -1e300, 0};
   auto add = [&](const std::vector<Point_2>& r) {
-    for (std::size_t i = 0; i < r.size(); ++i)
-      segments->push_back(Segment(Point_3(r[i].x(), r[i].y(), 0), Point_3(r[(i + 1) % r.size()].x(), r[(i + 1) % r.size()].y(), 0)));
+    for (std::size_t i = 0; i < r.size(); ++i) {
+      const Point_2& a = r[i];
+      const Point_2& b = r[(i + 1) % r.size()];
+      segments->push_back({{a.x(), a.y(), 0}, {b.x(), b.y(), 0}});
+      box = {std::min(box[0], a.x()), std::min(box[1], a.y()), 0, std::max(box[3], a.x()), std::max(box[4], a.y()), 0};
+    }
   };
   add(d.outer);
   for (const auto& h : d.holes) add(h);
   for (const auto& r : more_rings) add(r);
-  auto tree = std::make_shared<Tree>(segments->cbegin(), segments->cend());
-  tree->accelerate_distance_queries();
   const double near = std::min(0.5 * delta, interior), band = 2 * delta;
-  return [segments, tree, near, band, interior](double x, double y) {
-    const double dist = std::sqrt(CGAL::to_double(tree->squared_distance(Point_3(x, y, 0))));
-    return std::min(interior, near + 0.5 * std::max(0.0, dist - band));
+  const double reach = band + 2 * (interior - near); // near + (reach - band) / 2 = interior
+  auto grid = std::make_shared<Segment_grid>(*segments, reach, reach, box);
+  return [segments, grid, near, band, reach, interior](double x, double y) {
+    const Vec3d q = {x, y, 0};
+    double best = reach * reach;
+    grid->for_each_candidate(q, [&](std::uint32_t id) { best = std::min(best, sq_dist_point_segment(q, (*segments)[id])); });
+    return std::min(interior, near + 0.5 * std::max(0.0, std::sqrt(best) - band));
   };
 }
 
@@ -332,13 +341,12 @@ inline void refine_domain_cdt(const Polygon_domain& d, double max_edge, const Po
   for (const auto& ring : opt.constraint_rings) insert_ring(ring);
   // seeds_are_in_domain = false: the seeds mark the holes as outside.
   const auto gaps = std::make_shared<Gap_size_field>(d, max_edge, opt.gap_edges);
+  std::function<double(double, double)> tool;
+  if (opt.tool_radius > 0) tool = tool_size_field(d, opt.constraint_rings, opt.tool_radius, max_edge);
   auto refine = [&]() {
     if (opt.tool_radius > 0 || !gaps->empty()) {
       std::function<double(double, double)> size = [gaps](double x, double y) { return (*gaps)(x, y); };
-      if (opt.tool_radius > 0) {
-        const auto tool = tool_size_field(d, opt.constraint_rings, opt.tool_radius, max_edge);
-        size = [gaps, tool](double x, double y) { return std::min(tool(x, y), (*gaps)(x, y)); };
-      }
+      if (tool) size = [gaps, tool](double x, double y) { return std::min(tool(x, y), (*gaps)(x, y)); };
       const Graded_size_criteria_2<Mesh_cdt> graded(opt.angle_bound, size);
       CGAL::refine_Delaunay_mesh_2(cdt, seeds.begin(), seeds.end(), graded, false);
     } else {

@@ -12,6 +12,7 @@
 #include <CGAL_QD/internal/free_space.h>
 #include <CGAL_QD/internal/lane_density.h>
 #include <CGAL_QD/internal/lane_spacing.h>
+#include <CGAL_QD/internal/parallel_for.h>
 #include <CGAL_QD/internal/run_order.h>
 #include <CGAL_QD/internal/sub_strips.h>
 
@@ -96,8 +97,8 @@ public:
   }
 
   /// The lanes of `cell`: the horizontal ones, or the `vertical` lanes given (when
-  /// there are any).
-  Cell_lanes plan(int cell, const Spaced_lanes* vertical_given = nullptr) const {
+  /// there are any). A strip that may be split into sub-strips uses up to `threads`.
+  Cell_lanes plan(int cell, const Spaced_lanes* vertical_given = nullptr, unsigned threads = 1) const {
     Transversal T = builder_.transversal(cell);
     if (T.length() <= 0) {
       Cell_lanes none;
@@ -122,30 +123,37 @@ public:
       whole_spacer.space(cell, T, raw, false, try_split ? &everywhere : nullptr);
     }
     const std::size_t spaced = raw.size();
-    std::vector<Lane> parts;
-    Lane_groups groups;
     std::vector<std::string> split_warnings;
     const Lane_spacer split_spacer(builder_, opt_.spacing, dist_, free_space_.free_face, split_warnings);
-    if (try_split) parts = split_into_sub_strips(cell, T, raw, split_spacer, groups);
     const Lane_groups one{{0, raw.size()}};
     const std::vector<std::pair<int, Vec3>> must_cover =
         points_lanes_must_cover(D_, cell, dist_, free_space_.free_face, opt_.miss);
-    Cell_lanes out = finish(cell, T, std::move(raw), one, vertical, must_cover, whole_spacer, whole_warnings);
-    out.spaced_lanes = spaced;
-    if (groups.size() >= 2) {
-      // The estimate the split was chosen by sees neither the turns nor where a part's
-      // spacing falls back to the whole's; the straight joins here miss the turns round
-      // the boundary (about 5 % of a field's length). So a split that is not clearly
-      // longer is offered, and the assembled paths decide (nl_field_188, session 9:
-      // estimated 4 % shorter, assembled 2 % shorter).
-      auto split = std::make_shared<Cell_lanes>(finish(cell, T, std::move(parts), groups, false, must_cover, split_spacer, split_warnings));
-      if (driving_length(split->lanes) < 1.06 * driving_length(out.lanes)) {
-        if (opt_.reorder_runs) offer_nearest_first(*split);
-        split->warnings = std::move(split_warnings);
-        split->transversal = T;
-        split->spaced_lanes = spaced;
-        out.split = std::move(split);
+    // the whole strip and its sub-strips are finished apart: one per thread
+    Cell_lanes out;
+    std::shared_ptr<Cell_lanes> split;
+    parallel_for(try_split ? 2 : 1, threads, [&](std::size_t k) {
+      if (k == 0) {
+        out = finish(cell, T, raw, one, vertical, must_cover, whole_spacer, whole_warnings);
+        return;
       }
+      Lane_groups groups;
+      std::vector<Lane> parts = split_into_sub_strips(cell, T, raw, split_spacer, groups);
+      if (groups.size() >= 2)
+        split = std::make_shared<Cell_lanes>(
+            finish(cell, T, std::move(parts), groups, false, must_cover, split_spacer, split_warnings));
+    });
+    out.spaced_lanes = spaced;
+    // The estimate the split was chosen by sees neither the turns nor where a part's
+    // spacing falls back to the whole's; the straight joins here miss the turns round
+    // the boundary (about 5 % of a field's length). So a split that is not clearly
+    // longer is offered, and the assembled paths decide (nl_field_188, session 9:
+    // estimated 4 % shorter, assembled 2 % shorter).
+    if (split && driving_length(split->lanes) < 1.06 * driving_length(out.lanes)) {
+      if (opt_.reorder_runs) offer_nearest_first(*split);
+      split->warnings = std::move(split_warnings);
+      split->transversal = T;
+      split->spaced_lanes = spaced;
+      out.split = std::move(split);
     }
     if (once && opt_.reorder_runs) offer_nearest_first(out);
     out.warnings = std::move(whole_warnings);

@@ -16,6 +16,7 @@
 /// the refinement are those of the per-sample evaluation, so the two give the same
 /// counts at every sample; only the order of the area sums differs.
 
+#include <CGAL_QD/internal/parallel_for.h>
 #include <CGAL_QD/internal/pass_counting.h>
 #include <CGAL_QD/internal/segment_proximity.h>
 
@@ -112,12 +113,19 @@ public:
   /// The samples in bucket order.
   const std::vector<Sweep_point>& points() const { return points_; }
 
+  /// Rows of cells (one per (y, z)); the points of a row are contiguous, in row order.
+  std::size_t rows() const { return start_.empty() ? 0 : std::size_t(n_[1] * n_[2]); }
+  /// The first point of `row` (`rows()`: the number of points).
+  std::uint32_t row_start(std::size_t row) const { return start_[row * std::size_t(n_[0])]; }
+
   /// Calls `f(begin, end)` with ranges of `points()` whose centroid can be within
   /// `reach` of `s`. Per row (y, z) of cells the segment is clipped to the row's
   /// slab grown by `reach`; the x extent of that piece, grown by `reach`, bounds the
-  /// centroids within `reach`, so every sample is offered at most once.
+  /// centroids within `reach`, so every sample is offered at most once. Only rows in
+  /// [`row_lo`, `row_hi`) are visited.
   template <class F>
-  void for_each_near(const Seg3d& s, double reach, F&& f) const {
+  void for_each_near(const Seg3d& s, double reach, F&& f, std::size_t row_lo = 0,
+                     std::size_t row_hi = std::size_t(-1)) const {
     if (start_.empty()) return;
     std::int64_t a[3], b[3];
     for (int k = 1; k < 3; ++k)
@@ -129,7 +137,9 @@ public:
         const double x0 = s.a[0] + t0 * (s.b[0] - s.a[0]), x1 = s.a[0] + t1 * (s.b[0] - s.a[0]);
         std::int64_t i0, i1;
         if (!index_range(std::min(x0, x1) - reach, std::max(x0, x1) + reach, 0, i0, i1)) continue;
-        const std::size_t row = std::size_t((iz * n_[1] + iy) * n_[0]);
+        const std::size_t row_index = std::size_t(iz * n_[1] + iy);
+        if (row_index < row_lo || row_index >= row_hi) continue;
+        const std::size_t row = row_index * std::size_t(n_[0]);
         const std::uint32_t begin = start_[row + std::size_t(i0)], end = start_[row + std::size_t(i1) + 1];
         if (begin < end) f(begin, end);
       }
@@ -187,30 +197,47 @@ private:
 
 /// One pass of every segment, in path order, over the samples within δ + ρ of it:
 /// distance, pass count and (if `count_extrema`) the extrema that may change it.
-/// `st` is indexed like `B.points()`.
+/// `st` is indexed like `B.points()`. With several threads each takes a band of rows
+/// (balanced by points) and runs the whole path over it: a sample still sees the
+/// segments in path order, so the states do not depend on the number of threads.
 inline void sweep_segments(const Path_segments& P, double r, const Sample_buckets& B, double reach,
-                           bool count_extrema, std::vector<Sweep_state>& st) {
+                           bool count_extrema, std::vector<Sweep_state>& st, unsigned threads = 1) {
   const std::vector<Sweep_point>& S = B.points();
   st.assign(S.size(), Sweep_state{});
   const double r2 = r * r;
-  for (std::uint32_t id = 0; id < P.size(); ++id) {
-    const Seg3d& s = P.segs[id];
-    B.for_each_near(s, reach, [&](std::uint32_t begin, std::uint32_t end) {
-      for (std::uint32_t k = begin; k < end; ++k) {
-        const Sweep_point& q = S[k];
-        const double d2 = sq_dist_point_segment(q.c, s);
-        const double lim = r + q.rho;
-        if (d2 > lim * lim) continue;
-        Sweep_state& x = st[k];
-        x.d2 = std::min(x.d2, d2);
-        if (count_extrema) x.extrema += extrema_near(P, id, q.c, r, q.rho);
-        if (d2 <= r2) {
-          if (!same_pass(P, x.last, id, q.c, r2)) ++x.passes;
-          x.last = id;
-        }
-      }
-    });
+  // a band per thread, and one thread for fewer than 20 000 samples: the path is run
+  // once per band, which only pays where the samples are many
+  const std::size_t rows = B.rows();
+  const std::size_t bands = std::min<std::size_t>({thread_count(threads), rows, 1 + S.size() / 20000});
+  std::vector<std::size_t> first_row(bands + 1, rows);
+  first_row[0] = 0;
+  for (std::size_t b = 1, row = 0; b < bands; ++b) {
+    while (row < rows && B.row_start(row) < S.size() * b / bands) ++row;
+    first_row[b] = row;
   }
+  parallel_for(bands, threads, [&](std::size_t band) {
+    for (std::uint32_t id = 0; id < P.size(); ++id) {
+      const Seg3d& s = P.segs[id];
+      B.for_each_near(
+          s, reach,
+          [&](std::uint32_t begin, std::uint32_t end) {
+            for (std::uint32_t k = begin; k < end; ++k) {
+              const Sweep_point& q = S[k];
+              const double d2 = sq_dist_point_segment(q.c, s);
+              const double lim = r + q.rho;
+              if (d2 > lim * lim) continue;
+              Sweep_state& x = st[k];
+              x.d2 = std::min(x.d2, d2);
+              if (count_extrema) x.extrema += extrema_near(P, id, q.c, r, q.rho);
+              if (d2 <= r2) {
+                if (!same_pass(P, x.last, id, q.c, r2)) ++x.passes;
+                x.last = id;
+              }
+            }
+          },
+          first_row[band], first_row[band + 1]);
+    }
+  });
 }
 
 /// Evaluates the samples `S` level by level: a sample where the count may cross 1 or
@@ -222,15 +249,15 @@ inline void sweep_segments(const Path_segments& P, double r, const Sample_bucket
 /// the swept bands.
 template <class Leaf>
 void sweep_samples(const Path_segments& P, double r, std::vector<Sweep_sample> S, const Refinement& R, std::size_t& leaves,
-                   Leaf&& leaf) {
+                   Leaf&& leaf, unsigned threads = 1) {
   std::vector<Sweep_state> st;
   std::vector<Sweep_sample> next;
+  std::vector<char> uncertain;
   Sample_buckets B;
   // The segments near a sample whose coverage the Lipschitz test leaves open, for the
   // exact test (`triangle_covered()`): a grid built for the first level's reach,
   // the largest.
   Segment_grid near_segments;
-  std::vector<std::uint32_t> ids;
   for (int level = 0; !S.empty(); ++level) {
     const bool can_split = level < R.max_depth();
     double rho_max = 0;
@@ -245,24 +272,33 @@ void sweep_samples(const Path_segments& P, double r, std::vector<Sweep_sample> S
     // cells of reach/4: the rows of a segment then offer about twice the samples
     // within reach, and the grid stays small
     B.rebuild(S, 0.25 * reach);
-    sweep_segments(P, r, B, reach, can_split, st);
+    sweep_segments(P, r, B, reach, can_split, st, threads);
+    uncertain.assign(st.size(), 0);
+    const std::size_t chunk = 4096, chunks = (st.size() + chunk - 1) / chunk;
+    parallel_for(chunks, threads, [&](std::size_t c) {
+      std::vector<std::uint32_t> ids;
+      for (std::size_t k = c * chunk; k < std::min(st.size(), (c + 1) * chunk); ++k) {
+        const Sweep_sample& q = S[B.points()[k].sample];
+        bool unsure = coverage_uncertain(std::sqrt(st[k].d2), r, q.rho);
+        if (unsure && st[k].d2 <= r * r) {
+          ids.clear();
+          const double lim = (r + q.rho) * (r + q.rho);
+          near_segments.for_each_candidate(q.c, [&](std::uint32_t id) {
+            if (sq_dist_point_segment(q.c, P.segs[id]) <= lim) ids.push_back(id);
+          });
+          unsure = !triangle_covered(P, q.t, r, ids);
+        }
+        uncertain[k] = unsure;
+      }
+    });
     next.clear();
     for (std::size_t k = 0; k < st.size(); ++k) {
       const Sweep_sample& q = S[B.points()[k].sample];
-      bool uncertain = coverage_uncertain(std::sqrt(st[k].d2), r, q.rho);
-      if (uncertain && st[k].d2 <= r * r) {
-        ids.clear();
-        const double lim = (r + q.rho) * (r + q.rho);
-        near_segments.for_each_candidate(q.c, [&](std::uint32_t id) {
-          if (sq_dist_point_segment(q.c, P.segs[id]) <= lim) ids.push_back(id);
-        });
-        uncertain = !triangle_covered(P, q.t, r, ids);
-      }
-      if (can_split && R.split(level, uncertain, st[k].passes, st[k].extrema)) {
+      if (can_split && R.split(level, uncertain[k] != 0, st[k].passes, st[k].extrema)) {
         for (const Triangle3d& kid : split4(q.t)) next.emplace_back(q.face, kid);
       } else {
         ++leaves;
-        leaf(q, st[k], uncertain);
+        leaf(q, st[k], uncertain[k] != 0);
       }
     }
     S.swap(next);

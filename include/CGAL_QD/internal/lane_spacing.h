@@ -89,7 +89,8 @@ private:
     if (rule_.perimeter_pass && !dist_.empty() && rule_.clearance > 0) {
       lane.clear.resize(lane.points.size());
       for (std::size_t i = 0; i < lane.points.size(); ++i)
-        lane.clear[i] = free_face_[lane.faces[i]] >= 0 && dist_(lane.points[i]) >= rule_.clearance;
+        lane.clear[i] = free_face_[lane.faces[i]] >= 0 &&
+                        dist_.at_least(lane.points[i], free_face_[lane.faces[i]], rule_.clearance);
       if (!g.vertical) mark_boundary_sides(lane, sp);
     }
     if (g.window && !g.vertical) {
@@ -117,7 +118,7 @@ private:
     lane.boundary_side.assign(lane.points.size(), 0);
     bool any = false;
     for (std::size_t i = 0; i < lane.points.size(); ++i) {
-      if (!lane.clear[i] || !(dist_(lane.points[i]) <= band + reach)) continue;
+      if (!lane.clear[i] || dist_.above(lane.points[i], free_face_[lane.faces[i]], band + reach)) continue;
       const Vec3 g = builder_.level_gradient(lane.faces[i]);
       if (!(g.norm() > 0)) continue;
       const Vec3 n = reach * g / g.norm();

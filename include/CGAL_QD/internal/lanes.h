@@ -221,8 +221,13 @@ public:
   }
 
   /// A transversal of `cell`: the gradient line through the centroid of one of its
-  /// larger pieces, preferring one that joins two different sides (zeros), then the
+  /// larger pieces, preferring a closed one or one that joins two different zeros
+  /// (the two sides of a strip), then one with a zero at one end only, then the
   /// longest. A few starts are tried because a line started near a cut can fold back.
+  /// A line with one end on the boundary stops short of that side: the leaf through
+  /// its end is not the side, and the band between them got no lanes but the safety
+  /// net's (the three-hole donut on a slightly coarser mesh: 1.66 -> 2.14 times the
+  /// lower bound, when the longest such line was taken over one joining the zeros).
   Transversal transversal(int cell) const {
     const Cell& c = D_.cells[cell];
     std::vector<int> order = c.pieces;
@@ -233,7 +238,8 @@ public:
     for (std::size_t i = 0; i < tries; ++i) {
       const Face_piece& piece = D_.pieces[order[i * (order.size() / tries)]];
       Transversal T = transversal_through(cell, piece.face, piece.centroid());
-      const int rank = (T.closed || T.zero_at_start != T.zero_at_end) ? 1 : 0;
+      const bool differ = T.zero_at_start != T.zero_at_end;
+      const int rank = T.closed || (differ && T.zero_at_start >= 0 && T.zero_at_end >= 0) ? 2 : differ ? 1 : 0;
       if (rank > best_rank || (rank == best_rank && T.length() > best.length())) { best = std::move(T); best_rank = rank; }
     }
     return best;

@@ -22,7 +22,8 @@ namespace internal {
 /// radius.
 class Boundary_distance {
 public:
-  Boundary_distance(const Mesh_arrays& A, double reach) : reach_(reach) {
+  /// `A` must outlive the distance (its faces settle `at_least` and `above`).
+  Boundary_distance(const Mesh_arrays& A, double reach) : reach_(reach), corners_(&A.corner), positions_(&A.position) {
     std::array<double, 6> box = {1e300, 1e300, 1e300, -1e300, -1e300, -1e300};
     for (const Vec3& p : A.position)
       for (int k = 0; k < 3; ++k) { box[k] = std::min(box[k], p[k]); box[k + 3] = std::max(box[k + 3], p[k]); }
@@ -33,6 +34,22 @@ public:
         segs_.push_back({{a.x(), a.y(), a.z()}, {b.x(), b.y(), b.z()}});
       }
     grid_ = Segment_grid(segs_, std::max(reach, 1e-12), reach, box);
+    corner_distance_.resize(A.position.size());
+    for (std::size_t v = 0; v < A.position.size(); ++v) corner_distance_[v] = (*this)(A.position[v]);
+  }
+  /// Whether the distance at p (as `operator()` gives it) is at least d. The corners
+  /// of `face` settle it first when they can: the distance is 1-Lipschitz, so it is
+  /// at least d(v) - |p - v| for every corner v, wherever p is. The lane spacing asks
+  /// this at every point of every traced leaf, and the grid query was a tenth of a
+  /// field's plan.
+  bool at_least(const Vec3& p, int face, double d) const {
+    if (d <= reach_ && corner_bound(p, face) >= d) return true;
+    return (*this)(p) >= d;
+  }
+  /// Whether the distance at p is above d, settled by the corners of `face` when they can.
+  bool above(const Vec3& p, int face, double d) const {
+    if (d < reach_ && corner_bound(p, face) > d) return true;
+    return (*this)(p) > d;
   }
   double operator()(const Vec3& p) const {
     double best = reach_ * reach_;
@@ -61,9 +78,21 @@ public:
   bool empty() const { return segs_.empty(); }
 
 private:
+  double corner_bound(const Vec3& p, int face) const {
+    double b = -1;
+    for (int k = 0; k < 3; ++k) {
+      const int v = (*corners_)[face][k];
+      b = std::max(b, corner_distance_[v] - (p - (*positions_)[v]).norm());
+    }
+    return b;
+  }
+
   double reach_;
   std::vector<Seg3d> segs_;
   Segment_grid grid_;
+  const std::vector<std::array<int, 3>>* corners_;
+  const std::vector<Vec3>* positions_;
+  std::vector<double> corner_distance_; // per vertex
 };
 
 /// Shortest routes along mesh edges, through vertices at least `clearance` from the
