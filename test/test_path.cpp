@@ -30,6 +30,7 @@
 #include <random>
 
 #include "test_data.h"
+#include "robustness/robustness_cases.h"
 
 using namespace CGAL_QD;
 
@@ -635,6 +636,25 @@ TEST(CoveragePath, ThreadsDoNotChangeThePlanOrItsMeasures) {
     EXPECT_EQ(m1.coverage_error_bound, m2.coverage_error_bound);
     EXPECT_EQ(m1.leaf_count, m2.leaf_count);
   }
+}
+
+// Seed 0 of the robustness suite (7 holes, meshed for the tool as `cgal_qd plan`
+// does): a pocket between the critical leaves at a zero, which no lane spaced along
+// the transversal through it reached, so the safety net gave up ("part of the cell is
+// farther than delta from its lanes"). It now takes the leaf through the point itself.
+// One point is still missed there, 1.013 delta from the path: a sliver that the lane
+// thinning leaves between two check points (a known defect, not this one).
+TEST(CoveragePath, TheSafetyNetReachesAPocketAtAZero) {
+  const CGAL_QD_robustness::Case c = CGAL_QD_robustness::make_case(0, CGAL_QD_TEST_DATA_DIR, 20000, true);
+  ASSERT_EQ(c.holes, 7);
+  const auto S = decompose_surface(c.mesh);
+  Coverage_options o;
+  o.radius = c.radius;
+  const Coverage_plan P = plan_coverage_path(S, o);
+  for (const std::string& w : P.warnings) EXPECT_EQ(w.find("farther than delta"), std::string::npos) << w;
+  const Point_coverage pc = check_point_coverage(c.mesh, P.path, o.radius);
+  EXPECT_LE(pc.uncovered_reachable, 1u);
+  EXPECT_LT(pc.worst_reachable_gap, 1.02 * o.radius);
 }
 
 TEST(CoveragePath, StepModeFollowsTheStep) {

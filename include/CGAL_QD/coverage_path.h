@@ -361,14 +361,15 @@ Coverage_plan assemble_plan(const Surface_decomposition<TriangleMesh>& S, Path_s
     Layout other = assemble(k);
     if (other.assembled.path.length() < best.assembled.path.length()) { best = std::move(other); kept = k; }
   }
-  for (const Cell_lanes& cl : cells) plan.warnings.insert(plan.warnings.end(), cl.warnings.begin(), cl.warnings.end());
+  // the warnings of the lanes driven (a split cell's own, not its whole strip's)
+  for (std::size_t ci = 0; ci < nc; ++ci) {
+    const std::vector<std::string>& w = layout_of(kept, ci).warnings;
+    plan.warnings.insert(plan.warnings.end(), w.begin(), w.end());
+  }
   if (kept != 0) {
     plan.lanes = 0;
     for (std::size_t ci = 0; ci < nc; ++ci) {
-      if (kept >= 2 && cells[ci].split) {
-        describe_cell_lanes(*cells[ci].split, plan.cells[ci]);
-        plan.warnings.insert(plan.warnings.end(), cells[ci].split->warnings.begin(), cells[ci].split->warnings.end());
-      }
+      if (kept >= 2 && cells[ci].split) describe_cell_lanes(*cells[ci].split, plan.cells[ci]);
       plan.lanes += layout_of(kept, ci).lanes.size();
       if (kept % 2 == 1) plan.cells[ci].lanes = runs_of(kept, ci).size();
     }

@@ -105,10 +105,22 @@ inline int add_lanes_for_missed_parts(int cell, const std::vector<std::pair<int,
       if (reaches) { raw.push_back(std::move(l)); ++kept; }
     }
     if (kept == 0) {
+      // No lane spaced along the transversal reaches the point (a pocket between the
+      // critical leaves at a zero, where the transversal is a stub: robustness seed 0
+      // missed a point 1.013 delta from the path there). The lane through the point
+      // itself does, unless its leaf cannot be traced.
+      Lane through = vertical ? as_lane(builder.transversal_through(cell, face, p)) : builder.leaf_through({face, p});
+      if (through.points.size() >= 2) {
+        raw.push_back(std::move(through));
+        continue;
+      }
       warnings.push_back("cell " + std::to_string(cell) + ": part of the cell is farther than delta from its lanes");
       return rounds + 1;
     }
   }
+  if (rounds == max_rounds && !uncovered_points(must_cover, raw, rule, box).empty())
+    warnings.push_back("cell " + std::to_string(cell) + ": part of the cell is farther than delta from its lanes (" +
+                       std::to_string(max_rounds) + " rounds of extra lanes did not reach it)");
   return rounds;
 }
 

@@ -213,7 +213,9 @@ private:
       ok = std::min(Lt, s + 0.25 * rule_.delta);
       out = lane_at(g, ok);
       warnings_.push_back("cell " + std::to_string(g.cell) + ": lane spacing could not be kept at s = " +
-                          std::to_string(s));
+                          std::to_string(s) + " along the transversal (the leaves change abruptly there, as "
+                          "where one touches the boundary); the next lane is a quarter radius on, and the "
+                          "safety net adds lanes where the jump leaves points uncovered");
     }
     return ok;
   }
