@@ -239,6 +239,20 @@ TEST(Decomposition, RandomDomainsMatchTheory) {
   }
 }
 
+// Robustness seed 141 (5 holes) meshed for the tool: next to a zero, a vertex of
+// index -1 beside one of index +2 (a simple zero spread over two vertices). Cancelling
+// them as a whole dipole lost the zero (7 of 8, 10 strips of 12); the net order +1
+// stays, where the discrete square root branches.
+TEST(Decomposition, ADipoleThatOvershootsKeepsItsNetZero) {
+  const CGAL_QD_robustness::Case c = CGAL_QD_robustness::make_case(141, CGAL_QD_TEST_DATA_DIR, 20000, true);
+  ASSERT_EQ(c.holes, 5);
+  const auto S = decompose_surface(c.mesh);
+  EXPECT_EQ(S.zeros.total_order(), 8);
+  EXPECT_FALSE(S.zeros.dipole_artefacts.empty()); // (the case still has the dipole it tests)
+  EXPECT_TRUE(CGAL_QD_robustness::matches_theory(c, S)) << S.cells.cells.size() << " cells";
+  for (const Zero& z : S.zeros.zeros) EXPECT_EQ(z.order, 1);
+}
+
 namespace {
 // A solver of its own type that counts its factorizations: proves that the named
 // parameter reaches every stage that factors.

@@ -638,23 +638,27 @@ TEST(CoveragePath, ThreadsDoNotChangeThePlanOrItsMeasures) {
   }
 }
 
-// Seed 0 of the robustness suite (7 holes, meshed for the tool as `cgal_qd plan`
-// does): a pocket between the critical leaves at a zero, which no lane spaced along
-// the transversal through it reached, so the safety net gave up ("part of the cell is
-// farther than delta from its lanes"). It now takes the leaf through the point itself.
-// One point is still missed there, 1.013 delta from the path: a sliver that the lane
-// thinning leaves between two check points (a known defect, not this one).
-TEST(CoveragePath, TheSafetyNetReachesAPocketAtAZero) {
-  const CGAL_QD_robustness::Case c = CGAL_QD_robustness::make_case(0, CGAL_QD_TEST_DATA_DIR, 20000, true);
-  ASSERT_EQ(c.holes, 7);
-  const auto S = decompose_surface(c.mesh);
-  Coverage_options o;
-  o.radius = c.radius;
-  const Coverage_plan P = plan_coverage_path(S, o);
-  for (const std::string& w : P.warnings) EXPECT_EQ(w.find("farther than delta"), std::string::npos) << w;
-  const Point_coverage pc = check_point_coverage(c.mesh, P.path, o.radius);
-  EXPECT_LE(pc.uncovered_reachable, 1u);
-  EXPECT_LT(pc.worst_reachable_gap, 1.02 * o.radius);
+// Cases of the robustness suite (meshed for the tool as `cgal_qd plan` does) that
+// missed points. Seed 0 (7 holes): a pocket between the critical leaves at a zero,
+// which no lane spaced along the transversal through it reached, so the safety net
+// gave up ("part of the cell is farther than delta from its lanes"); it now takes the
+// leaf through the point itself. Seeds 0 and 176 (9 holes) then kept one vertex each
+// 1.013 and 1.018 delta from the path: slivers the lane thinning left between piece
+// centroids, its only check points; the pieces' corners are check points now. Seed 79
+// (blade.off perturbed and shuffled, one annular cell) missed 58 points when eight
+// rounds of extra lanes ran out.
+TEST(CoveragePath, TheSafetyNetCoversTheRobustnessCasesThatMissedPoints) {
+  for (std::uint64_t seed : {0, 176, 79}) {
+    const CGAL_QD_robustness::Case c = CGAL_QD_robustness::make_case(seed, CGAL_QD_TEST_DATA_DIR, 20000, true);
+    const auto S = decompose_surface(c.mesh);
+    Coverage_options o;
+    o.radius = c.radius;
+    const Coverage_plan P = plan_coverage_path(S, o);
+    for (const std::string& w : P.warnings) EXPECT_EQ(w.find("farther than delta"), std::string::npos) << seed << ": " << w;
+    const Point_coverage pc = check_point_coverage(c.mesh, P.path, o.radius);
+    EXPECT_EQ(pc.uncovered_reachable, 0u) << "seed " << seed;
+    EXPECT_LE(pc.worst_reachable_gap, 1.01 * o.radius) << "seed " << seed;
+  }
 }
 
 TEST(CoveragePath, StepModeFollowsTheStep) {

@@ -173,27 +173,40 @@ inline std::vector<char> ring_neighbourhood(const Mesh_arrays& A, const std::vec
 }
 
 /// Removes each negative-index vertex with the nearest positive zeros (within
-/// `rings` edges) that cancel its index.
+/// `rings` edges) that cancel its index. When they overshoot (a vertex of index -1
+/// next to one of index +2: a simple zero split over two vertices), the net order
+/// stays a zero, at the vertex of the cluster whose monodromy has the net order's
+/// parity, so that the kept zero is where the discrete square root branches.
 inline void cancel_dipoles(const Mesh_arrays& A, Zeros& Z, int rings) {
   for (;;) {
     auto neg = std::find_if(Z.zeros.begin(), Z.zeros.end(), [](const Zero& z) { return z.order < 0; });
     if (neg == Z.zeros.end()) return;
-    Zero n = *neg;
+    std::vector<Zero> cluster{*neg};
     Z.zeros.erase(neg);
-    Z.dipole_artefacts.push_back(n);
     std::vector<char> seed(A.num_vertices(), 0);
-    seed[n.vertex] = 1;
+    seed[cluster[0].vertex] = 1;
     std::vector<char> near = ring_neighbourhood(A, seed, rings);
-    int remaining = -n.order;
-    for (auto it = Z.zeros.begin(); it != Z.zeros.end() && remaining > 0;) {
+    int net = cluster[0].order;
+    for (auto it = Z.zeros.begin(); it != Z.zeros.end() && net < 0;) {
       if (near[it->vertex] && it->order > 0) {
-        remaining -= it->order;
-        Z.dipole_artefacts.push_back(*it);
+        net += it->order;
+        cluster.push_back(*it);
         it = Z.zeros.erase(it);
       } else {
         ++it;
       }
     }
+    if (net > 0) {
+      const bool odd = net % 2 != 0;
+      auto keep = std::find_if(cluster.begin(), cluster.end(), [&](const Zero& z) { return z.monodromy_odd == odd; });
+      if (keep == cluster.end()) keep = cluster.end() - 1;
+      Zero z = *keep;
+      z.order = net;
+      z.monodromy_odd = odd;
+      cluster.erase(keep);
+      Z.zeros.push_back(z);
+    }
+    Z.dipole_artefacts.insert(Z.dipole_artefacts.end(), cluster.begin(), cluster.end());
   }
 }
 

@@ -6,8 +6,9 @@
 //
 //   robustness_suite [FIRST [COUNT]] [--plan] [--tool-mesh] [--wkt DIR] [--faces N] [--data DIR] [--cpu-seconds S]
 //
-// --wkt DIR writes each planar case's domain to DIR/case_<seed>.wkt (to replay a case
-// with `cgal_qd plan`). --tool-mesh meshes the planar domains for the tool, as `cgal_qd plan` does (the
+// --wkt DIR writes each case's input to DIR: a planar case's domain to case_<seed>.wkt,
+// a mesh case's perturbed mesh to case_<seed>.off, and the tool radius to
+// case_<seed>.radius (to replay it with `cgal_qd plan`). --tool-mesh meshes the planar domains for the tool, as `cgal_qd plan` does (the
 // path planner's guarantee assumes edges of about radius/2 along the rings).
 //
 // Each case runs in a child process, so that a crash is a row of the table (the
@@ -21,6 +22,8 @@
 #include <CGAL_QD/coverage_path.h>
 #include <CGAL_QD/point_coverage.h>
 
+#include <CGAL/boost/graph/IO/polygon_mesh_io.h>
+
 #include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -28,6 +31,8 @@
 #include <chrono>
 #include <csignal>
 #include <cstdio>
+#include <fstream>
+#include <iomanip>
 #include <cstdlib>
 #include <cstring>
 #include <exception>
@@ -57,8 +62,10 @@ Row run_case(std::uint64_t seed, bool plan, bool tool_mesh, std::size_t faces, c
   Row r;
   try {
     const CGAL_QD_robustness::Case c = CGAL_QD_robustness::make_case(seed, data, faces, tool_mesh);
-    if (!wkt_dir.empty() && !c.domain.outer.empty())
-      write_polygon_domain(c.domain, wkt_dir + "/case_" + std::to_string(seed) + ".wkt");
+    const std::string replay = wkt_dir + "/case_" + std::to_string(seed);
+    if (!wkt_dir.empty() && !c.domain.outer.empty()) write_polygon_domain(c.domain, replay + ".wkt");
+    else if (!wkt_dir.empty()) CGAL::IO::write_polygon_mesh(replay + ".off", c.mesh, CGAL::parameters::stream_precision(17));
+    if (!wkt_dir.empty()) std::ofstream(replay + ".radius") << std::setprecision(17) << c.radius << "\n";
     std::snprintf(r.kind, sizeof r.kind, "%s", c.kind.c_str());
     std::snprintf(r.expected, sizeof r.expected, "%d/%zu", c.expected_order, c.expected_cells);
     r.holes = c.holes;

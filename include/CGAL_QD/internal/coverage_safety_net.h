@@ -27,16 +27,26 @@ struct Miss_rule {
   double grid_cell = 0;      ///< cell size of the distance grid (about the lane gap)
 };
 
-/// The points of `cell` its lanes must cover: the centroids of its pieces outside the
-/// islands and beyond the band left to the perimeter pass, each with its face.
+/// The points of `cell` its lanes must cover: the centroids and the corners of its
+/// pieces outside the islands and beyond the band left to the perimeter pass, each
+/// with its face. The corners matter: the point check of the output takes the mesh
+/// vertices as well as the centroids, and a lane thinned against the centroids alone
+/// left slivers between them (robustness seeds 0 and 176: a vertex 1.013 and 1.018
+/// delta from the path). Each corner is taken a thousandth of the way to the
+/// centroid: inside the piece, so that the leaf through it starts inside a face.
 inline std::vector<std::pair<int, Vec3>> points_lanes_must_cover(const Cell_decomposition& D, int cell,
                                                                  const Boundary_distance& dist,
                                                                  const std::vector<int>& free_face,
                                                                  const Miss_rule& rule) {
   std::vector<std::pair<int, Vec3>> out;
+  auto consider = [&](int face, const Vec3& p) {
+    if (free_face[face] >= 0 && dist(p) > rule.perimeter_band) out.push_back({face, p});
+  };
   for (int pi : D.cells[cell].pieces) {
-    const Vec3 p = D.pieces[pi].centroid();
-    if (free_face[D.pieces[pi].face] >= 0 && dist(p) > rule.perimeter_band) out.push_back({D.pieces[pi].face, p});
+    const Face_piece& piece = D.pieces[pi];
+    const Vec3 c = piece.centroid();
+    consider(piece.face, c);
+    for (const Vec3& q : piece.polygon) consider(piece.face, q + 1e-3 * (c - q));
   }
   return out;
 }
@@ -76,7 +86,10 @@ inline std::vector<std::pair<double, std::size_t>> uncovered_points(const std::v
 inline int add_lanes_for_missed_parts(int cell, const std::vector<std::pair<int, Vec3>>& must_cover,
                                       const Lane_builder& builder, const Lane_spacer& spacer, bool vertical,
                                       const Miss_rule& rule, const std::array<double, 6>& box, std::vector<Lane>& raw,
-                                      std::vector<std::string>& warnings, int max_rounds = 8) {
+                                      std::vector<std::string>& warnings, int max_rounds = 64) {
+  // (64: sample_2.dat, one disk cell among eleven islands, needed 22 guides)
+  std::vector<std::string> guide_warnings; // (spacing jumps along a guide: the net checks its lanes itself)
+  const Lane_spacer guide_spacer = spacer.reporting_to(guide_warnings);
   int rounds = 0;
   for (; rounds < max_rounds; ++rounds) {
     const auto far = uncovered_points(must_cover, raw, rule, box);
@@ -85,7 +98,7 @@ inline int add_lanes_for_missed_parts(int cell, const std::vector<std::pair<int,
     const Transversal T2 = vertical ? as_guide(builder.arrays(), builder.leaf_through({face, p}))
                                     : builder.transversal_through(cell, face, p);
     std::vector<Lane> extra;
-    spacer.space(cell, T2, extra, vertical);
+    guide_spacer.space(cell, T2, extra, vertical);
     // (the missed points as zero-length segments: which of them a lane point reaches)
     std::vector<Seg3d> missed;
     for (const auto& [d, i] : far) {

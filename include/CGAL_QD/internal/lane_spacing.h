@@ -47,6 +47,12 @@ public:
               const std::vector<int>& free_face, std::vector<std::string>& warnings)
       : builder_(builder), rule_(rule), dist_(dist), free_face_(free_face), warnings_(warnings) {}
 
+  /// The same spacer with its warnings sent to `sink` (the safety net's guides: the
+  /// net keeps only the lanes that reach a missed point, and checks again after them).
+  Lane_spacer reporting_to(std::vector<std::string>& sink) const {
+    return Lane_spacer(builder_, rule_, dist_, free_face_, sink);
+  }
+
   /// Lanes of `cell` across the guide T, in order along it, appended to `raw`.
   /// `vertical`: the lanes are gradient lines of h through the guide (T is then a
   /// leaf) instead of leaves through it (T a transversal). With a `window` only the
@@ -54,6 +60,7 @@ public:
   /// its `abscissa`).
   void space(int cell, const Transversal& T, std::vector<Lane>& raw, bool vertical = false,
              const Lane_window* window = nullptr) const {
+    if (T.points.size() < 2) return; // (a guide that could not be traced: no lanes across it)
     const Guide g{cell, T, vertical, window};
     if (rule_.step > 0) {
       for (double s = 0.5 * rule_.step; s < T.length() && raw.size() < rule_.max_lanes; s += rule_.step)
@@ -89,7 +96,7 @@ private:
     if (rule_.perimeter_pass && !dist_.empty() && rule_.clearance > 0) {
       lane.clear.resize(lane.points.size());
       for (std::size_t i = 0; i < lane.points.size(); ++i)
-        lane.clear[i] = free_face_[lane.faces[i]] >= 0 &&
+        lane.clear[i] = lane.faces[i] >= 0 && free_face_[lane.faces[i]] >= 0 &&
                         dist_.at_least(lane.points[i], free_face_[lane.faces[i]], rule_.clearance);
       if (!g.vertical) mark_boundary_sides(lane, sp);
     }
