@@ -175,6 +175,12 @@ int main(int argc, char** argv) {
                                               "partial lanes only (a lane is kept where its neighbours leave a gap "
                                               "above 2 R); full: whole leaves")
       ->check(CLI::IsMember({"need", "partial", "full"}));
+  std::string strip_sweep = "auto";
+  plan->add_option("--strip-sweep", strip_sweep, "strips the tour crosses twice: interlaced (the paper's: every other "
+                                                 "lane on each crossing), once (every lane on the first crossing, "
+                                                 "sub-strips where the need changes; the second crossing is a "
+                                                 "transfer) or auto (both planned, the better kept by --objective)")
+      ->check(CLI::IsMember({"auto", "interlaced", "once"}));
   std::string island_text = "auto";
   plan->add_option("--island-size", island_text, "polygon domains: holes at most this wide (input units, metres for "
                                                  "lon/lat) are islands that the lanes are cut by and the path goes "
@@ -220,6 +226,9 @@ int main(int argc, char** argv) {
       copt.lane_density = density == "full"      ? CGAL_QD::Lane_density::full
                           : density == "partial" ? CGAL_QD::Lane_density::partial
                                                  : CGAL_QD::Lane_density::need;
+      copt.strip_sweep = strip_sweep == "interlaced" ? CGAL_QD::Strip_sweep::interlaced
+                         : strip_sweep == "once"     ? CGAL_QD::Strip_sweep::once
+                                                     : CGAL_QD::Strip_sweep::automatic;
       if (!no_remesh) in_opt.tool_radius = copt.radius;
       if (island_text != "auto") {
         in_opt.island_size = parse_number(island_text, "--island-size");

@@ -144,6 +144,7 @@ int run_plan_qd(const std::string& input, const Input_options& in_opt, const CGA
   j["spacing"] = plan.spacing;
   if (opt.step > 0) j["step"] = opt.step;
   j["lane_direction"] = plan.lane_direction;
+  j["strip_sweep"] = plan.strip_sweep;
   j["objective"] = opt.objective == CGAL_QD::Path_objective::turns ? "turns" : "length";
   j["lane_density"] = opt.lane_density == CGAL_QD::Lane_density::need      ? "need"
                       : opt.lane_density == CGAL_QD::Lane_density::partial ? "partial"
@@ -171,7 +172,8 @@ int run_plan_qd(const std::string& input, const Input_options& in_opt, const CGA
   j["path"] = {{"length", M.length}, {"points", plan.path.points.size()}, {"turns", M.turns},
                {"lanes", plan.lanes}, {"per_robot_lengths", M.robot_lengths},
                {"narrow_passages", plan.narrow_passages},
-               {"narrow_passage_length", n.to_input(plan.narrow_passage_length)}};
+               {"narrow_passage_length", n.to_input(plan.narrow_passage_length)},
+               {"spurs", plan.spurs}, {"spur_length", n.to_input(plan.spur_length)}};
   if (!out_path.empty()) j["path"]["file"] = out_path;
   j["measures"] = CGAL_QD::to_json(M);
   if (point_check) {

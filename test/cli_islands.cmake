@@ -6,7 +6,11 @@ cmake_minimum_required(VERSION 3.19)  # string(JSON)
 # path stays inside the domain. `--island-size 0` keeps them as holes (no islands,
 # 2h - 2 = 4 zeros); `--island-size -1` and `--island-size x` exit 5.
 #
-# Usage: cmake -DCGAL_QD=<cgal_qd> -DFIELD=<wkt> -DWORK=<scratch dir> -P cli_islands.cmake
+# sample_2.dat (11 holes, all islands by default, corridors about twice the clearance
+# wide): the point check finds no missed point, thanks to the spurs into the tongues
+# of the free space that the mesh's clearance curve stops short of.
+#
+# Usage: cmake -DCGAL_QD=<cgal_qd> -DFIELD=<wkt> -DSAMPLE2=<dat> -DWORK=<scratch dir> -P cli_islands.cmake
 file(MAKE_DIRECTORY ${WORK})
 include(${CMAKE_CURRENT_LIST_DIR}/cli_check.cmake)
 
@@ -33,6 +37,17 @@ string(JSON n LENGTH "${j}" islands islands)
 check("--island-size 0: no island (${n})" n EQUAL 0)
 string(JSON zeros LENGTH "${j}" zeros)
 check("--island-size 0: 4 zeros (${zeros})" zeros EQUAL 4)
+
+execute_process(COMMAND ${CGAL_QD} plan ${SAMPLE2} --radius 1.5 --check --quiet --report ${WORK}/sample_2.json
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+check("sample_2: plan --check exits 0 (${rc})" rc EQUAL 0)
+file(READ ${WORK}/sample_2.json j)
+string(JSON missed GET "${j}" point_check missed)
+check("sample_2: no missed point (${missed})" missed EQUAL 0)
+string(JSON spurs GET "${j}" path spurs)
+check("sample_2: spurs into the tongues (${spurs})" spurs GREATER 0)
+string(JSON outside GET "${j}" measures length_outside_domain)
+check("sample_2: nothing outside the domain (${outside})" outside EQUAL 0)
 
 foreach(bad -1 x nan)
   execute_process(COMMAND ${CGAL_QD} plan ${FIELD} --radius 1.5 --island-size ${bad}

@@ -283,10 +283,33 @@ TEST(BadInput, AbsurdHeaderCountsAreRefusedAtOnce) {
   // ... and read on past a type it does not know ("floacommentperty"), to such a list
   expect_refused_saying("type.ply", "ply\nformat ascii 1.0\nelement vertex 1\nproperty floa x\nend_header\n0\n",
                         "gives the type 'floa', which is not a PLY type");
-  // the same list count that the file does hold is read
+  // ... and in ASCII reads every number after one that failed (a token that is no
+  // number, or the end of the body) into an uninitialized variable: a list count read
+  // then sized 2.56 GB (fuzz_mesh, session 12; the input is bad/junk_before_list.ply)
+  expect_refused_saying("junk.ply", ply_head + "0 0 0\n1 0 0\n0 1 zero\n3 0 1 2\n",
+                        "has 'zero' where element 'vertex' 3 needs a number");
+  expect_refused_saying("short.ply", ply_head + "0 0 0\n1 0 0\n0 1 0\n", "ends inside element 'face' 1 of 1");
+  expect_refused_saying("short_list.ply", ply_head + "0 0 0\n1 0 0\n0 1 0\n3 0 1", "claims 3 items where the rest of the file holds at most 2");
+  std::string real_count = ply_head;
+  real_count.replace(real_count.find("list uint"), 9, "list float");
+  expect_refused_saying("real_count.ply", real_count + "0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n", "counts a list by the real type");
+  EXPECT_NE(expect_refused(data("bad/junk_before_list.ply")).find("needs a number"), std::string::npos);
+  // ... and takes "fo#mat ascii 1.0" for the tag "fo#mat" and the format ascii: a '#'
+  // there starts no comment (fuzz_mesh, session 13)
+  std::string hash = ply_head + "0 0 0\n1 0 0\n0 1 0\n3000000000 0 1 2\n";
+  hash.replace(hash.find("format"), 6, "fo#mat");
+  expect_refused_saying("hash.ply", hash, "claims 3000000000 items");
+  // CGAL reads what follows the edge count on its line as the first entry: a face of
+  // "-03" vertices, cast to size_t (UBSan; fuzz_mesh, session 13)
+  expect_refused_saying("rest.off", "OFF 0\n1 1-03\n", "goes on after the edge count, with '-03'");
+  Surface_mesh comment_ok;
+  EXPECT_NO_THROW(read_triangle_mesh(write_temp("counts_comment.off", "OFF\n3 1 0 # counts\r\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n"),
+                                     comment_ok));
+  // the same list count that the file does hold is read, and reals in any decimal form
   Surface_mesh ok;
   EXPECT_NO_THROW(read_triangle_mesh(write_temp("list_ok.ply", ply_head + "0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n"), ok));
   EXPECT_EQ(ok.number_of_faces(), 1u);
+  EXPECT_NO_THROW(read_triangle_mesh(write_temp("reals_ok.ply", ply_head + "0 -0. +0\n1e0 0.0 .0\n0 1.5E-1 -2e+1\n3 0 1 2\n"), ok));
   // ... and dereferences a null pointer on a vertex coordinate that is not float or double.
   EXPECT_NE(expect_refused(data("bad/integer_coordinate.ply")).find("property 'y' of element 'vertex' has type 'uint8'"),
             std::string::npos);

@@ -22,7 +22,10 @@
 ///   chordal on surfaces).
 /// * Tour: an Euler circuit of the doubled dual graph (euler_tour.h). A strip is crossed
 ///   twice: the first crossing takes lanes 1, 3, 5, ..., the second 2, 4, 6, ... from the
-///   other side, so the union has the full density. Rings and cylinders are swept once,
+///   other side, so the union has the full density (`Strip_sweep::interlaced`); or
+///   the first crossing takes every lane and the second is a transfer
+///   (`Strip_sweep::once`: turns across one gap instead of two, and sub-strips); by
+///   default both are planned and the shorter kept. Rings and cylinders are swept once,
 ///   as a spiral of closed lanes joined by short steps.
 /// * Perimeter passes: the first time the path reaches a clearance curve it goes once
 ///   round it. With c = delta the disk then sweeps every point of the band between the
@@ -47,6 +50,7 @@
 #include <CGAL_QD/exceptions.h>
 #include <CGAL_QD/internal/cell_lanes.h>
 #include <CGAL_QD/internal/free_space.h>
+#include <CGAL_QD/internal/missed_point_spurs.h>
 #include <CGAL_QD/internal/path_assembly.h>
 #include <CGAL_QD/internal/path_routing.h>
 #include <CGAL_QD/internal/parallel_for.h>
@@ -79,6 +83,13 @@ enum class Lane_density {
   full     ///< whole leaves, boundary to boundary, at the largest gap (dense where leaves converge)
 };
 
+/// \brief How a strip on the tour (crossed twice by the Euler circuit) is swept.
+enum class Strip_sweep {
+  automatic,  ///< plan both, keep the shorter path (or, `Path_objective::turns`, the one with fewer turns)
+  interlaced, ///< the paper's: each crossing takes every other lane, the two crossings interlaced
+  once        ///< the first crossing takes every lane, side by side (with sub-strips where the need changes); the second is a transfer
+};
+
 /// \brief What `Lane_direction::automatic` keeps of the plans it tries.
 enum class Path_objective {
   length, ///< the shortest path
@@ -98,6 +109,11 @@ struct Coverage_options {
   Lane_direction lane_direction = Lane_direction::automatic; ///< strips only; rings and cylinders keep closed leaves
   Lane_density lane_density = Lane_density::need; ///< guaranteed mode, open lanes of planar domains; step mode and surfaces keep whole leaves
   Path_objective objective = Path_objective::length; ///< which plan `Lane_direction::automatic` keeps; `turns` also keeps strips whole (no sub-strips)
+  /// Strips on the tour: interlaced (two crossings, every other lane each), swept
+  /// once (every lane on the first crossing: a turn joins neighbouring lanes, one gap
+  /// apart instead of two, and the strip may be split into sub-strips where the lanes
+  /// it needs change; the second crossing is a transfer), or both tried.
+  Strip_sweep strip_sweep = Strip_sweep::automatic;
   /// Guaranteed mode, planar domains: an open lane ends where it comes within
   /// c + delta (1 - margin) of the boundary, the inner edge of the perimeter pass's
   /// swath, instead of on the clearance curve; the band below is the pass's. An end
@@ -138,6 +154,7 @@ struct Coverage_plan {
   std::size_t lanes = 0;
   std::vector<std::string> warnings;
   std::string lane_direction; ///< "horizontal", "vertical" or "mixed" (per cell in `cells`)
+  std::string strip_sweep = "none"; ///< how the strips on the tour were swept: "interlaced", "once", or "none" (no strip on the tour)
   std::string spacing = "guaranteed";
   /// Per path point: which traversal of its strip the segment starting there belongs
   /// to (0 or 1, the two interlaced passes), or -1 for turns, transfers, perimeter
@@ -149,6 +166,11 @@ struct Coverage_plan {
   /// clearance, tagged `Path_tag::passage`.
   std::size_t narrow_passages = 0;
   double narrow_passage_length = 0;
+  /// Spurs (planar, guaranteed mode): out-and-back moves from the path to points near
+  /// the boundary that it missed, where the mesh's clearance curve stops short of a
+  /// tongue of the free space (internal/missed_point_spurs.h); their number and length.
+  std::size_t spurs = 0;
+  double spur_length = 0;
   /// The mesh the path runs in: the decomposed mesh without the faces inside the
   /// islands (the decomposed mesh itself when there are none). Pictures draw it.
   std::shared_ptr<const internal::Mesh_arrays> free_space;
@@ -235,6 +257,7 @@ inline Cell_lane_options cell_lane_options(const Coverage_options& opt, bool pla
   // (sub-strips shorten the lanes and add turns)
   o.sub_strips = opt.lane_density == Lane_density::need && opt.step <= 0 && planar && opt.objective == Path_objective::length;
   o.reorder_runs = o.thin;
+  o.sweep_strips_once = opt.strip_sweep == Strip_sweep::once;
   // (the pass sweeps up to c + delta; straight turns between the shortened ends keep
   // the clearance in the plane)
   if (planar && opt.step <= 0 && opt.short_lane_ends) o.lane_end_clearance = c + o.spacing.side_target;
@@ -381,6 +404,20 @@ Coverage_plan assemble_plan(const Surface_decomposition<TriangleMesh>& S, Path_s
   plan.segment_pass = std::move(best.assembled.segment_pass);
   plan.narrow_passages = best.assembled.narrow_passages;
   plan.narrow_passage_length = best.assembled.narrow_passage_length;
+  if (S.topology.planar && opt.step <= 0) {
+    Spur_options so;
+    so.delta = opt.radius;
+    so.clearance = lane_options.spacing.clearance;
+    so.reach = opt.radius;
+    so.missed_beyond = opt.radius * (1 + 1e-2); // the point check's tolerance
+    const Spur_report sr = add_spurs_to_missed_points(space.mesh(), space.distance(), so, plan.path, plan.segment_pass);
+    plan.spurs = sr.spurs;
+    plan.spur_length = sr.length;
+    if (sr.not_reached > 0)
+      plan.warnings.push_back(std::to_string(sr.not_reached) + " points near the boundary are farther than the "
+                              "radius from the path, and no straight move keeping the clearance reaches a point "
+                              "that covers them");
+  }
   if (plan.path.points.size() < 2) throw invalid_argument("no lane fits in the domain with this radius and clearance");
   if (plan.narrow_passages > 0)
     plan.warnings.push_back(std::to_string(plan.narrow_passages) + " moves pass necks narrower than twice the "
@@ -388,6 +425,23 @@ Coverage_plan assemble_plan(const Surface_decomposition<TriangleMesh>& S, Path_s
                             "comes closer than the clearance to the boundary there (tagged as passages)");
   split_among_robots(plan.path, opt.robots, &plan.segment_pass);
   return plan;
+}
+
+// The lanes of cells planned with their strips on the tour swept once, laid out for
+// interlaced crossings: in each such strip the whole lanes in the two passes
+// alternately, without the sub-strips and the run orders (which only a strip swept
+// whole can drive). The lanes themselves do not depend on the sweep.
+inline std::vector<Cell_lanes> interlaced_layout(const Cell_decomposition& D, const std::vector<Cell_lanes>& once) {
+  std::vector<Cell_lanes> out = once;
+  for (std::size_t ci = 0; ci < out.size(); ++ci) {
+    const Cell& c = D.cells[ci];
+    if (c.kind != Cell_kind::strip || (c.zeros.size() != 1 && c.zeros.size() != 2)) continue;
+    Cell_lanes& cl = out[ci];
+    for (std::size_t k = 0; k < cl.pass.size(); ++k) cl.pass[k] = int(k % 2);
+    cl.split.reset();
+    cl.nearest_first.clear();
+  }
+  return out;
 }
 
 // Strips that take vertical lanes: every strip that has any (Lane_direction::vertical),
@@ -434,17 +488,32 @@ Coverage_plan plan_coverage_path(const Surface_decomposition<TriangleMesh>& S, c
   timings.emplace_back("path_space", lap(clock));
 
   const std::size_t nc = S.cells.cells.size();
-  const Cell_lane_options lane_options = cell_lane_options(opt, planar);
-  const Cell_lane_planner planner(S, space.free_space(), space.distance(), lane_options, box);
-  // the step mode reproduces the paper, whose lanes are horizontal
+  // the step mode reproduces the paper, whose lanes are horizontal and interlaced
   const Lane_direction direction = opt.step > 0 && opt.lane_direction == Lane_direction::automatic
                                        ? Lane_direction::horizontal : opt.lane_direction;
+  const Strip_sweep sweep = opt.step > 0 && opt.strip_sweep == Strip_sweep::automatic ? Strip_sweep::interlaced
+                                                                                        : opt.strip_sweep;
+  const bool strips_on_tour = std::any_of(S.cells.cells.begin(), S.cells.cells.end(), [](const Cell& c) {
+    return c.kind == Cell_kind::strip && (c.zeros.size() == 1 || c.zeros.size() == 2);
+  });
+  auto better = [&](const Coverage_plan& a, const Coverage_plan& b) {
+    return opt.objective == Path_objective::turns ? path_turns(a.path) < path_turns(b.path)
+                                                  : a.path.length() < b.path.length();
+  };
+  // The lanes are planned once, for strips swept once when that may be kept: the
+  // interlaced layout is the same lanes, alternately in the two crossings, without
+  // the sub-strips and the run orders (interlaced_layout).
+  const bool plan_once = strips_on_tour && sweep != Strip_sweep::interlaced;
+  Coverage_options o = opt;
+  o.strip_sweep = plan_once ? Strip_sweep::once : Strip_sweep::interlaced;
+  const Cell_lane_options lane_options = cell_lane_options(o, planar);
+  const Cell_lane_planner planner(S, space.free_space(), space.distance(), lane_options, box);
   std::vector<std::size_t> every_cell(nc);
   for (std::size_t ci = 0; ci < nc; ++ci) every_cell[ci] = ci;
   std::vector<Cell_lanes> horizontal(nc);
   std::vector<Spaced_lanes> vertical;
   std::vector<std::size_t> vertical_cells;
-  if (direction != Lane_direction::vertical) plan_cells(planner, {}, every_cell, opt, horizontal, 0, nc);
+  if (direction != Lane_direction::vertical) plan_cells(planner, {}, every_cell, o, horizontal, 0, nc);
   if (direction != Lane_direction::horizontal) {
     vertical = choose_vertical_lanes(planner, S.cells, horizontal, direction == Lane_direction::vertical);
     for (std::size_t ci = 0; ci < nc; ++ci)
@@ -454,20 +523,34 @@ Coverage_plan plan_coverage_path(const Surface_decomposition<TriangleMesh>& S, c
   if (!vertical_cells.empty()) {
     mixed = horizontal; // the cells that keep horizontal lanes
     const std::size_t done = direction == Lane_direction::vertical ? 0 : nc;
-    plan_cells(planner, vertical, vertical_cells, opt, mixed, done, done + vertical_cells.size());
+    plan_cells(planner, vertical, vertical_cells, o, mixed, done, done + vertical_cells.size());
   }
   timings.emplace_back("lanes", lap(clock));
 
+  // the path with horizontal lanes, or the mixed ones where they win (or all vertical)
+  auto assemble_best = [&](const std::vector<Cell_lanes>& h, const std::vector<Cell_lanes>& m, const char* sweep_name) {
+    Coverage_plan plan;
+    if (direction == Lane_direction::vertical) {
+      plan = assemble_plan(S, space, lane_options, m, o);
+    } else {
+      plan = assemble_plan(S, space, lane_options, h, o);
+      if (direction == Lane_direction::automatic && !vertical_cells.empty()) {
+        Coverage_plan M = assemble_plan(S, space, lane_options, m, o);
+        if (better(M, plan)) plan = std::move(M);
+      }
+    }
+    plan.strip_sweep = strips_on_tour ? sweep_name : "none";
+    return plan;
+  };
   Coverage_plan plan;
-  if (direction == Lane_direction::vertical) {
-    plan = assemble_plan(S, space, lane_options, mixed, opt);
+  if (!plan_once) {
+    plan = assemble_best(horizontal, mixed, "interlaced");
   } else {
-    plan = assemble_plan(S, space, lane_options, horizontal, opt);
-    if (direction == Lane_direction::automatic && !vertical_cells.empty()) {
-      Coverage_plan M = assemble_plan(S, space, lane_options, mixed, opt);
-      const bool better = opt.objective == Path_objective::turns ? path_turns(M.path) < path_turns(plan.path)
-                                                                 : M.path.length() < plan.path.length();
-      if (better) plan = std::move(M);
+    plan = assemble_best(horizontal, mixed, "once");
+    if (sweep == Strip_sweep::automatic) {
+      Coverage_plan interlaced = assemble_best(interlaced_layout(S.cells, horizontal),
+                                               interlaced_layout(S.cells, mixed), "interlaced");
+      if (better(interlaced, plan)) plan = std::move(interlaced);
     }
   }
   plan.warnings.insert(plan.warnings.begin(), mesh_warnings.begin(), mesh_warnings.end());

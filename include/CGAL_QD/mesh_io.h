@@ -149,7 +149,8 @@ bool read_mesh_soup_unchecked(std::string& bytes, const std::string& ext, const 
     return CGAL::IO::read_OFF(is, points, polygons, CGAL::parameters::verbose(false));
   }
   if (ext == "ply") {
-    check_ply_counts(bytes, name);
+    bytes = canonical_ply(bytes, name);
+    is.str(bytes);
     CGAL::IO::set_mode(is, CGAL::IO::BINARY);
     return CGAL::IO::read_PLY(is, points, polygons, CGAL::parameters::verbose(false));
   }

@@ -32,6 +32,9 @@ struct Cell_lane_options {
   bool thin = false;             ///< need-based density (partial lanes); planar domains only
   bool sub_strips = false;       ///< strips split where the need changes (horizontal lanes, planar domains)
   bool reorder_runs = false;     ///< cells swept once: offer their runs nearest first (Cell_lanes::nearest_first)
+  /// Strips on the tour are swept on their first crossing (every lane in pass 0, the
+  /// second crossing drives none), like the strips off the tour (Strip_sweep::once).
+  bool sweep_strips_once = false;
   /// Open lanes end where they come this near the boundary (0: at the clearance).
   /// Planar domains end them at the inner edge of the perimeter pass's swath: the band
   /// below is the pass's, and a lane driven into it only sweeps it again.
@@ -108,9 +111,11 @@ public:
     }
     const bool vertical = vertical_given && !vertical_given->lanes.empty();
     // Sub-strips are tried in strips swept once (off the dual graph, e.g. a field with
-    // islands only): there the parts are driven one after the other.
+    // islands only, or all strips with Strip_sweep::once): there the parts are driven
+    // one after the other.
     const Cell& c = D_.cells[cell];
-    const bool once = c.kind == Cell_kind::strip && c.zeros.size() != 1 && c.zeros.size() != 2;
+    const bool on_tour = c.zeros.size() == 1 || c.zeros.size() == 2;
+    const bool once = c.kind == Cell_kind::strip && (!on_tour || opt_.sweep_strips_once);
     const bool try_split = opt_.sub_strips && once && !vertical;
     const Lane_window everywhere;
     std::vector<std::string> whole_warnings;
@@ -156,6 +161,11 @@ public:
       out.split = std::move(split);
     }
     if (once && opt_.reorder_runs) offer_nearest_first(out);
+    if (once && on_tour) {
+      // the first crossing drives every lane; the tour's second one finds none
+      std::fill(out.pass.begin(), out.pass.end(), 0);
+      if (out.split) std::fill(out.split->pass.begin(), out.split->pass.end(), 0);
+    }
     out.warnings = std::move(whole_warnings);
     out.transversal = std::move(T);
     return out;

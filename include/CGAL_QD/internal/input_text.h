@@ -139,6 +139,25 @@ inline void check_binary_off_counts(const std::string& text, std::size_t pos, bo
     throw invalid_input(absurd_count_message(name, "binary OFF", "edges", std::to_string(ne), body));
 }
 
+/// A token of a file as a message can show it: at most `max` bytes, the bytes that
+/// are not printable ASCII (a NUL would end the message) as \xHH.
+inline std::string printable(const std::string& tok, std::size_t max = 40)
+{
+  std::string out;
+  for (std::size_t i = 0; i < tok.size() && i < max; ++i) {
+    const unsigned char b = static_cast<unsigned char>(tok[i]);
+    if (b >= 0x20 && b < 0x7f) {
+      out += char(b);
+    } else {
+      char hex[5];
+      std::snprintf(hex, sizeof hex, "\\x%02X", b);
+      out += hex;
+    }
+  }
+  if (tok.size() > max) out += "...";
+  return out;
+}
+
 /// ASCII OFF faces: CGAL reads a face line's numbers as doubles and casts the
 /// vertex count and the indices to size_t, which is undefined beyond its range
 /// (UBSan, fuzz_mesh: "3 4e19 0 1"). Its reader takes each vertex and each face
@@ -265,18 +284,57 @@ inline void check_off_counts(const std::string& text, const std::string& name)
     if (r.ptr != tok_e.data() &&
         (r.ec == std::errc::result_out_of_range || (r.ec == std::errc() && (ne < -(1ll << 30) || ne >= (1ll << 30)))))
       throw invalid_input(absurd_count_message(name, "OFF", "edges", tok_e, body));
+    // ... and reads the rest of that line as the first vertex or face ("0 1 1-03": a
+    // face of -3 vertices, cast to size_t: UBSan, fuzz_mesh session 13)
+    std::size_t rest = sc.pos - tok_e.size() + std::size_t(r.ptr - tok_e.data());
+    while (rest < text.size() && text[rest] != '\n' && text[rest] != '#' &&
+           std::isspace(static_cast<unsigned char>(text[rest])))
+      ++rest;
+    if (rest < text.size() && text[rest] != '\n' && text[rest] != '#')
+      throw invalid_input("'" + name + "': the OFF counts line goes on after the edge count, with '" +
+                          printable(text.substr(rest, text.find('\n', rest) - rest)) + "'");
   }
   sc.pos = save;
   check_off_face_entries(text, sc.pos, nv, nf, name);
+}
+
+/// A whole token that `stream >> t` reads as a number in full: an optionally
+/// signed integer, or for a real type a decimal number with an optional exponent
+/// ("nan", "inf" and hexadecimal floats are refused, as a stream may stop in them).
+inline bool is_ascii_number(const std::string& tok, bool real)
+{
+  std::size_t i = 0;
+  auto sign = [&] { if (i < tok.size() && (tok[i] == '+' || tok[i] == '-')) ++i; };
+  auto digits = [&] {
+    const std::size_t start = i;
+    while (i < tok.size() && tok[i] >= '0' && tok[i] <= '9') ++i;
+    return i - start;
+  };
+  sign();
+  std::size_t mantissa = digits();
+  if (real && i < tok.size() && tok[i] == '.') {
+    ++i;
+    mantissa += digits();
+  }
+  if (mantissa == 0) return false;
+  if (real && i < tok.size() && (tok[i] == 'e' || tok[i] == 'E')) {
+    ++i;
+    sign();
+    if (digits() == 0) return false;
+  }
+  return i == tok.size();
 }
 
 /// PLY lists: CGAL sizes a list by the count it reads before reading the items,
 /// so a count of 3e9 in a 1 kB file allocated gigabytes (found by fuzz_mesh). The
 /// body is walked as the header lays it out, element by element, and a list that
 /// claims more items than the rest of the body can hold (numbers in ASCII, bytes in
-/// binary) is refused, and so is a binary body that ends early. An ASCII body that
-/// ends early, or a count that is not a number, is left to CGAL, which refuses the
-/// file.
+/// binary) is refused, and so is a binary body that ends early. In ASCII, CGAL reads
+/// each number with `stream >> t` into an uninitialized `t` and, once one read has
+/// failed (a token that is not a number, or the end of the body), every later read
+/// leaves `t` as it was: a list count read then is garbage and sized gigabytes
+/// (fuzz_mesh, session 12). So an ASCII body must hold, token by token, a number of
+/// the property's kind for every property of every element.
 template <class ElementList>
 void check_ply_lists(const std::string& text, std::size_t body_start, const std::string& format,
                      const std::string& name, const ElementList& elements)
@@ -285,11 +343,19 @@ void check_ply_lists(const std::string& text, std::size_t body_start, const std:
   const bool little = format == "binary_little_endian";
   if (!ascii && !little && format != "binary_big_endian") return;
   auto refuse = [&](const std::string& element, unsigned long long count, unsigned long long room) {
-    throw invalid_input("'" + name + "': a list of element '" + element + "' claims " + std::to_string(count) +
+    throw invalid_input("'" + name + "': a list of element '" + printable(element) + "' claims " + std::to_string(count) +
                         " items where the rest of the file holds at most " + std::to_string(room));
   };
   std::size_t p = body_start;
   if (ascii) {
+    auto not_a_number = [&](const std::string& element, unsigned long long k, const std::string& tok) {
+      throw invalid_input("'" + name + "': the ASCII PLY body has '" + printable(tok) + "' where element '" +
+                          printable(element) + "' " + std::to_string(k + 1) + " needs a number");
+    };
+    auto ends_early = [&](const std::string& element, unsigned long long k, unsigned long long n) {
+      throw invalid_input("'" + name + "': the ASCII PLY body ends inside element '" + printable(element) + "' " +
+                          std::to_string(k + 1) + " of " + std::to_string(n) + " (a truncated file?)");
+    };
     std::size_t tokens = 0; // an upper bound on the items any list can still hold
     for (std::size_t i = p; i < text.size();) {
       while (i < text.size() && std::isspace(static_cast<unsigned char>(text[i]))) ++i;
@@ -309,13 +375,19 @@ void check_ply_lists(const std::string& text, std::size_t body_start, const std:
     for (const auto& e : elements)
       for (unsigned long long k = 0; k < e.n; ++k) // bounded: each step consumes a token
         for (const auto& prop : e.layout) {
-          if (!next(tok)) return;
-          if (!prop.list) continue;
+          if (!next(tok)) ends_early(e.name, k, e.n);
+          if (!prop.list) {
+            if (!is_ascii_number(tok, prop.real)) not_a_number(e.name, k, tok);
+            continue;
+          }
           unsigned long long count = 0;
           bool over = false;
-          if (!parse_count(tok, count, over)) return;
+          if (!parse_count(tok, count, over)) not_a_number(e.name, k, tok);
           if (over || count > tokens) refuse(e.name, count, tokens);
-          for (unsigned long long j = 0; j < count; ++j) next(tok);
+          for (unsigned long long j = 0; j < count; ++j) {
+            if (!next(tok)) ends_early(e.name, k, e.n);
+            if (!is_ascii_number(tok, prop.item_real)) not_a_number(e.name, k, tok);
+          }
         }
     return;
   }
@@ -349,14 +421,20 @@ void check_ply_lists(const std::string& text, std::size_t body_start, const std:
       }
 }
 
-/// PLY: the header, line by line as CGAL reads it, up to the line that starts
-/// with "end_header". Every property of every element takes at least one byte
-/// (a binary char; two for ASCII), so the sum of count x properties bounds the
-/// size of the data from below. Also refused here because CGAL's reader does not
-/// survive them: a property before any element (it dereferences an empty list)
-/// and an element count that is not a non-negative integer ("-1" would wrap to
-/// 2^64 - 1).
-inline void check_ply_counts(const std::string& text, const std::string& name)
+/// PLY: the header read line by line as CGAL reads it, up to the line that starts
+/// with "end_header", checked, and written anew: the bytes handed to CGAL are this
+/// canonical header (the signature, the format, each element and property on a line
+/// of its own, nothing else) and the body as it was. So CGAL's reader sees exactly
+/// the header checked here, whatever bytes the file had around the words: each
+/// difference in reading junk between this scanner and CGAL's was a crash or a
+/// gigabyte list (fuzz_mesh, sessions 8-13). Refused: a header line CGAL would
+/// refuse, a property before any element (CGAL dereferences an empty list), an
+/// element count that is not a non-negative integer ("-1" would wrap to 2^64 - 1),
+/// a type that is not PLY's, counts the body cannot hold (every property of every
+/// element takes at least one byte), and a body that does not hold what the header
+/// lays out (check_ply_lists). A file whose first word is not "ply" is returned as
+/// it is: CGAL refuses it.
+inline std::string canonical_ply(const std::string& text, const std::string& name)
 {
   {
     // CGAL reads the signature as the first word of the first line, after any
@@ -365,16 +443,17 @@ inline void check_ply_counts(const std::string& text, const std::string& name)
     Header_scanner sc{first};
     sc.comments = false;
     std::string signature;
-    if (!sc.next(signature) || signature != "ply") return;
+    if (!sc.next(signature) || signature != "ply") return text;
   }
   // a property's bytes in a binary body: a scalar, or a list (count, then items)
-  struct Property { bool list; int count_bytes; int item_bytes; };
+  struct Property { bool list; int count_bytes; int item_bytes; bool real; bool item_real; };
   struct Element {
     std::string name, count;
     unsigned long long n;
     bool overflow;
     unsigned long long properties;
     std::vector<Property> layout;
+    std::vector<std::string> property_lines; // "property TYPE NAME", canonical
   };
   auto type_bytes = [](const std::string& t) {
     if (t == "char" || t == "int8" || t == "uchar" || t == "uint8") return 1;
@@ -383,7 +462,11 @@ inline void check_ply_counts(const std::string& text, const std::string& name)
     if (t == "double" || t == "float64") return 8;
     return 0;
   };
-  std::string format;
+  auto is_real = [](const std::string& t) { return t == "float" || t == "float32" || t == "double" || t == "float64"; };
+  auto bad_line = [&](std::size_t line_number, const std::string& what) {
+    throw invalid_input("'" + name + "': the PLY header's line " + std::to_string(line_number) + " " + what);
+  };
+  std::string format, version;
   std::vector<Element> elements;
   std::size_t pos = 0, line_number = 0, body_start = std::string::npos;
   while (pos < text.size()) {
@@ -391,36 +474,42 @@ inline void check_ply_counts(const std::string& text, const std::string& name)
     if (eol == std::string::npos) eol = text.size();
     const std::string line = text.substr(pos, eol - pos);
     pos = eol + 1;
-    if (++line_number == 2) { // CGAL takes the second word, whatever the first is ("fo2mat")
-      Header_scanner f{line};
-      std::string tag;
-      if (f.next(tag)) f.next(format);
-    }
-    if (line_number <= 2) continue; // "ply", then the format line
+    ++line_number;
+    if (line_number == 1) continue; // "ply"
     Header_scanner sc{line};
-    sc.comments = false;
+    sc.comments = false; // CGAL reads "fo#mat ascii" as the tag "fo#mat" (fuzz_mesh, session 13)
+    if (line_number == 2) { // CGAL takes the second word, whatever the first is ("fo2mat")
+      std::string tag;
+      if (!sc.next(tag) || !sc.next(format) || !sc.next(version))
+        bad_line(2, "is not 'format FORMAT VERSION'");
+      if (format != "ascii" && format != "binary_little_endian" && format != "binary_big_endian")
+        bad_line(2, "gives the format '" + printable(format) + "', which is not ascii, binary_little_endian or "
+                    "binary_big_endian");
+      continue;
+    }
     std::string kw, a, b;
-    if (!sc.next(kw)) continue;
+    // CGAL refuses a blank line in the header
+    if (!sc.next(kw)) bad_line(line_number, "is blank");
     if (kw == "end_header") { body_start = (std::min)(pos, text.size()); break; }
     if (kw == "element") {
-      if (!sc.next(a) || !sc.next(b)) continue; // CGAL refuses the line itself
-      Element e{a, b, 0, false, 0, {}};
+      if (!sc.next(a) || !sc.next(b)) bad_line(line_number, "is not 'element NAME COUNT'");
+      Element e{a, b, 0, false, 0, {}, {}};
       if (!parse_count(b, e.n, e.overflow))
-        throw invalid_input("'" + name + "': the PLY header gives element '" + a + "' the count '" + b +
-                            "', which is not a non-negative integer");
+        throw invalid_input("'" + name + "': the PLY header gives element '" + printable(a) + "' the count '" +
+                            printable(b) + "', which is not a non-negative integer");
       elements.push_back(e);
     } else if (kw == "property") {
       if (elements.empty())
         throw invalid_input("'" + name + "': the PLY header has a property (line " + std::to_string(line_number) +
                             ") before any element");
-      ++elements.back().properties;
+      Element& e = elements.back();
+      ++e.properties;
       // CGAL reads these properties through a cast to the type it expects and
       // dereferences the null result of a wrong type (found by fuzz_mesh).
       // CGAL reads on past a type it does not know, and then a list count in the
       // data as its size (fuzz_mesh): only PLY's types are accepted
       auto not_a_type = [&](const std::string& t) {
-        throw invalid_input("'" + name + "': the PLY header's line " + std::to_string(line_number) + " gives the type '" +
-                            t + "', which is not a PLY type");
+        bad_line(line_number, "gives the type '" + printable(t) + "', which is not a PLY type");
       };
       std::string type, prop;
       if (!sc.next(type) || !sc.next(prop)) not_a_type(type);
@@ -429,24 +518,29 @@ inline void check_ply_counts(const std::string& text, const std::string& name)
         if (!sc.next(item)) not_a_type("list " + prop);
         if (type_bytes(prop) == 0) not_a_type(prop);
         if (type_bytes(item) == 0) not_a_type(item);
-        elements.back().layout.push_back({true, type_bytes(prop), type_bytes(item)});
+        // CGAL makes no property of a list counted by a real: the rest of the line
+        // would then be read out of step with the header
+        if (is_real(prop)) bad_line(line_number, "counts a list by the real type '" + prop + "'; a list count is an integer type");
+        e.layout.push_back({true, type_bytes(prop), type_bytes(item), false, is_real(item)});
         type += " " + prop + " " + item;
-        if (!sc.next(prop)) continue;
+        if (!sc.next(prop)) bad_line(line_number, "gives a list no name");
       } else {
         if (type_bytes(type) == 0) not_a_type(type);
-        elements.back().layout.push_back({false, type_bytes(type), 0});
+        e.layout.push_back({false, type_bytes(type), 0, is_real(type), false});
       }
-      const std::string& element = elements.back().name;
+      e.property_lines.push_back("property " + type + " " + prop);
       auto refuse = [&](const char* wanted) {
-        throw invalid_input("'" + name + "': the PLY property '" + prop + "' of element '" + element + "' has type '" +
-                            type + "'; CGAL reads it only as " + wanted);
+        throw invalid_input("'" + name + "': the PLY property '" + printable(prop) + "' of element '" + printable(e.name) +
+                            "' has type '" + type + "'; CGAL reads it only as " + wanted);
       };
-      const bool real = type == "float" || type == "float32" || type == "double" || type == "float64";
+      const bool real = is_real(type);
       const bool uint = type == "uint" || type == "uint32";
-      if ((element == "vertex" || element == "vertices") && (prop == "x" || prop == "y" || prop == "z") && !real)
+      if ((e.name == "vertex" || e.name == "vertices") && (prop == "x" || prop == "y" || prop == "z") && !real)
         refuse("float or double");
-      if (element == "halfedge" && (prop == "source" || prop == "target") && !uint) refuse("uint");
+      if (e.name == "halfedge" && (prop == "source" || prop == "target") && !uint) refuse("uint");
     }
+    // other lines (comment, obj_info, anything else) CGAL skips, and so does the
+    // canonical header
   }
   // CGAL reads on without one, and then a list count in the data as its size
   if (body_start == std::string::npos)
@@ -456,10 +550,18 @@ inline void check_ply_counts(const std::string& text, const std::string& name)
   for (const Element& e : elements) {
     const unsigned long long per = (std::max<unsigned long long>)(1, e.properties);
     if (e.overflow || count_exceeds(e.n, per, body) || count_exceeds(e.n * per + needed, 1, body))
-      throw invalid_input(absurd_count_message(name, "PLY", e.name + " elements", e.count, body));
+      throw invalid_input(absurd_count_message(name, "PLY", printable(e.name) + " elements", e.count, body));
     needed += e.n * per;
   }
   check_ply_lists(text, body_start, format, name, elements);
+  std::string out = "ply\nformat " + format + " " + version + "\n";
+  for (const Element& e : elements) {
+    out += "element " + e.name + " " + e.count + "\n";
+    for (const std::string& l : e.property_lines) out += l + "\n";
+  }
+  out += "end_header\n";
+  out.append(text, body_start, std::string::npos);
+  return out;
 }
 
 /// Binary STL: an 80-byte header, a 32-bit triangle count, 50 bytes per

@@ -17,6 +17,8 @@
 
 #include <CGAL_QD/internal/lanes.h>
 
+#include <algorithm>
+#include <cstddef>
 #include <optional>
 #include <vector>
 
@@ -43,8 +45,40 @@ inline double driving_length(const std::vector<std::vector<Lane>>& lanes) {
   return length;
 }
 
+/// Shortens an order of runs (one per entry, each oriented as it is driven) by 2-opt
+/// moves on the straight joins: reversing the runs i+1..j (and each run in it) replaces
+/// the joins (i, i+1) and (j, j+1) by (i, j) and (i+1, j+1). A nearest-neighbour order
+/// strands runs and fetches them late, by joins across the cell (nl_field_188: three
+/// joins of 20-62 m, 5 % of the path); each such pair of crossing joins is undone
+/// here. The first run stays first (the cell is entered there). At most `max_rounds`
+/// rounds of O(runs^2) each.
+inline void improve_run_order(std::vector<std::vector<Lane>>& order, int max_rounds = 40) {
+  const std::size_t n = order.size();
+  if (n < 3) return;
+  auto head = [&](std::size_t i) { return order[i].front().points.front(); };
+  auto tail = [&](std::size_t i) { return order[i].front().points.back(); };
+  for (int round = 0; round < max_rounds; ++round) {
+    bool improved = false;
+    for (std::size_t i = 0; i + 1 < n; ++i)
+      for (std::size_t j = i + 1; j < n; ++j) {
+        const double before = (head(i + 1) - tail(i)).norm() + (j + 1 < n ? (head(j + 1) - tail(j)).norm() : 0.0);
+        const double after = (tail(j) - tail(i)).norm() + (j + 1 < n ? (head(j + 1) - head(i + 1)).norm() : 0.0);
+        if (after >= before - 1e-9 * (1 + before)) continue;
+        std::reverse(order.begin() + std::ptrdiff_t(i + 1), order.begin() + std::ptrdiff_t(j + 1));
+        for (std::size_t k = i + 1; k <= j; ++k) {
+          Lane& run = order[k].front();
+          std::reverse(run.points.begin(), run.points.end());
+          std::reverse(run.faces.begin(), run.faces.end());
+        }
+        improved = true;
+      }
+    if (!improved) return;
+  }
+}
+
 /// The runs of `lanes` (open), one per entry, in nearest-neighbour order from the
-/// first lane's start, each oriented from the end it is entered at. O(runs^2).
+/// first lane's start, each oriented from the end it is entered at, then shortened by
+/// `improve_run_order`. O(runs^2) per round.
 inline std::vector<std::vector<Lane>> nearest_run_order(const std::vector<std::vector<Lane>>& lanes) {
   std::vector<const Lane*> runs;
   for (const auto& l : lanes)
@@ -76,6 +110,7 @@ inline std::vector<std::vector<Lane>> nearest_run_order(const std::vector<std::v
     }
     take(best, best_reverse);
   }
+  improve_run_order(out);
   return out;
 }
 

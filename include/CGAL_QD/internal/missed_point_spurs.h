@@ -1,0 +1,257 @@
+// Copyright (c) 2026 CGAL_QD contributors.
+// SPDX-License-Identifier: LGPL-3.0-or-later
+#ifndef CGAL_QD_INTERNAL_MISSED_POINT_SPURS_H
+#define CGAL_QD_INTERNAL_MISSED_POINT_SPURS_H
+
+// Spurs to the points near the boundary that the assembled path misses (planar
+// domains, guaranteed mode).
+//
+// The perimeter pass drives the clearance curve as the mesh resolves it: a polyline
+// through the edge crossings of d = c, d interpolated linearly on the edges. Where
+// the free space is a tongue narrower than an edge or two (the end of a corridor
+// about 2c wide: sample_2.dat), d rises above c between the vertices but not at
+// them, the curve stops short of the tongue's tip by up to a tool radius, and the
+// points beyond are missed although a disk inside the domain reaches them. So after
+// the path is assembled, every vertex and face centroid within c + 2 delta of the
+// boundary that lies farther than delta from the path gets a witness: a point q
+// within delta of it whose exact distance to the boundary is at least c. The
+// path goes from its point nearest to q straight to q, keeping the clearance, and
+// back (a spur, tagged as a turn). Points that a spur of this round already covers
+// get none. A point with no witness is one no disk inside the domain reaches.
+
+#include <CGAL_QD/internal/mesh_arrays.h>
+#include <CGAL_QD/internal/path_routing.h>
+#include <CGAL_QD/internal/segment_proximity.h>
+#include <CGAL_QD/path.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <utility>
+#include <vector>
+
+namespace CGAL_QD {
+namespace internal {
+
+/// The faces of a planar mesh by a uniform grid over their bounding boxes: which
+/// face holds a point.
+class Face_grid {
+public:
+  explicit Face_grid(const Mesh_arrays& A) : A_(A) {
+    lo_ = {1e300, 1e300};
+    std::array<double, 2> hi = {-1e300, -1e300};
+    for (const Vec3& p : A.position) {
+      lo_ = {std::min(lo_[0], p.x()), std::min(lo_[1], p.y())};
+      hi = {std::max(hi[0], p.x()), std::max(hi[1], p.y())};
+    }
+    const double extent = std::max(hi[0] - lo_[0], hi[1] - lo_[1]);
+    cell_ = std::max({2 * A.mean_edge_length, extent / 4096, 1e-300});
+    nx_ = std::max<std::int64_t>(1, std::int64_t((hi[0] - lo_[0]) / cell_) + 1);
+    ny_ = std::max<std::int64_t>(1, std::int64_t((hi[1] - lo_[1]) / cell_) + 1);
+    std::vector<std::pair<std::int64_t, int>> entries;
+    for (int f = 0; f < A.num_faces(); ++f) {
+      double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300;
+      for (int k = 0; k < 3; ++k) {
+        const Vec3& p = A.position[A.corner[f][k]];
+        x0 = std::min(x0, p.x()); y0 = std::min(y0, p.y());
+        x1 = std::max(x1, p.x()); y1 = std::max(y1, p.y());
+      }
+      for (std::int64_t i = index(x0, 0); i <= index(x1, 0); ++i)
+        for (std::int64_t j = index(y0, 1); j <= index(y1, 1); ++j) entries.push_back({i * ny_ + j, f});
+    }
+    std::sort(entries.begin(), entries.end());
+    start_.assign(std::size_t(nx_ * ny_ + 1), 0);
+    for (const auto& e : entries) ++start_[std::size_t(e.first + 1)];
+    for (std::size_t k = 1; k < start_.size(); ++k) start_[k] += start_[k - 1];
+    faces_.reserve(entries.size());
+    for (const auto& e : entries) faces_.push_back(e.second);
+  }
+
+  /// A face that holds p, or -1.
+  int face_of(const Vec3& p) const {
+    const std::int64_t i = index(p.x(), 0), j = index(p.y(), 1);
+    const std::size_t c = std::size_t(i * ny_ + j);
+    for (std::size_t k = start_[c]; k < start_[c + 1]; ++k)
+      if (point_in_face(A_, faces_[k], p)) return faces_[k];
+    return -1;
+  }
+
+private:
+  std::int64_t index(double v, int axis) const {
+    const std::int64_t n = axis == 0 ? nx_ : ny_;
+    return std::clamp<std::int64_t>(std::int64_t(std::floor((v - lo_[axis]) / cell_)), 0, n - 1);
+  }
+
+  const Mesh_arrays& A_;
+  std::array<double, 2> lo_;
+  double cell_ = 1;
+  std::int64_t nx_ = 1, ny_ = 1;
+  std::vector<std::size_t> start_;
+  std::vector<int> faces_;
+};
+
+struct Spur_options {
+  double delta = 0;       ///< tool radius
+  double clearance = 0;   ///< c
+  double reach = 0;       ///< a witness lies within this of its point: delta
+  double missed_beyond = 0; ///< a point farther than this from the path is missed: delta (1 + 0.01)
+  std::size_t max_spurs = 100000;
+};
+
+/// What `add_spurs_to_missed_points` did.
+struct Spur_report {
+  std::size_t spurs = 0;
+  std::size_t missed = 0;        ///< points found missed (the spurs' targets, or not reached)
+  std::size_t not_reached = 0;   ///< missed points whose witness no straight spur reaches
+  double length = 0;
+};
+
+/// Adds spurs to `path` (and to `segment_pass`, -1 on them) towards the points of the
+/// free-space mesh `P` near the boundary that it misses (see above). Planar meshes.
+inline Spur_report add_spurs_to_missed_points(const Mesh_arrays& P, const Boundary_distance& dist,
+                                              const Spur_options& opt, Coverage_path& path,
+                                              std::vector<int>& segment_pass) {
+  Spur_report R;
+  // (before the path is split among robots: a spur stays with the point it leaves from)
+  if (path.points.size() < 2 || dist.empty() || !(opt.delta > 0) || !path.robot_begin.empty()) return R;
+  std::array<double, 6> box = {1e300, 1e300, 1e300, -1e300, -1e300, -1e300};
+  for (const Vec3& p : P.position)
+    for (int k = 0; k < 3; ++k) { box[k] = std::min(box[k], p[k]); box[k + 3] = std::max(box[k + 3], p[k]); }
+  std::vector<Seg3d> segs;
+  std::vector<std::size_t> seg_start; // the path point each segment starts at
+  for (std::size_t i = 0; i + 1 < path.points.size(); ++i) {
+    if (!path.has_segment(i)) continue;
+    const Point_3 &a = path.points[i], &b = path.points[i + 1];
+    segs.push_back({{a.x(), a.y(), a.z()}, {b.x(), b.y(), b.z()}});
+    seg_start.push_back(i);
+  }
+  // (gaps beyond twice the radius are not needed: a witness is within the radius)
+  const double cap = 2 * opt.delta;
+  const Segment_distance to_path(segs, cap, box);
+  const Segment_grid near_path(segs, cap, cap, box);
+  const double band = opt.clearance + 2 * opt.delta;
+
+  // the missed points with their witnesses, each with the path point it is reached from
+  struct Target { std::size_t at; Vec3 witness; };
+  std::vector<Target> targets;
+  std::vector<Seg3d> spur_segs; // the spurs so far (few): a point they cover needs none
+  auto near_spur = [&](const Vec3& p) {
+    const Vec3d q = {p.x(), p.y(), p.z()};
+    for (const Seg3d& s : spur_segs)
+      if (sq_dist_point_segment(q, s) <= opt.missed_beyond * opt.missed_beyond) return true;
+    return false;
+  };
+  const Face_grid faces(P);
+  const double c_kept = opt.clearance * (1 - 5e-3);
+  auto piece_keeps_clearance = [&](const Vec3& x, const Vec3& y) {
+    for (double t : {0.25, 0.5, 0.75, 1.0})
+      if (dist(x + t * (y - x)) < c_kept) return false;
+    return true;
+  };
+  std::vector<Vec3> crossings;
+  // The distance from p to the path (capped), and a spur to p if it is missed; a
+  // negative value for a point outside the band.
+  auto check = [&](const Vec3& p) -> double {
+    if (R.spurs >= opt.max_spurs || !(dist(p) < band)) return -1;
+    const double gap = to_path(p);
+    if (gap <= opt.missed_beyond || near_spur(p)) return gap;
+    // the witness nearest to the path among points on rings round p
+    Vec3 best = p;
+    double best_gap = 1e300;
+    for (int r = 0; r <= 8; ++r) {
+      const double radius = opt.reach * r / 8.0;
+      for (int k = 0; k < (r == 0 ? 1 : 24); ++k) {
+        const double th = 2 * M_PI * k / 24.0;
+        const Vec3 q = p + radius * Vec3(std::cos(th), std::sin(th), 0);
+        if (!(dist(q) >= opt.clearance * (1 + 1e-3))) continue;
+        const double g = to_path(q);
+        if (g < best_gap) { best_gap = g; best = q; }
+      }
+    }
+    if (!(best_gap < 1e300)) return gap; // no disk inside the domain reaches p
+    ++R.missed;
+    // from the nearest path points, straight, keeping the clearance (up to 16 tries)
+    std::vector<std::pair<double, std::size_t>> from;
+    const Vec3d wq = {best.x(), best.y(), best.z()};
+    near_path.for_each_candidate(wq, [&](std::uint32_t s) {
+      const double d2 = sq_dist_point_segment(wq, segs[s]);
+      if (d2 <= cap * cap) from.push_back({d2, s});
+    });
+    std::sort(from.begin(), from.end());
+    from.erase(std::unique(from.begin(), from.end()), from.end());
+    if (from.size() > 16) from.resize(16);
+    for (const auto& [d2, s] : from) {
+      for (const std::size_t i : {seg_start[s], seg_start[s] + 1}) {
+        const Vec3 a(path.points[i].x(), path.points[i].y(), path.points[i].z());
+        const int f = faces.face_of(a);
+        if (f < 0 || !(dist(a) >= c_kept)) continue;
+        crossings.clear();
+        if (!walk_segment(P, f, a, best, crossings, piece_keeps_clearance)) continue;
+        targets.push_back({i, best});
+        spur_segs.push_back({{a.x(), a.y(), a.z()}, {best.x(), best.y(), best.z()}});
+        ++R.spurs;
+        R.length += 2 * (best - a).norm();
+        return gap;
+      }
+    }
+    ++R.not_reached;
+    return gap;
+  };
+  // the check points of check_point_coverage (vertices, centroids), and more of them
+  // (edge midpoints, points near each corner), since the point check may run on
+  // another mesh of the domain
+  for (int v = 0; v < P.num_vertices(); ++v) // (the free space keeps the vertices inside islands, faceless)
+    if (!P.vertex_faces[std::size_t(v)].empty()) check(P.position[std::size_t(v)]);
+  for (int f = 0; f < P.num_faces(); ++f) {
+    const Vec3 g = P.centroid(f);
+    const double gap = check(g);
+    // the face's other points are within its centroid's gap plus its size of the path
+    double size = 0;
+    for (int k = 0; k < 3; ++k) size = std::max(size, (P.position[P.corner[f][k]] - g).norm());
+    if (gap < 0 ? !(dist(g) < band + size) : gap + size <= opt.missed_beyond) continue;
+    for (int k = 0; k < 3; ++k) {
+      const Vec3& a = P.position[P.corner[f][k]];
+      const Vec3& b = P.position[P.corner[f][(k + 1) % 3]];
+      check(0.5 * (a + b));
+      check(0.5 * (a + g));
+    }
+  }
+  if (targets.empty()) return R;
+
+  // the path again, with each spur after the point it leaves from (in path order)
+  std::stable_sort(targets.begin(), targets.end(), [](const Target& a, const Target& b) { return a.at < b.at; });
+  Coverage_path out;
+  std::vector<int> pass;
+  auto push = [&](const Point_3& p, Path_tag tag, int ps) {
+    out.points.push_back(p);
+    out.tags.push_back(tag);
+    pass.push_back(ps);
+  };
+  std::size_t t = 0;
+  for (std::size_t i = 0; i < path.points.size(); ++i) {
+    push(path.points[i], path.tags[i], segment_pass[i]);
+    for (; t < targets.size() && targets[t].at == i; ++t) {
+      const Vec3 a(path.points[i].x(), path.points[i].y(), path.points[i].z());
+      crossings.clear();
+      walk_segment(P, faces.face_of(a), a, targets[t].witness, crossings, piece_keeps_clearance);
+      std::vector<Point_3> way;
+      for (const Vec3& x : crossings) way.push_back(Point_3(x.x(), x.y(), x.z()));
+      way.push_back(Point_3(targets[t].witness.x(), targets[t].witness.y(), targets[t].witness.z()));
+      // out and back: the point it left from ends the spur, and the path goes on as it was
+      out.tags.back() = Path_tag::turn;
+      pass.back() = -1;
+      for (const Point_3& q : way) push(q, Path_tag::turn, -1);
+      for (std::size_t k = way.size() - 1; k-- > 0;) push(way[k], Path_tag::turn, -1);
+      push(path.points[i], path.tags[i], segment_pass[i]);
+    }
+  }
+  path = std::move(out);
+  segment_pass = std::move(pass);
+  return R;
+}
+
+} // namespace internal
+} // namespace CGAL_QD
+
+#endif // CGAL_QD_INTERNAL_MISSED_POINT_SPURS_H
