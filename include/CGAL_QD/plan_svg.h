@@ -107,8 +107,8 @@ struct Svg_stroke_style {
 
 inline const Svg_stroke_style& svg_stroke_style(int s) {
   static const Svg_stroke_style styles[svg_strokes] = {
-      {"#1f4fd6", 1.6, "", "lanes, first pass of a strip"},
-      {"#e6550d", 1.6, "", "lanes, second pass (interlaced)"},
+      {"#1f4fd6", 1.6, "", "lanes, first crossing of a strip"},
+      {"#e6550d", 1.6, "", "lanes, second crossing (interlaced)"},
       {"#2ca02c", 1.6, "", "lanes of cells swept once"},
       {"#1f4fd6", 1.2, "", "lanes"},
       {"#525252", 0.7, "", "turns"},
