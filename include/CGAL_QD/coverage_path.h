@@ -107,7 +107,7 @@ struct Coverage_options {
   unsigned threads = 0;
   std::size_t max_lanes = 200000; ///< bound on the total number of lanes
   Lane_direction lane_direction = Lane_direction::automatic; ///< strips only; rings and cylinders keep closed leaves
-  Lane_density lane_density = Lane_density::need; ///< guaranteed mode, open lanes of planar domains; step mode and surfaces keep whole leaves
+  Lane_density lane_density = Lane_density::need; ///< guaranteed mode, open lanes (sub-strips: planar domains); step mode and closed leaves keep whole leaves
   Path_objective objective = Path_objective::length; ///< which plan `Lane_direction::automatic` keeps; `turns` also keeps strips whole (no sub-strips)
   /// Strips on the tour: interlaced (two crossings, every other lane each), swept
   /// once (every lane on the first crossing: a turn joins neighbouring lanes, one gap
@@ -253,7 +253,7 @@ inline Cell_lane_options cell_lane_options(const Coverage_options& opt, bool pla
   // d is chordal, so only half the clearance is left.
   o.miss.perimeter_band = planar && opt.step <= 0 ? c + 0.97 * o.spacing.side_target : 0.5 * c;
   o.miss.grid_cell = 2 * o.spacing.target;
-  o.thin = opt.lane_density != Lane_density::full && opt.step <= 0 && planar;
+  o.thin = opt.lane_density != Lane_density::full && opt.step <= 0;
   // (sub-strips shorten the lanes and add turns)
   o.sub_strips = opt.lane_density == Lane_density::need && opt.step <= 0 && planar && opt.objective == Path_objective::length;
   o.reorder_runs = o.thin;

@@ -29,7 +29,7 @@ namespace internal {
 struct Cell_lane_options {
   Lane_spacing_rule spacing;
   Miss_rule miss;
-  bool thin = false;             ///< need-based density (partial lanes); planar domains only
+  bool thin = false;             ///< need-based density (partial lanes)
   bool sub_strips = false;       ///< strips split where the need changes (horizontal lanes, planar domains)
   bool reorder_runs = false;     ///< cells swept once: offer their runs nearest first (Cell_lanes::nearest_first)
   /// Strips on the tour are swept on their first crossing (every lane in pass 0, the
@@ -330,9 +330,9 @@ private:
 
   // Which parts of each lane are kept: all of it, or (need-based density, open lanes
   // of the main guide) the parts the neighbours do not cover, each group of lanes
-  // (ordered across) on its own. Planar domains only for now: on curved surfaces the
-  // routed hop from a lane end inside the cell to a mesh vertex came within 0.989 of
-  // the clearance (shark), where straight planar moves keep it.
+  // (ordered across) on its own. (On curved surfaces the hops between the lane ends
+  // inside the cell are walked face by face, keeping the clearance as straight planar
+  // moves do; a route through mesh vertices came within 0.989 of it on the shark.)
   std::vector<Kept_spans> needed_lane_parts(const Transversal& T, const std::vector<Lane>& raw,
                                             const Lane_groups& groups, std::size_t main_lanes,
                                             const std::vector<Vec3>& checks,

@@ -8,9 +8,9 @@
 // round every clearance curve the first time the path reaches it.
 //
 // Turns and transfers go along the clearance curve when both ends are on the same one
-// and that is not a long way round; otherwise (planar) straight when a straight move
-// keeps the clearance, or along the shortest mesh route through vertices that keep
-// it, pulled straight; where no such route exists (a neck narrower than twice the
+// and that is not a long way round; otherwise straight when a straight move keeps the
+// clearance (on a curved surface: walked face by face, aimed at its end), or along the
+// shortest mesh route through vertices that keep it, pulled straight; where no such route exists (a neck narrower than twice the
 // clearance) through the neck along its middle, tagged as a passage. Every point of
 // the path shares a face with the next one.
 
@@ -194,11 +194,13 @@ private:
     return true;
   }
 
-  // The straight move p -> q, walked through the mesh (its edge crossings into `out`),
-  // keeps the clearance; the walk stops at the first piece that does not.
-  bool straight_move(int f, const Vec3& p, const Vec3& q, std::vector<Vec3>& out) const {
+  // The straight move p -> q (q in face q_face), walked through the mesh (its edge
+  // crossings into `out`; on a curved surface aimed at q face by face), keeps the
+  // clearance; the walk stops at the first piece that does not.
+  bool straight_move(int f, const Vec3& p, const Vec3& q, int q_face, std::vector<Vec3>& out) const {
     out.clear();
-    return walk_segment(P_, f, p, q, out, [&](const Vec3& x, const Vec3& y) { return piece_keeps_clearance(x, y); });
+    const auto keeps = [&](const Vec3& x, const Vec3& y) { return piece_keeps_clearance(x, y); };
+    return planar_ ? walk_segment(P_, f, p, q, out, keeps) : walk_on_surface(P_, f, p, q, q_face, out, keeps);
   }
 
   // The face that holds p: f or one around its corners. A lane's cut point at the
@@ -232,7 +234,7 @@ private:
     }
     // a straight move that keeps the clearance is the shortest route there is (and
     // saves a mesh search: partial lanes end inside the cell, away from the curves)
-    if (planar_ && straight_move(here_face_, here_, to, way_)) {
+    if (straight_move(here_face_, here_, to, to_face, way_)) {
       for (const Vec3& x : way_) emit(x, tag);
       return;
     }
@@ -241,10 +243,6 @@ private:
     const std::vector<int> r = router_.route(r_from, r_to);
     if (along < route_length(r, to)) return follow_curve(a, b, tag);
     if (r.empty()) return pass_neck(r_from, r_to, to);
-    if (!planar_) {
-      for (int v : r) emit(P_.position[v], tag);
-      return;
-    }
     pull_straight(r, to, to_face, tag);
   }
 
@@ -259,7 +257,7 @@ private:
     for (int v : n) emit(P_.position[v], Path_tag::passage);
   }
 
-  // Planar: pull the route straight. From each point, the farthest later point of the
+  // Pull the route straight. From each point, the farthest later point of the
   // route that a straight segment reaches while keeping the clearance, with the
   // segment's edge crossings so that every point shares a face with the next.
   // Galloping then bisection over the later points: O(log n) straight walks per point
@@ -272,7 +270,7 @@ private:
     pts.push_back(to);
     pf.push_back(to_face);
     std::vector<Vec3> crossings, trial;
-    auto visible = [&](std::size_t i, std::size_t j) { return straight_move(pf[i], pts[i], pts[j], trial); };
+    auto visible = [&](std::size_t i, std::size_t j) { return straight_move(pf[i], pts[i], pts[j], pf[j], trial); };
     const std::size_t last = pts.size() - 1;
     for (std::size_t i = 0; i < last;) {
       std::size_t good = i, bad = last + 1;

@@ -208,6 +208,36 @@ inline int face_towards(const Mesh_arrays& A, int f, const Vec3& p, const Vec3& 
   return -1;
 }
 
+/// Where the ray from P in direction D (both in the frame of face f, P relative to its
+/// corner 0) leaves face f: the local edge, the ray parameter t (beyond t_after) and
+/// the position u along the edge; edge -1 if none. `skip` is the edge it came in by.
+struct Face_exit {
+  int edge = -1;
+  double t = 1e300, u = 0;
+};
+inline Face_exit face_exit(const Mesh_arrays& A, int f, Complex P, Complex D, int skip, double t_after) {
+  auto cross = [](Complex a, Complex b) { return a.real() * b.imag() - a.imag() * b.real(); };
+  const Vec3& o = A.position[A.corner[f][0]];
+  Face_exit best;
+  for (int j = 0; j < 3; ++j) {
+    if (j == skip) continue;
+    const Complex a = A.in_frame(f, A.position[A.corner[f][j]] - o), e = A.in_frame(f, A.edge_vector(f, j));
+    const double den = cross(D, e);
+    if (std::abs(den) < 1e-300) continue;
+    const double t = cross(a - P, e) / den, u = cross(a - P, D) / den;
+    if (t > t_after && u >= -1e-9 && u <= 1 + 1e-9 && t < best.t) best = {j, t, u};
+  }
+  return best;
+}
+
+/// Through a vertex: the face round vertex v, other than f, that holds the way ahead
+/// (stepping edge to edge round the vertex would circle it without progress); -1 if none.
+inline int face_ahead_at_vertex(const Mesh_arrays& A, int f, int v, const Vec3& ahead) {
+  for (int g : A.vertex_faces[v])
+    if (g != f && point_in_face(A, g, ahead)) return g;
+  return -1;
+}
+
 /// Planar meshes: the points where the straight segment from p (in face f) to q
 /// crosses mesh edges, appended to `out`; false if it leaves the mesh or does not
 /// reach q within a bound. With them every point shares a face with the next.
@@ -218,7 +248,6 @@ template <class Keep_piece>
 bool walk_segment(const Mesh_arrays& A, int f, const Vec3& p, const Vec3& q, std::vector<Vec3>& out, Keep_piece&& keep) {
   f = face_towards(A, f, p, q);
   if (f < 0) return false;
-  auto cross = [](Complex a, Complex b) { return a.real() * b.imag() - a.imag() * b.real(); };
   // The next crossing lies beyond t_now + t_min: past the start point itself, which may
   // sit on an edge or a vertex of the start face, and past a vertex just gone through.
   double t_now = 0, t_min = 1e-9;
@@ -227,34 +256,18 @@ bool walk_segment(const Mesh_arrays& A, int f, const Vec3& p, const Vec3& q, std
   for (int step = 0; step < A.num_faces() + 1; ++step) {
     if (point_in_face(A, f, q)) return keep(last, q);
     const Vec3& o = A.position[A.corner[f][0]];
-    const Complex P = A.in_frame(f, p - o), D = A.in_frame(f, q - p);
-    double best_t = 1e300, best_u = 0;
-    int best_j = -1;
-    for (int j = 0; j < 3; ++j) {
-      if (j == entry) continue;
-      const Complex a = A.in_frame(f, A.position[A.corner[f][j]] - o), e = A.in_frame(f, A.edge_vector(f, j));
-      const double den = cross(D, e);
-      if (std::abs(den) < 1e-300) continue;
-      const double t = cross(a - P, e) / den, u = cross(a - P, D) / den;
-      if (t > t_now + t_min && u >= -1e-9 && u <= 1 + 1e-9 && t < best_t) { best_t = t; best_u = u; best_j = j; }
-    }
-    if (best_j < 0 || best_t > 1 + 1e-9) return false;
+    const Face_exit x_exit = face_exit(A, f, A.in_frame(f, p - o), A.in_frame(f, q - p), entry, t_now + t_min);
+    if (x_exit.edge < 0 || x_exit.t > 1 + 1e-9) return false;
+    const double best_t = x_exit.t, best_u = x_exit.u;
+    const int best_j = x_exit.edge;
     // a crossing that makes no headway, many times over, goes round a vertex
     stalled = best_t - t_now < 1e-12 ? stalled + 1 : 0;
     if (stalled > 64) return false;
     const Vec3 x = p + best_t * (q - p);
-    const int nb = A.neighbor[f][best_j];
     const bool at_vertex = best_u < 1e-7 || best_u > 1 - 1e-7;
-    int next = nb;
-    if (at_vertex) {
-      // Through a vertex: the next face is the one round it that holds the way ahead
-      // (stepping edge to edge round the vertex would circle it without progress).
-      const int v = A.corner[f][best_u < 0.5 ? best_j : (best_j + 1) % 3];
-      const Vec3 ahead = x + 1e-7 * (q - p);
-      next = -1;
-      for (int g : A.vertex_faces[v])
-        if (g != f && point_in_face(A, g, ahead)) { next = g; break; }
-    }
+    const int next = at_vertex ? face_ahead_at_vertex(A, f, A.corner[f][best_u < 0.5 ? best_j : (best_j + 1) % 3],
+                                                      x + 1e-7 * (q - p))
+                               : A.neighbor[f][best_j];
     if (next < 0) return false; // the segment leaves the mesh
     out.push_back(x);
     if (!keep(last, out.back())) return false;
@@ -263,6 +276,53 @@ bool walk_segment(const Mesh_arrays& A, int f, const Vec3& p, const Vec3& q, std
     t_min = at_vertex ? 1e-9 : -1e-12;
     f = next;
     t_now = best_t;
+  }
+  return false;
+}
+
+/// Face f holds the point q of the surface: q projects into it and lies in its plane
+/// (a point far across a curved surface can project into a face too).
+inline bool surface_point_in_face(const Mesh_arrays& A, int f, const Vec3& q) {
+  const Vec3& o = A.position[A.corner[f][0]];
+  const double size = (A.position[A.corner[f][1]] - o).norm() + (A.position[A.corner[f][2]] - o).norm();
+  return std::abs((q - o).dot(A.normal[f])) <= 1e-7 * size && point_in_face(A, f, q);
+}
+
+/// Curved surfaces: a short move from p (in face f) to the point q of face q_face,
+/// walked face by face, each step aimed at q in the plane of its face; its points are
+/// the edge crossings (on the edges, so on the surface), appended to `out`. Where the
+/// surface is flat this is the straight segment. False if the walk leaves the mesh,
+/// goes through a vertex no face round which leads on, or grows longer than 1.5 times
+/// the chord (the surface bends too much between p and q for a short move). `keep` as
+/// for `walk_segment`.
+template <class Keep_piece>
+bool walk_on_surface(const Mesh_arrays& A, int f, const Vec3& p, const Vec3& q, int q_face, std::vector<Vec3>& out,
+                     Keep_piece&& keep) {
+  if (f == q_face) return keep(p, q);
+  f = face_towards(A, f, p, q); // a route's vertex: the face round it the move starts into
+  if (f < 0) return false;
+  const double bound = 1.5 * (q - p).norm();
+  double walked = 0;
+  int entry = -1;
+  Vec3 x = p;
+  for (int step = 0; step < A.num_faces() + 1; ++step) {
+    if (f == q_face || surface_point_in_face(A, f, q)) return keep(x, q);
+    const Vec3& o = A.position[A.corner[f][0]];
+    const Face_exit x_exit = face_exit(A, f, A.in_frame(f, x - o), A.in_frame(f, q - x), entry, 1e-9);
+    if (x_exit.edge < 0) return false;
+    const int j = x_exit.edge;
+    const Vec3 y = A.position[A.corner[f][j]] + std::clamp(x_exit.u, 0.0, 1.0) * A.edge_vector(f, j);
+    const bool at_vertex = x_exit.u < 1e-7 || x_exit.u > 1 - 1e-7;
+    const int next = at_vertex ? face_ahead_at_vertex(A, f, A.corner[f][x_exit.u < 0.5 ? j : (j + 1) % 3],
+                                                      y + 1e-7 * (q - y))
+                               : A.neighbor[f][j];
+    walked += (y - x).norm();
+    if (next < 0 || walked > bound) return false;
+    out.push_back(y);
+    if (!keep(x, y)) return false;
+    x = y;
+    entry = at_vertex ? -1 : A.neighbor_edge[f][j];
+    f = next;
   }
   return false;
 }
