@@ -193,7 +193,6 @@ private:
     Cell_lanes out;
     out.vertical = vertical;
     out.sub_strips = groups.size();
-    const std::size_t main_lanes = raw.size();
     out.extra_transversals =
         add_lanes_for_missed_parts(cell, must_cover, builder_, spacer, vertical, opt_.miss, box_, raw, warnings);
     bool out_of_work = false;
@@ -201,7 +200,7 @@ private:
     std::vector<Vec3> checks;
     if (opt_.thin || shortening_ends())
       for (const auto& fp : must_cover) checks.push_back(fp.second);
-    const std::vector<Kept_spans> spans = needed_lane_parts(T, raw, groups, main_lanes, checks, out_of_work);
+    const std::vector<Kept_spans> spans = needed_lane_parts(T, raw, groups, checks, out_of_work);
     if (out_of_work)
       warnings.push_back("cell " + std::to_string(cell) + ": the lane thinning reached its work bound (lanes winding "
                          "in a few faces: is the mesh coarser than the tool radius?); some lanes are kept whole");
@@ -210,12 +209,9 @@ private:
     for (std::size_t k = 0; k < raw.size(); ++k) {
       const Lane& l = raw[k];
       traced += l.length();
+      const bool whole = is_whole(l, spans[k]);
       std::vector<Lane> runs;
-      for (const auto& [a, b] : spans[k]) {
-        Lane part;
-        part.points.assign(l.points.begin() + a, l.points.begin() + b + 1);
-        part.faces.assign(l.faces.begin() + a, l.faces.begin() + b + 1);
-        part.closed = l.closed && a == 0 && b + 1 == l.points.size();
+      for (Lane& part : kept_parts(l, spans[k], whole)) {
         kept_length += part.length();
         // the interpolated cut point may sit a hair inside
         for (Lane& run : trim_to_clearance(part, dist_, opt_.spacing.clearance * (1 + 1e-4), &free_space_.free_face)) {
@@ -228,13 +224,57 @@ private:
           runs.push_back(std::move(run));
         }
       }
-      if (spans[k].size() != 1 || spans[k].front().first != 0 || spans[k].front().second + 1 != l.points.size())
-        ++out.partial_lanes;
+      if (!whole) ++out.partial_lanes;
       if (!runs.empty()) { out.lanes.push_back(std::move(runs)); out.pass.push_back(int(out.pass.size() % 2)); }
     }
     out.lane_length_kept = traced > 0 ? kept_length / traced : 1;
     if (!shortened.empty()) restore_needed_ends(checks, out.lanes, shortened);
     return out;
+  }
+
+  // ---- kept parts of a lane
+
+  // A closed lane is thinned as the open lane that drives round it, its first point
+  // repeated at the end; the spans index that.
+  static std::vector<Vec3> driven_points(const Lane& l) {
+    std::vector<Vec3> pts = l.points;
+    if (l.closed && !pts.empty()) pts.push_back(pts.front());
+    return pts;
+  }
+  static bool is_whole(const Lane& l, const Kept_spans& spans) {
+    const std::size_t n = l.points.size() + (l.closed ? 1 : 0);
+    return spans.size() == 1 && spans.front().first == 0 && spans.front().second + 1 == n;
+  }
+  // The lane, whole, or the open runs of its kept spans; on a closed lane the spans
+  // through its first point are one run.
+  static std::vector<Lane> kept_parts(const Lane& l, Kept_spans spans, bool whole) {
+    if (whole) return {l};
+    Lane src = l;
+    if (l.closed && !l.points.empty()) {
+      src.points.push_back(l.points.front());
+      src.faces.push_back(l.faces.front());
+      src.closed = false;
+    }
+    const std::size_t n = src.points.size();
+    std::vector<Lane> parts;
+    auto slice = [&](std::size_t a, std::size_t b, Lane& part) {
+      part.points.insert(part.points.end(), src.points.begin() + a, src.points.begin() + b + 1);
+      part.faces.insert(part.faces.end(), src.faces.begin() + a, src.faces.begin() + b + 1);
+    };
+    if (l.closed && spans.size() >= 2 && spans.front().first == 0 && spans.back().second + 1 == n) {
+      Lane round_seam; // the last span, then on past the first point (src's last) through the first span
+      slice(spans.back().first, n - 1, round_seam);
+      if (spans.front().second >= 1) slice(1, spans.front().second, round_seam);
+      parts.push_back(std::move(round_seam));
+      spans.pop_back();
+      spans.erase(spans.begin());
+    }
+    for (const auto& [a, b] : spans) {
+      Lane part;
+      slice(a, b, part);
+      parts.push_back(std::move(part));
+    }
+    return parts;
   }
 
   // ---- lane ends at the inner edge of the perimeter pass's swath (planar domains)
@@ -328,20 +368,19 @@ private:
     return out;
   }
 
-  // Which parts of each lane are kept: all of it, or (need-based density, open lanes
-  // of the main guide) the parts the neighbours do not cover, each group of lanes
+  // Which parts of each lane are kept: all of it, or (need-based density; a closed
+  // lane as the open lane round it) the parts the neighbours do not cover, each group of lanes
   // (ordered across) on its own. (On curved surfaces the hops between the lane ends
   // inside the cell are walked face by face, keeping the clearance as straight planar
   // moves do; a route through mesh vertices came within 0.989 of it on the shark.)
   std::vector<Kept_spans> needed_lane_parts(const Transversal& T, const std::vector<Lane>& raw,
-                                            const Lane_groups& groups, std::size_t main_lanes,
+                                            const Lane_groups& groups,
                                             const std::vector<Vec3>& checks,
                                             bool& out_of_work) const {
     std::vector<Kept_spans> spans(raw.size());
     for (std::size_t k = 0; k < raw.size(); ++k)
-      if (raw[k].points.size() >= 2) spans[k] = {{0, raw[k].points.size() - 1}};
-    const bool open = std::none_of(raw.begin(), raw.begin() + main_lanes, [](const Lane& l) { return l.closed; });
-    if (!opt_.thin || !open) return spans;
+      if (raw[k].points.size() >= 2) spans[k] = {{0, raw[k].points.size() - (raw[k].closed ? 0 : 1)}};
+    if (!opt_.thin) return spans;
     Lane_thinning_options to;
     to.target = opt_.spacing.target;
     to.extension = opt_.spacing.delta;
@@ -357,7 +396,7 @@ private:
       to.pass_below = (forward ? T.zero_at_start : T.zero_at_end) < 0 ? pass : nullptr;
       to.pass_above = (forward ? T.zero_at_end : T.zero_at_start) < 0 ? pass : nullptr;
       std::vector<std::vector<Vec3>> pts;
-      for (std::size_t k = first; k < last; ++k) pts.push_back(raw[k].points);
+      for (std::size_t k = first; k < last; ++k) pts.push_back(driven_points(raw[k]));
       const std::vector<Kept_spans> thinned = thin_lanes(pts, checks, to, &out_of_work);
       std::copy(thinned.begin(), thinned.end(), spans.begin() + first);
     }

@@ -133,7 +133,8 @@ inline std::vector<Kept_spans> thin_lanes(const std::vector<std::vector<Vec3>>& 
   if (segs.empty()) return kept;
   const double cap = opt.target;
   const Segment_grid grid(segs, cap, cap, box);
-  const double budget = opt.work_per_segment * double(segs.size()) + 1e6;
+  // (the coverage check asks about as much per check point as the gaps per segment)
+  const double budget = opt.work_per_segment * double(segs.size() + check_points.size()) + 1e6;
   double work = 0;
   auto spent = [&]() {
     if (work <= budget) return false;
@@ -206,10 +207,15 @@ inline std::vector<Kept_spans> thin_lanes(const std::vector<std::vector<Vec3>>& 
   if (check_points.empty() || !(opt.miss_distance > 0)) return kept;
   const Segment_grid& any = grid;
   const double restore_reach = std::min(2 * opt.miss_distance, cap);
-  for (int round = 0; round < opt.max_repair_rounds; ++round) {
+  // Restoring only adds kept parts, so a point once covered stays covered and one with
+  // no dropped part in reach keeps none: each round asks only the points the last one
+  // restored a part for.
+  std::vector<Vec3> open_points = check_points, restored_for;
+  for (int round = 0; round < opt.max_repair_rounds && !open_points.empty(); ++round) {
     std::vector<std::vector<char>> restore(n);
     bool changed = false;
-    for (const Vec3& p : check_points) {
+    restored_for.clear();
+    for (const Vec3& p : open_points) {
       if (spent()) break;
       const Vec3d q = to3(p);
       double best_kept = opt.miss_distance * opt.miss_distance, best_any = restore_reach * restore_reach;
@@ -224,9 +230,11 @@ inline std::vector<Kept_spans> thin_lanes(const std::vector<std::vector<Vec3>>& 
       const std::size_t i = seg_lane[nearest];
       if (restore[i].empty()) restore[i].assign(lanes[i].size(), 0);
       restore[i][seg_index[nearest]] = restore[i][seg_index[nearest] + 1] = 1;
+      restored_for.push_back(p);
       changed = true;
     }
     if (!changed) break;
+    open_points.swap(restored_for);
     for (std::size_t i = 0; i < n; ++i) {
       if (restore[i].empty()) continue;
       Kept_spans both = kept[i];
