@@ -586,6 +586,28 @@ TEST(CoveragePath, DiskAnnulusTorusGenusTwo) {
   plan_and_check(remeshed(mesh_file("eight.off"), 0.015), 0.03, {0.99, false}, "genus 2");
 }
 
+// Partial lanes on curved surfaces (open leaves: the terrain; closed leaves round the
+// tubes of the genus-2 surface, thinned as the open lane round them): every guarantee
+// of plan_and_check holds, and the path is shorter than with whole leaves (measured:
+// terrain 2.02 -> 1.83 x the lower bound, genus 2 2.08 -> 1.83).
+TEST(CoveragePath, PartialLanesOnCurvedSurfaces) {
+  const Surface_mesh terrain = terrain_with_three_lakes(20000);
+  const Surface_mesh eight = remeshed(mesh_file("eight.off"), 0.015);
+  const Surface_mesh* same = nullptr;
+  struct Case { const Surface_mesh& m; double radius; Expectation e; const char* name; };
+  for (const Case& c : {Case{terrain, 1.5, {0.9, true}, "terrain"}, Case{eight, 0.03, {0.99, false}, "genus 2"}}) {
+    const auto full = plan_and_check(c.m, c.radius, c.e, c.name, Lane_direction::automatic, Lane_density::full, same);
+    const auto need = plan_and_check(c.m, c.radius, c.e, c.name, Lane_direction::automatic, Lane_density::need, same);
+    EXPECT_LT(need.length, 0.95 * full.length) << c.name;
+    Coverage_options o;
+    o.radius = c.radius;
+    const Coverage_plan P = plan_coverage_path(decompose_surface(c.m), o);
+    std::size_t partial = 0;
+    for (const Cell_plan& cp : P.cells) partial += cp.partial_lanes;
+    EXPECT_GT(partial, 0u) << c.name;
+  }
+}
+
 TEST(CoveragePath, PolyhedronGivesTheSamePath) {
   using Polyhedron = CGAL::Polyhedron_3<Kernel>;
   Surface_mesh s = mesh_polygon_domain(three_hole_donut());
@@ -891,6 +913,87 @@ TEST(PathPieces, StraightWalkPassesThroughVertices) {
   // a move that leaves the mesh is refused
   std::vector<internal::Vec3> way;
   EXPECT_FALSE(internal::walk_segment(A, face_of({1, 1, 0}), {1, 1, 0}, {9, 3, 0}, way));
+}
+
+// The short moves of curved surfaces, walked face by face and aimed at their end: on
+// a flat mesh the straight segment; on a cylinder close to its geodesic (the segment
+// of the unrolled cylinder), every point on an edge of the mesh and sharing a face
+// with the next; a move whose walk would be longer than 1.5 times its chord refused.
+TEST(PathPieces, SurfaceWalkFollowsTheSurface) {
+  using internal::Vec3;
+  { // flat: the same crossings as the straight walk
+    const Surface_mesh m = diagonal_grid(8);
+    const auto M = internal::index_mesh(m, get(CGAL::vertex_point, m));
+    const internal::Mesh_arrays& A = M.A();
+    const Vec3 p(0.3, 0.2, 0), q(7.1, 6.6, 0);
+    int fp = -1, fq = -1;
+    for (int f = 0; f < A.num_faces(); ++f) {
+      if (internal::point_in_face(A, f, p)) fp = f;
+      if (internal::point_in_face(A, f, q)) fq = f;
+    }
+    std::vector<Vec3> straight, walked;
+    ASSERT_TRUE(internal::walk_segment(A, fp, p, q, straight));
+    ASSERT_TRUE(internal::walk_on_surface(A, fp, p, q, fq, walked, [](const Vec3&, const Vec3&) { return true; }));
+    ASSERT_EQ(straight.size(), walked.size());
+    for (std::size_t i = 0; i < straight.size(); ++i) EXPECT_LT((straight[i] - walked[i]).norm(), 1e-9) << i;
+  }
+  // half a cylinder of radius 1 and height 2, 64 facets round, 32 rows
+  const int na = 64, nz = 32;
+  Surface_mesh m;
+  std::vector<Surface_mesh::Vertex_index> v;
+  for (int j = 0; j <= nz; ++j)
+    for (int i = 0; i <= na; ++i) {
+      const double a = CGAL_PI * i / na;
+      v.push_back(m.add_vertex(Point_3(std::cos(a), std::sin(a), 2.0 * j / nz)));
+    }
+  auto at = [&](int i, int j) { return v[std::size_t(j * (na + 1) + i)]; };
+  for (int j = 0; j < nz; ++j)
+    for (int i = 0; i < na; ++i) {
+      m.add_face(at(i, j), at(i, j + 1), at(i + 1, j + 1));
+      m.add_face(at(i, j), at(i + 1, j + 1), at(i + 1, j));
+    }
+  const auto M = internal::index_mesh(m, get(CGAL::vertex_point, m));
+  const internal::Mesh_arrays& A = M.A();
+  auto on_cylinder = [](double a, double z) { return Vec3(std::cos(a), std::sin(a), z); };
+  auto face_of = [&](const Vec3& x) {
+    int best = -1;
+    double d = 1e300;
+    for (int f = 0; f < A.num_faces(); ++f) {
+      const double e = std::abs((x - A.position[A.corner[f][0]]).dot(A.normal[f]));
+      if (internal::point_in_face(A, f, x) && e < d) { d = e; best = f; }
+    }
+    return best;
+  };
+  // the start and end on the mesh: facet points (radius cos(pi / 2 na) between vertices)
+  auto snap = [&](const Vec3& x) {
+    const int f = face_of(x);
+    return Vec3(x - (x - A.position[A.corner[f][0]]).dot(A.normal[f]) * A.normal[f]);
+  };
+  const Vec3 p = snap(on_cylinder(0.3, 0.4)), q = snap(on_cylinder(1.6, 1.5));
+  std::vector<Vec3> way;
+  const auto any = [](const Vec3&, const Vec3&) { return true; };
+  ASSERT_TRUE(internal::walk_on_surface(A, face_of(p), p, q, face_of(q), way, any));
+  std::vector<Vec3> all{p};
+  all.insert(all.end(), way.begin(), way.end());
+  all.push_back(q);
+  double length = 0;
+  for (std::size_t i = 0; i + 1 < all.size(); ++i) {
+    length += (all[i + 1] - all[i]).norm();
+    bool shared = false;
+    for (int f = 0; f < A.num_faces() && !shared; ++f)
+      shared = internal::surface_point_in_face(A, f, all[i]) && internal::surface_point_in_face(A, f, all[i + 1]);
+    EXPECT_TRUE(shared) << "piece " << i;
+  }
+  // the geodesic of the smooth cylinder, and of the facets (unrolled: chords round)
+  const double facet = 2 * std::sin(CGAL_PI / (2 * na)) * na / CGAL_PI;
+  const double geodesic = std::hypot(1.3 * facet, 1.1);
+  std::cout << "surface walk: " << length << " against the geodesic " << geodesic << ", chord " << (q - p).norm() << "\n";
+  EXPECT_GE(length, 0.995 * geodesic);
+  EXPECT_LE(length, 1.03 * geodesic);
+  // half way round (geodesic pi, chord 2): too far for a short move
+  way.clear();
+  const Vec3 r = snap(on_cylinder(0.02, 1.0)), s = snap(on_cylinder(CGAL_PI - 0.02, 1.0));
+  EXPECT_FALSE(internal::walk_on_surface(A, face_of(r), r, s, face_of(s), way, any));
 }
 
 TEST(PathPieces, SegmentGridListsEveryNearSegmentInSmallAndLargeBoxes) {
