@@ -201,12 +201,6 @@ inline void check_coverage_options(const Coverage_options& opt) {
   if (opt.robots < 1) throw invalid_argument("the number of robots must be at least 1");
 }
 
-inline std::array<double, 6> bounding_box(const Mesh_arrays& A) {
-  Vec3 lo = A.position[0], hi = A.position[0];
-  for (const Vec3& p : A.position) { lo = lo.cwiseMin(p); hi = hi.cwiseMax(p); }
-  return {lo.x(), lo.y(), lo.z(), hi.x(), hi.y(), hi.z()};
-}
-
 /// The clearance curves and the lane ends need edges of about delta / 2 near the
 /// boundary; a graded mesh (mesh_polygon_domain's tool_radius) may be coarser inside.
 inline void warn_if_coarse_near_boundary(const Mesh_arrays& P, const Boundary_distance& dist, double c, double delta,

@@ -192,6 +192,14 @@ inline bool point_in_face(const Mesh_arrays& A, int f, const Vec3& p) {
   return cross(B, P) * area >= -tol && cross(P, C) * area >= -tol && cross(C - B, P - B) * area >= -tol;
 }
 
+/// {xmin, ymin, zmin, xmax, ymax, zmax} of the vertices.
+inline std::array<double, 6> bounding_box(const Mesh_arrays& A) {
+  if (A.position.empty()) return {0, 0, 0, 0, 0, 0};
+  Vec3 lo = A.position[0], hi = A.position[0];
+  for (const Vec3& p : A.position) { lo = lo.cwiseMin(p); hi = hi.cwiseMax(p); }
+  return {lo.x(), lo.y(), lo.z(), hi.x(), hi.y(), hi.z()};
+}
+
 /// Corner index of vertex v in face f, or -1.
 inline int corner_of(const Mesh_arrays& A, int f, int v) {
   for (int k = 0; k < 3; ++k)

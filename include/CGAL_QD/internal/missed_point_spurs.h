@@ -115,9 +115,7 @@ inline Spur_report add_spurs_to_missed_points(const Mesh_arrays& P, const Bounda
   Spur_report R;
   // (before the path is split among robots: a spur stays with the point it leaves from)
   if (path.points.size() < 2 || dist.empty() || !(opt.delta > 0) || !path.robot_begin.empty()) return R;
-  std::array<double, 6> box = {1e300, 1e300, 1e300, -1e300, -1e300, -1e300};
-  for (const Vec3& p : P.position)
-    for (int k = 0; k < 3; ++k) { box[k] = std::min(box[k], p[k]); box[k + 3] = std::max(box[k + 3], p[k]); }
+  const std::array<double, 6> box = bounding_box(P);
   std::vector<Seg3d> segs;
   std::vector<std::size_t> seg_start; // the path point each segment starts at
   for (std::size_t i = 0; i + 1 < path.points.size(); ++i) {
@@ -144,11 +142,7 @@ inline Spur_report add_spurs_to_missed_points(const Mesh_arrays& P, const Bounda
   };
   const Face_grid faces(P);
   const double c_kept = opt.clearance * (1 - 5e-3);
-  auto piece_keeps_clearance = [&](const Vec3& x, const Vec3& y) {
-    for (double t : {0.25, 0.5, 0.75, 1.0})
-      if (dist(x + t * (y - x)) < c_kept) return false;
-    return true;
-  };
+  auto piece_keeps_clearance = [&](const Vec3& x, const Vec3& y) { return dist.keeps_along(x, y, c_kept); };
   std::vector<Vec3> crossings;
   // The distance from p to the path (capped), and a spur to p if it is missed; a
   // negative value for a point outside the band.

@@ -188,11 +188,7 @@ private:
     emit(b.point, tag);
   }
 
-  bool piece_keeps_clearance(const Vec3& x, const Vec3& y) const {
-    for (double t : {0.25, 0.5, 0.75, 1.0})
-      if (dist_(x + t * (y - x)) < c_ * (1 - 1e-4)) return false;
-    return true;
-  }
+  bool piece_keeps_clearance(const Vec3& x, const Vec3& y) const { return dist_.keeps_along(x, y, c_ * (1 - 1e-4)); }
 
   // The straight move p -> q (q in face q_face), walked through the mesh (its edge
   // crossings into `out`; on a curved surface aimed at q face by face), keeps the

@@ -51,6 +51,13 @@ public:
     if (d < reach_ && corner_bound(p, face) > d) return true;
     return (*this)(p) > d;
   }
+  /// Whether the short piece x -> y (within a face or two) keeps at least d, sampled
+  /// at its quarter points and its end (x is known to keep it).
+  bool keeps_along(const Vec3& x, const Vec3& y, double d) const {
+    for (double t : {0.25, 0.5, 0.75, 1.0})
+      if ((*this)(x + t * (y - x)) < d) return false;
+    return true;
+  }
   double operator()(const Vec3& p) const {
     double best = reach_ * reach_;
     const Vec3d q = {p.x(), p.y(), p.z()};
