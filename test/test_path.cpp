@@ -588,8 +588,8 @@ TEST(CoveragePath, DiskAnnulusTorusGenusTwo) {
 
 // Partial lanes on curved surfaces (open leaves: the terrain; closed leaves round the
 // tubes of the genus-2 surface, thinned as the open lane round them): every guarantee
-// of plan_and_check holds, and the path is shorter than with whole leaves (measured:
-// terrain 2.02 -> 1.83 x the lower bound, genus 2 2.08 -> 1.83).
+// of plan_and_check holds, and the path is shorter than with whole leaves (measured
+// on these meshes: terrain 1.84 -> 1.65 x the lower bound, genus 2 4.35 -> 2.57).
 TEST(CoveragePath, PartialLanesOnCurvedSurfaces) {
   const Surface_mesh terrain = terrain_with_three_lakes(20000);
   const Surface_mesh eight = remeshed(mesh_file("eight.off"), 0.015);

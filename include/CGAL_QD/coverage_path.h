@@ -114,13 +114,14 @@ struct Coverage_options {
   /// apart instead of two, and the strip may be split into sub-strips where the lanes
   /// it needs change; the second crossing is a transfer), or both tried.
   Strip_sweep strip_sweep = Strip_sweep::automatic;
-  /// Guaranteed mode, planar domains: an open lane ends where it comes within
+  /// Guaranteed mode: an open lane ends where it comes within
   /// c + delta (1 - margin) of the boundary, the inner edge of the perimeter pass's
   /// swath, instead of on the clearance curve; the band below is the pass's. An end
   /// is kept whole where the lane meets that level at a shallow angle (the cut would
   /// be longer than twice the band) or where a point beside its cut part would be
   /// left farther than delta (1 - margin) from every lane of its cell. Saves the
-  /// double sweep of the band at every lane end (session 9: 5-15 % of the length).
+  /// double sweep of the band at every lane end (session 9: 5-15 % of the length on
+  /// planar domains; session 14, curved surfaces: terrain 9 %, shark 5 %).
   bool short_lane_ends = true;
   /// Planar domains: obstacles that were meshed through (see `split_islands()`),
   /// each a simple polygon in the xy plane. The decomposition ignores them; the
@@ -252,9 +253,9 @@ inline Cell_lane_options cell_lane_options(const Coverage_options& opt, bool pla
   o.sub_strips = opt.lane_density == Lane_density::need && opt.step <= 0 && planar && opt.objective == Path_objective::length;
   o.reorder_runs = o.thin;
   o.sweep_strips_once = opt.strip_sweep == Strip_sweep::once;
-  // (the pass sweeps up to c + delta; straight turns between the shortened ends keep
-  // the clearance in the plane)
-  if (planar && opt.step <= 0 && opt.short_lane_ends) o.lane_end_clearance = c + o.spacing.side_target;
+  // (the pass sweeps up to c + delta; straight turns between the shortened ends, walked
+  // on the surface where it is curved, keep the clearance)
+  if (opt.step <= 0 && opt.short_lane_ends) o.lane_end_clearance = c + o.spacing.side_target;
   return o;
 }
 

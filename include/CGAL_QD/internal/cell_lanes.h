@@ -277,7 +277,7 @@ private:
     return parts;
   }
 
-  // ---- lane ends at the inner edge of the perimeter pass's swath (planar domains)
+  // ---- lane ends at the inner edge of the perimeter pass's swath
 
   struct Shortened_run {
     std::size_t lane, run; // where it is in Cell_lanes::lanes
