@@ -209,9 +209,9 @@ private:
     for (std::size_t k = 0; k < raw.size(); ++k) {
       const Lane& l = raw[k];
       traced += l.length();
-      const bool whole = is_whole(l, spans[k]);
+      const bool kept_whole = is_whole(l, spans[k]);
       std::vector<Lane> runs;
-      for (Lane& part : kept_parts(l, spans[k], whole)) {
+      for (Lane& part : kept_parts(l, spans[k])) {
         kept_length += part.length();
         // the interpolated cut point may sit a hair inside
         for (Lane& run : trim_to_clearance(part, dist_, opt_.spacing.clearance * (1 + 1e-4), &free_space_.free_face)) {
@@ -224,7 +224,7 @@ private:
           runs.push_back(std::move(run));
         }
       }
-      if (!whole) ++out.partial_lanes;
+      if (!kept_whole) ++out.partial_lanes;
       if (!runs.empty()) { out.lanes.push_back(std::move(runs)); out.pass.push_back(int(out.pass.size() % 2)); }
     }
     out.lane_length_kept = traced > 0 ? kept_length / traced : 1;
@@ -236,10 +236,14 @@ private:
 
   // A closed lane is thinned as the open lane that drives round it, its first point
   // repeated at the end; the spans index that.
-  static std::vector<Vec3> driven_points(const Lane& l) {
-    std::vector<Vec3> pts = l.points;
-    if (l.closed && !pts.empty()) pts.push_back(pts.front());
-    return pts;
+  static Lane opened(const Lane& l) {
+    Lane open = l;
+    if (l.closed && !l.points.empty()) {
+      open.points.push_back(l.points.front());
+      open.faces.push_back(l.faces.front());
+      open.closed = false;
+    }
+    return open;
   }
   static bool is_whole(const Lane& l, const Kept_spans& spans) {
     const std::size_t n = l.points.size() + (l.closed ? 1 : 0);
@@ -247,14 +251,9 @@ private:
   }
   // The lane, whole, or the open runs of its kept spans; on a closed lane the spans
   // through its first point are one run.
-  static std::vector<Lane> kept_parts(const Lane& l, Kept_spans spans, bool whole) {
-    if (whole) return {l};
-    Lane src = l;
-    if (l.closed && !l.points.empty()) {
-      src.points.push_back(l.points.front());
-      src.faces.push_back(l.faces.front());
-      src.closed = false;
-    }
+  static std::vector<Lane> kept_parts(const Lane& l, Kept_spans spans) {
+    if (is_whole(l, spans)) return {l};
+    const Lane src = opened(l);
     const std::size_t n = src.points.size();
     std::vector<Lane> parts;
     auto slice = [&](std::size_t a, std::size_t b, Lane& part) {
@@ -396,7 +395,7 @@ private:
       to.pass_below = (forward ? T.zero_at_start : T.zero_at_end) < 0 ? pass : nullptr;
       to.pass_above = (forward ? T.zero_at_end : T.zero_at_start) < 0 ? pass : nullptr;
       std::vector<std::vector<Vec3>> pts;
-      for (std::size_t k = first; k < last; ++k) pts.push_back(driven_points(raw[k]));
+      for (std::size_t k = first; k < last; ++k) pts.push_back(opened(raw[k]).points);
       const std::vector<Kept_spans> thinned = thin_lanes(pts, checks, to, &out_of_work);
       std::copy(thinned.begin(), thinned.end(), spans.begin() + first);
     }
