@@ -462,17 +462,17 @@ TEST(BoustrophedonCellOrder, FourHoleDomain) { check_cell_order("four_hole", fal
 // The tour solver alone: cells on a line, entered at either end, are visited in
 // line order and the tour meets the bound (each cell entered from its neighbour).
 TEST(BoustrophedonCellOrder, SolverOnALine) {
-  std::vector<internal::Bcd_tour_cell> cells;
+  std::vector<internal::Tour_stop> cells;
   for (int k : {3, 0, 4, 1, 2}) {
-    internal::Bcd_tour_cell c;
+    internal::Tour_stop c;
     const internal::Vec3d a{10.0 * k, 0, 0}, b{10.0 * k + 8, 0, 0};
     c.entry = {a, b, a, b};
     c.exit = {b, a, b, a};
     c.valid = {true, true, false, false};
     cells.push_back(c);
   }
-  internal::Bcd_tour_solver S(cells, internal::Vec3d{-1, 0, 0});
-  const internal::Bcd_tour t = S.solve();
+  internal::Open_tour_solver S(cells, internal::Vec3d{-1, 0, 0});
+  const internal::Open_tour t = S.solve();
   ASSERT_EQ(t.order.size(), 5u);
   EXPECT_EQ(t.order, (std::vector<std::size_t>{1, 3, 4, 0, 2}));
   EXPECT_NEAR(t.length, 1 + 4 * 2, 1e-12);

@@ -849,11 +849,12 @@ TEST(PathPieces, RunsNearestFirstPairThePartialLanes) {
   EXPECT_LT(internal::driving_length(nearest), internal::driving_length(lanes) - 15); // joins of 15 against 35
 }
 
-// 2-opt on an order of runs: lanes at y = 0..5 over [0, 10] driven 0, 1, 2, then 5,
-// 4, 3 entered from the far ends (a nearest-neighbour order that stranded lane 3).
-// Reversing the tail gives the boustrophedon, whose joins are the 5 unit steps; the
-// first run stays first and every run is kept once.
-TEST(PathPieces, RunOrderImprovementUndoesCrossingJoins) {
+// The run order is the open tour of open_tour.h (the boustrophedon planner's cell
+// order): lanes at y = 0..5 over [0, 10] listed 0, 1, 2, 5, 4, 3 with 1 and 4
+// backwards (an order with crossing joins, 8.4 long). From lane 0's start the tour is
+// the boustrophedon, whose joins are the 5 unit steps; every run is kept once, each
+// driven one way or the other with its faces.
+TEST(PathPieces, RunOrderIsAShortTourOverTheRuns) {
   auto run = [](double y, bool backwards) {
     internal::Lane l;
     for (int i = 0; i <= 10; ++i) {
@@ -870,7 +871,8 @@ TEST(PathPieces, RunOrderImprovementUndoesCrossingJoins) {
     return sum;
   };
   EXPECT_GT(joins(order), 8);
-  internal::improve_run_order(order);
+  order = internal::nearest_run_order(order);
+  ASSERT_EQ(order.size(), 6u);
   EXPECT_NEAR(joins(order), 5, 1e-9);
   for (std::size_t i = 0; i < order.size(); ++i) {
     EXPECT_DOUBLE_EQ(order[i].front().points.front().y(), double(i));

@@ -16,6 +16,7 @@
 #include <CGAL_QD/critical_graph.h>
 #include <CGAL_QD/internal/boundary_loops.h>
 #include <CGAL_QD/internal/level_set_tracer.h>
+#include <CGAL_QD/internal/union_find.h>
 #include <CGAL_QD/natural_coordinates.h>
 
 #include <boost/graph/adjacency_list.hpp>
@@ -190,7 +191,7 @@ inline Cell_decomposition decompose_into_cells(const internal::Mesh_arrays& A, c
   D.first_piece = first_piece;
 
   // Glue pieces across edges with overlapping parameter intervals.
-  Union_find uf(int(D.pieces.size()));
+  internal::Union_find<int> uf(int(D.pieces.size()));
   const double eps = 1e-12;
   for (int f = 0; f < nf; ++f)
     for (int j = 0; j < 3; ++j) {

@@ -24,6 +24,7 @@
 #include <CGAL_QD/harmonic_one_forms.h>
 #include <CGAL_QD/internal/boundary_loops.h>
 #include <CGAL_QD/internal/mesh_arrays.h>
+#include <CGAL_QD/internal/union_find.h>
 #include <CGAL_QD/zeros.h>
 
 #include <Eigen/Sparse>
@@ -97,13 +98,6 @@ inline void cut_paths(const Mesh_arrays& A, const std::vector<double>& edge_cost
     }
   }
 }
-
-struct Union_find {
-  std::vector<int> p;
-  explicit Union_find(int n) : p(n) { std::iota(p.begin(), p.end(), 0); }
-  int find(int x) { while (p[x] != x) { p[x] = p[p[x]]; x = p[x]; } return x; }
-  void unite(int a, int b) { a = find(a); b = find(b); if (a != b) p[a] = b; }
-};
 
 } // namespace internal
 
@@ -241,7 +235,7 @@ Natural_coordinates compute_natural_coordinates(const internal::Mesh_arrays& A, 
   }
 
   // Wedges: corners glued across non-cut interior edges.
-  Union_find uf(3 * nf);
+  Union_find<int> uf(3 * nf);
   for (int f = 0; f < nf; ++f)
     for (int j = 0; j < 3; ++j) {
       int g = A.neighbor[f][j];
@@ -295,7 +289,7 @@ Natural_coordinates compute_natural_coordinates(const internal::Mesh_arrays& A, 
   const int W = N.num_wedges;
   std::vector<char> pinned(W, 0);
   {
-    Union_find comp(W);
+    Union_find<int> comp(W);
     for (int f = 0; f < nf; ++f) { comp.unite(N.wedge[f][0], N.wedge[f][1]); comp.unite(N.wedge[f][0], N.wedge[f][2]); }
     std::vector<char> done(W, 0);
     for (int w = 0; w < W; ++w)

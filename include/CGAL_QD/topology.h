@@ -9,6 +9,7 @@
 /// that decides which holomorphic differentials exist on it (DESIGN.md §2).
 
 #include <CGAL_QD/exceptions.h>
+#include <CGAL_QD/internal/union_find.h>
 
 #include <CGAL/boost/graph/helpers.h>
 #include <CGAL/boost/graph/iterator.h>
@@ -188,18 +189,10 @@ Topology<TriangleMesh> compute_topology(const TriangleMesh& tm,
   auto fid = get(CGAL::dynamic_face_property_t<std::size_t>(), tm);
   std::size_t n = 0;
   for (face_descriptor f : faces(tm)) put(fid, f, n++);
-  std::vector<std::size_t> parent(n);
-  std::iota(parent.begin(), parent.end(), std::size_t(0));
-  auto find = [&](std::size_t x) {
-    while (parent[x] != x) { parent[x] = parent[parent[x]]; x = parent[x]; }
-    return x;
-  };
-  for (halfedge_descriptor h : halfedges(tm)) {
-    if (is_border_edge(h, tm)) continue;
-    std::size_t a = find(get(fid, face(h, tm))), b = find(get(fid, face(opposite(h, tm), tm)));
-    if (a != b) parent[a] = b;
-  }
-  for (std::size_t i = 0; i < n; ++i) if (find(i) == i) ++T.components;
+  internal::Union_find sets(n);
+  for (halfedge_descriptor h : halfedges(tm))
+    if (!is_border_edge(h, tm)) sets.unite(get(fid, face(h, tm)), get(fid, face(opposite(h, tm), tm)));
+  T.components = sets.count();
 
   // Pinched vertices: the halfedges around a vertex do not form a single fan.
   {

@@ -10,12 +10,15 @@
 // cell the next lane's nearer end may be a cell's length away, and the path drives
 // back over covered ground to get there (the long diagonal turns of a fanning field).
 // Driving instead from each run's end to the nearest end of a run not yet driven pairs
-// the partial runs with their neighbours, which end where they do. Nearest-neighbour
-// orders can strand a run and fetch it late, so plan_coverage_path assembles the path
-// both ways and keeps the shorter. `driving_length` (straight joins) is the cheaper
-// estimate the sub-strips are judged by.
+// the partial runs with their neighbours, which end where they do; the tour of
+// open_tour.h (the boustrophedon planner's cell order) then shortens that order. The
+// joins are straight lines, which the turns round the boundary may not be, so
+// plan_coverage_path assembles the path both ways and keeps the shorter.
+// `driving_length` (straight joins) is the cheaper estimate the sub-strips are
+// judged by.
 
 #include <CGAL_QD/internal/lanes.h>
+#include <CGAL_QD/internal/open_tour.h>
 
 #include <algorithm>
 #include <cstddef>
@@ -45,40 +48,12 @@ inline double driving_length(const std::vector<std::vector<Lane>>& lanes) {
   return length;
 }
 
-/// Shortens an order of runs (one per entry, each oriented as it is driven) by 2-opt
-/// moves on the straight joins: reversing the runs i+1..j (and each run in it) replaces
-/// the joins (i, i+1) and (j, j+1) by (i, j) and (i+1, j+1). A nearest-neighbour order
-/// strands runs and fetches them late, by joins across the cell (nl_field_188: three
-/// joins of 20-62 m, 5 % of the path); each such pair of crossing joins is undone
-/// here. The first run stays first (the cell is entered there). At most `max_rounds`
-/// rounds of O(runs^2) each.
-inline void improve_run_order(std::vector<std::vector<Lane>>& order, int max_rounds = 40) {
-  const std::size_t n = order.size();
-  if (n < 3) return;
-  auto head = [&](std::size_t i) { return order[i].front().points.front(); };
-  auto tail = [&](std::size_t i) { return order[i].front().points.back(); };
-  for (int round = 0; round < max_rounds; ++round) {
-    bool improved = false;
-    for (std::size_t i = 0; i + 1 < n; ++i)
-      for (std::size_t j = i + 1; j < n; ++j) {
-        const double before = (head(i + 1) - tail(i)).norm() + (j + 1 < n ? (head(j + 1) - tail(j)).norm() : 0.0);
-        const double after = (tail(j) - tail(i)).norm() + (j + 1 < n ? (head(j + 1) - head(i + 1)).norm() : 0.0);
-        if (after >= before - 1e-9 * (1 + before)) continue;
-        std::reverse(order.begin() + std::ptrdiff_t(i + 1), order.begin() + std::ptrdiff_t(j + 1));
-        for (std::size_t k = i + 1; k <= j; ++k) {
-          Lane& run = order[k].front();
-          std::reverse(run.points.begin(), run.points.end());
-          std::reverse(run.faces.begin(), run.faces.end());
-        }
-        improved = true;
-      }
-    if (!improved) return;
-  }
-}
-
-/// The runs of `lanes` (open), one per entry, in nearest-neighbour order from the
-/// first lane's start, each oriented from the end it is entered at, then shortened by
-/// `improve_run_order`. O(runs^2) per round.
+/// The runs of `lanes` (open), one per entry, each oriented as it is driven: a short
+/// open tour from the first lane's start over the runs, each driven either way
+/// (open_tour.h: nearest first, then 2-opt and Or-opt on the straight joins). A
+/// nearest-neighbour order alone strands runs and fetches them late, by joins across
+/// the cell (nl_field_188: three joins of 20-62 m, 5 % of the path); the 2-opt undoes
+/// each such pair of crossing joins.
 inline std::vector<std::vector<Lane>> nearest_run_order(const std::vector<std::vector<Lane>>& lanes) {
   std::vector<const Lane*> runs;
   for (const auto& l : lanes)
@@ -86,31 +61,23 @@ inline std::vector<std::vector<Lane>> nearest_run_order(const std::vector<std::v
       if (r.points.size() >= 2) runs.push_back(&r);
   std::vector<std::vector<Lane>> out;
   if (runs.empty()) return out;
-  std::vector<char> driven(runs.size(), 0);
-  auto take = [&](std::size_t i, bool reverse) {
-    driven[i] = 1;
-    Lane run = *runs[i];
-    if (reverse) {
+  auto at = [](const Vec3& p) { return Vec3d{p.x(), p.y(), p.z()}; };
+  std::vector<Tour_stop> stops(runs.size());
+  for (std::size_t i = 0; i < runs.size(); ++i) {  // variant 0 forwards, 1 backwards
+    const Vec3d a = at(runs[i]->points.front()), b = at(runs[i]->points.back());
+    stops[i].entry = {a, b, a, b};
+    stops[i].exit = {b, a, b, a};
+    stops[i].valid = {true, true, false, false};
+  }
+  const Open_tour t = Open_tour_solver(stops, at(runs.front()->points.front())).solve();
+  for (std::size_t k = 0; k < t.order.size(); ++k) {
+    Lane run = *runs[t.order[k]];
+    if (t.variant[k] == 1) {
       std::reverse(run.points.begin(), run.points.end());
       std::reverse(run.faces.begin(), run.faces.end());
     }
     out.push_back({std::move(run)});
-  };
-  take(0, false);
-  for (std::size_t step = 1; step < runs.size(); ++step) {
-    const Vec3 here = out.back().front().points.back();
-    std::size_t best = 0;
-    bool best_reverse = false;
-    double best_d2 = 1e300;
-    for (std::size_t i = 0; i < runs.size(); ++i) {
-      if (driven[i]) continue;
-      const double da = (runs[i]->points.front() - here).squaredNorm(), db = (runs[i]->points.back() - here).squaredNorm();
-      if (da < best_d2) { best_d2 = da; best = i; best_reverse = false; }
-      if (db < best_d2) { best_d2 = db; best = i; best_reverse = true; }
-    }
-    take(best, best_reverse);
   }
-  improve_run_order(out);
   return out;
 }
 

@@ -1,18 +1,22 @@
 // Copyright (c) 2026 CGAL_QD contributors.
 // SPDX-License-Identifier: LGPL-3.0-or-later
-#ifndef CGAL_QD_INTERNAL_BOUSTROPHEDON_CELL_ORDER_H
-#define CGAL_QD_INTERNAL_BOUSTROPHEDON_CELL_ORDER_H
+#ifndef CGAL_QD_INTERNAL_OPEN_TOUR_H
+#define CGAL_QD_INTERNAL_OPEN_TOUR_H
 
-// The order in which the boustrophedon planner sweeps the cells of one part of the
-// free space: a short open tour over the cells, each swept in one of its variants
-// (the corner it is entered at; the exit follows from the lane count parity).
+// A short open tour over stops, each of which can be driven in one of up to four
+// ways (its variants: where it is entered and where that leaves the robot). Both
+// planners order their work with it: the boustrophedon planner the cells of a part
+// of the free space and its headland loops (a cell is entered at one of its four
+// corners, the exit follows from the lane count's parity; boustrophedon_planner.h),
+// the QD planner the runs of a cell swept once (a run is driven either way;
+// run_order.h).
 //
 // A generalised travelling-salesman problem, solved as field planners do: greedy
 // nearest entry, then 2-opt and Or-opt moves on the sequence, and after every
-// accepted move a dynamic programme that re-chooses the variant of every cell for
-// the order found. Distances are straight-line: the routed transfers are at least
-// that long, so the lower bound below holds for them too, and on fields (few, small
-// obstacles) they are close.
+// accepted move a dynamic programme that re-chooses the variant of every stop for
+// the order found. Distances are straight-line: the routed moves are at least that
+// long, so the lower bound below holds for them too, and where the obstacles are few
+// and small they are close.
 
 #include <CGAL_QD/internal/segment_proximity.h>
 
@@ -27,39 +31,39 @@
 namespace CGAL_QD {
 namespace internal {
 
-/// One cell to sweep: up to four ways through it (entry, exit). A variant that does
-/// not exist has `valid` false.
-struct Bcd_tour_cell {
+/// One stop: up to four ways through it (entry, exit). A variant that does not exist
+/// has `valid` false.
+struct Tour_stop {
   std::array<Vec3d, 4> entry{}, exit{};
   std::array<bool, 4> valid{};
 };
 
-/// A tour: positions into the cell list, the variant of each, its straight-line length.
-struct Bcd_tour {
+/// A tour: positions into the stop list, the variant of each, its straight-line length.
+struct Open_tour {
   std::vector<std::size_t> order;
   std::vector<int> variant;
   double length = 0;
 };
 
-class Bcd_tour_solver {
+class Open_tour_solver {
 public:
   /// `start`: where the robot is (none: the tour may begin anywhere).
-  Bcd_tour_solver(const std::vector<Bcd_tour_cell>& cells, std::optional<Vec3d> start)
-    : cells_(cells), start_(start) {
-    // the variant that drives a cell backwards: entry and exit swapped (a
+  Open_tour_solver(const std::vector<Tour_stop>& stops, std::optional<Vec3d> start)
+    : stops_(stops), start_(start) {
+    // the variant that drives a stop backwards: entry and exit swapped (a
     // boustrophedon sweep reversed is the sweep from the other side)
-    rev_.assign(cells_.size(), {-1, -1, -1, -1});
-    for (std::size_t c = 0; c < cells_.size(); ++c)
+    rev_.assign(stops_.size(), {-1, -1, -1, -1});
+    for (std::size_t c = 0; c < stops_.size(); ++c)
       for (int v = 0; v < 4; ++v)
-        for (int w = 0; w < 4 && cells_[c].valid[v]; ++w)
-          if (cells_[c].valid[w] && cells_[c].entry[w] == cells_[c].exit[v] && cells_[c].exit[w] == cells_[c].entry[v])
+        for (int w = 0; w < 4 && stops_[c].valid[v]; ++w)
+          if (stops_[c].valid[w] && stops_[c].entry[w] == stops_[c].exit[v] && stops_[c].exit[w] == stops_[c].entry[v])
             rev_[c][std::size_t(v)] = w;
   }
 
   /// Greedy, then 2-opt and Or-opt until no move shortens the tour (at most
   /// `max_rounds` rounds of each), the variants re-chosen after every round.
-  Bcd_tour solve(std::size_t max_rounds = 50) {
-    Bcd_tour t = greedy();
+  Open_tour solve(std::size_t max_rounds = 50) {
+    Open_tour t = greedy();
     if (t.order.size() < 2) return t;
     choose_variants(t);
     for (std::size_t round = 0; round < max_rounds; ++round) {
@@ -72,28 +76,28 @@ public:
   }
 
   /// Straight-line length of the tour (the move from `start` included).
-  double length(const Bcd_tour& t) const {
+  double length(const Open_tour& t) const {
     double L = 0;
     for (std::size_t i = 0; i < t.order.size(); ++i) L += in_cost(t, i);
     return L;
   }
 
-  /// A lower bound on any tour's transfers: every cell is entered once, from the
-  /// start or from another cell's exit, by a move at least the shortest of those.
-  /// Without a start, the first cell is entered from nowhere: its term is dropped
-  /// (the largest, to stay a bound whichever cell is first).
+  /// A lower bound on any tour's transfers: every stop is entered once, from the
+  /// start or from another stop's exit, by a move at least the shortest of those.
+  /// Without a start, the first stop is entered from nowhere: its term is dropped
+  /// (the largest, to stay a bound whichever stop is first).
   double lower_bound() const {
     double lb = 0, largest = 0;
-    for (std::size_t j = 0; j < cells_.size(); ++j) {
+    for (std::size_t j = 0; j < stops_.size(); ++j) {
       double best = std::numeric_limits<double>::infinity();
       for (int w = 0; w < 4; ++w) {
-        if (!cells_[j].valid[w]) continue;
-        if (start_) best = std::min(best, d(*start_, cells_[j].entry[w]));
-        for (std::size_t i = 0; i < cells_.size(); ++i)
+        if (!stops_[j].valid[w]) continue;
+        if (start_) best = std::min(best, d(*start_, stops_[j].entry[w]));
+        for (std::size_t i = 0; i < stops_.size(); ++i)
           for (int u = 0; u < 4 && i != j; ++u)
-            if (cells_[i].valid[u]) best = std::min(best, d(cells_[i].exit[u], cells_[j].entry[w]));
+            if (stops_[i].valid[u]) best = std::min(best, d(stops_[i].exit[u], stops_[j].entry[w]));
       }
-      if (!std::isfinite(best)) continue;  // a lone cell without a start
+      if (!std::isfinite(best)) continue;  // a lone stop without a start
       lb += best;
       largest = std::max(largest, best);
     }
@@ -102,33 +106,33 @@ public:
 
 private:
   static double d(const Vec3d& a, const Vec3d& b) { return norm3(sub3(a, b)); }
-  const Vec3d& entry(const Bcd_tour& t, std::size_t i) const { return cells_[t.order[i]].entry[t.variant[i]]; }
-  const Vec3d& exit(const Bcd_tour& t, std::size_t i) const { return cells_[t.order[i]].exit[t.variant[i]]; }
+  const Vec3d& entry(const Open_tour& t, std::size_t i) const { return stops_[t.order[i]].entry[t.variant[i]]; }
+  const Vec3d& exit(const Open_tour& t, std::size_t i) const { return stops_[t.order[i]].exit[t.variant[i]]; }
   /// The move into position i of the tour.
-  double in_cost(const Bcd_tour& t, std::size_t i) const {
+  double in_cost(const Open_tour& t, std::size_t i) const {
     if (i > 0) return d(exit(t, i - 1), entry(t, i));
     return start_ ? d(*start_, entry(t, 0)) : 0.0;
   }
 
-  Bcd_tour greedy() const {
-    Bcd_tour t;
-    std::vector<char> used(cells_.size(), 0);
+  Open_tour greedy() const {
+    Open_tour t;
+    std::vector<char> used(stops_.size(), 0);
     std::optional<Vec3d> cur = start_;
-    for (std::size_t it = 0; it < cells_.size(); ++it) {  // one cell placed per round
+    for (std::size_t it = 0; it < stops_.size(); ++it) {  // one stop placed per round
       double best = std::numeric_limits<double>::infinity();
-      std::size_t bc = cells_.size();
+      std::size_t bc = stops_.size();
       int bv = 0;
-      for (std::size_t c = 0; c < cells_.size(); ++c)
+      for (std::size_t c = 0; c < stops_.size(); ++c)
         for (int v = 0; v < 4 && !used[c]; ++v) {
-          if (!cells_[c].valid[v]) continue;
-          const double x = cur ? d(*cur, cells_[c].entry[v]) : 0.0;
+          if (!stops_[c].valid[v]) continue;
+          const double x = cur ? d(*cur, stops_[c].entry[v]) : 0.0;
           if (x < best) { best = x; bc = c; bv = v; }
         }
-      if (bc == cells_.size()) break;  // cells without a variant are not swept
+      if (bc == stops_.size()) break;  // stops without a variant are left out
       used[bc] = 1;
       t.order.push_back(bc);
       t.variant.push_back(bv);
-      cur = cells_[bc].exit[bv];
+      cur = stops_[bc].exit[bv];
     }
     t.length = length(t);
     return t;
@@ -136,17 +140,17 @@ private:
 
   /// For the order of t, the variants that make it shortest (a shortest path
   /// through the layers of four variants).
-  void choose_variants(Bcd_tour& t) const {
+  void choose_variants(Open_tour& t) const {
     const std::size_t n = t.order.size();
     const double inf = std::numeric_limits<double>::infinity();
     std::vector<std::array<double, 4>> f(n, {inf, inf, inf, inf});
     std::vector<std::array<int, 4>> from(n, {0, 0, 0, 0});
     for (std::size_t i = 0; i < n; ++i) {
-      const Bcd_tour_cell& c = cells_[t.order[i]];
+      const Tour_stop& c = stops_[t.order[i]];
       for (int v = 0; v < 4; ++v) {
         if (!c.valid[v]) continue;
         if (i == 0) { f[0][v] = start_ ? d(*start_, c.entry[v]) : 0.0; continue; }
-        const Bcd_tour_cell& p = cells_[t.order[i - 1]];
+        const Tour_stop& p = stops_[t.order[i - 1]];
         for (int u = 0; u < 4; ++u) {
           if (!p.valid[u]) continue;
           const double x = f[i - 1][u] + d(p.exit[u], c.entry[v]);
@@ -162,17 +166,16 @@ private:
     t.length = length(t);
   }
 
-  /// Reverses t[i..j] when that shortens the tour (each cell then driven
+  /// Reverses t[i..j] when that shortens the tour (each stop then driven
   /// backwards, so the moves inside the segment keep their lengths). First
   /// improvement; true if some move was made.
-  bool two_opt(Bcd_tour& t) const {
+  bool two_opt(Open_tour& t) const {
     const std::size_t n = t.order.size();
     bool moved = false;
+    auto reversible = [&](std::size_t k) { return rev_[t.order[k]][std::size_t(t.variant[k])] >= 0; };
     for (std::size_t i = 0; i < n; ++i)
-      for (std::size_t j = i + 1; j < n; ++j) {
-        bool ok = true;
-        for (std::size_t k = i; k <= j && ok; ++k) ok = rev_[t.order[k]][std::size_t(t.variant[k])] >= 0;
-        if (!ok) continue;
+      // t[i..j] can be reversed if every stop in it can; a reversed stop can be again
+      for (std::size_t j = i + 1; j < n && reversible(i) && reversible(j); ++j) {
         const double before = in_cost(t, i) + (j + 1 < n ? in_cost(t, j + 1) : 0.0);
         const Vec3d& new_in = exit(t, j);   // the reversed segment starts where t[j] ended
         const Vec3d& new_out = entry(t, i); // and ends where t[i] began
@@ -189,9 +192,9 @@ private:
     return moved;
   }
 
-  /// Moves a run of 1 to 3 cells elsewhere in the tour (forwards or backwards)
+  /// Moves a run of 1 to 3 stops elsewhere in the tour (forwards or backwards)
   /// when that shortens it. First improvement; true if some move was made.
-  bool or_opt(Bcd_tour& t) const {
+  bool or_opt(Open_tour& t) const {
     bool moved = false;
     for (std::size_t L = 1; L <= 3; ++L)
       for (std::size_t s = 0; s + L <= t.order.size(); ++s)
@@ -202,7 +205,7 @@ private:
 
   /// Tries every place for the run t[s..s+L-1], kept or reversed; makes the best
   /// move if it shortens the tour.
-  bool or_move(Bcd_tour& t, std::size_t s, std::size_t L) const {
+  bool or_move(Open_tour& t, std::size_t s, std::size_t L) const {
     const std::size_t n = t.order.size(), e = s + L;  // run is [s, e)
     if (n <= L) return false;
     bool can_rev = true;
@@ -250,7 +253,7 @@ private:
     return true;
   }
 
-  const std::vector<Bcd_tour_cell>& cells_;
+  const std::vector<Tour_stop>& stops_;
   std::optional<Vec3d> start_;
   std::vector<std::array<int, 4>> rev_;
 };
@@ -258,4 +261,4 @@ private:
 } // namespace internal
 } // namespace CGAL_QD
 
-#endif // CGAL_QD_INTERNAL_BOUSTROPHEDON_CELL_ORDER_H
+#endif // CGAL_QD_INTERNAL_OPEN_TOUR_H
