@@ -199,6 +199,10 @@ int main(int argc, char** argv) {
                                              "fewest turns (turns); qd: the lane direction (--lanes auto), "
                                              "boustrophedon: the sweep direction (--sweep-angle auto)")
       ->check(CLI::IsMember({"length", "turns"}));
+  std::string turn_cost_text = "auto";
+  plan->add_option("--turn-cost", turn_cost_text, "qd, objective length: what a turn costs as a length (input units, "
+                                                  "metres for lon/lat): the layout with the least length + cost x "
+                                                  "turns is kept; auto: a tenth of the radius (a tie-break); 0: the length alone");
   plan->add_option("--method", method, "qd (quadratic differential), boustrophedon (baseline, polygons only) or "
                                        "auto (polygons: plan with both, keep the better path by --objective)")
       ->check(CLI::IsMember({"qd", "boustrophedon", "auto"}));
@@ -220,6 +224,10 @@ int main(int argc, char** argv) {
       copt.radius = parse_number(radius_text, "--radius");
       copt.clearance = parse_number(clearance_text, "--clearance");
       copt.step = parse_number(step_text, "--step");
+      if (turn_cost_text != "auto") {
+        copt.turn_cost = parse_number(turn_cost_text, "--turn-cost");
+        if (!(copt.turn_cost >= 0)) throw CGAL_QD::invalid_argument("--turn-cost must be a number >= 0 or auto");
+      }
       copt.lane_direction = lanes == "horizontal" ? CGAL_QD::Lane_direction::horizontal
                             : lanes == "vertical" ? CGAL_QD::Lane_direction::vertical
                                                   : CGAL_QD::Lane_direction::automatic;

@@ -146,6 +146,7 @@ int run_plan_qd(const std::string& input, const Input_options& in_opt, const CGA
   j["lane_direction"] = plan.lane_direction;
   j["strip_sweep"] = plan.strip_sweep;
   j["objective"] = opt.objective == CGAL_QD::Path_objective::turns ? "turns" : "length";
+  if (opt.objective == CGAL_QD::Path_objective::length) j["turn_cost"] = CGAL_QD::turn_cost(opt);
   j["lane_density"] = opt.lane_density == CGAL_QD::Lane_density::need      ? "need"
                       : opt.lane_density == CGAL_QD::Lane_density::partial ? "partial"
                                                                            : "full";

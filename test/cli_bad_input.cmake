@@ -48,6 +48,8 @@ list(APPEND cases
   "plan|${sq}|radius: 'abc' is not a number|5|--radius|abc|${outs}"
   "plan|${sq}|clearance: '1x' is not a number|5|--radius|0.5|--clearance|1x|${outs}"
   "plan|${sq}|step|5|--radius|0.5|--step|-1|${outs}"
+  "plan|${sq}|--turn-cost must be a number >= 0|5|--radius|0.5|--turn-cost|-1|${outs}"
+  "plan|${sq}|turn-cost: 'x' is not a number|5|--radius|0.5|--turn-cost|x|${outs}"
   "plan|${sq}|too large for this domain|5|--radius|6|${small}|${outs}"
   "plan|${sq}|larger than the domain|5|--radius|20|--clearance|0|${small}|${outs}"
   "plan|${sq}|does not exist|5|--radius|0.5|${small}|-o|${nodir}/p.csv|--svg|${OUT}/p.svg"

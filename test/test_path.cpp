@@ -511,6 +511,30 @@ TEST(CoveragePath, SubStripsShortenAFanningField) {
   EXPECT_EQ(plan_coverage_path(decompose_surface(filled), o).cells[0].sub_strips, 1u);
 }
 
+// The turn cost (Coverage_options::turn_cost) decides between the layouts the plan
+// tries (lane directions, strip sweeps, sub-strips, run orders). On nl_field_188 the
+// length alone keeps a layout with many more turns than a cost of the radius per turn
+// does (measured with the CLI: 428 against 254 turns, 1.45 against 1.53 times the
+// lower bound); the default, a tenth of the radius, is a tie-break.
+TEST(CoveragePath, TurnCostDecidesBetweenLayouts) {
+  const Field F = field_with_islands("nl_field_188_obstacles.wkt");
+  const auto S = decompose_surface(F.filled);
+  Coverage_options o;
+  o.radius = 1.5;
+  o.islands = F.split.islands;
+  o.turn_cost = 0;
+  const Coverage_plan by_length = plan_coverage_path(S, o);
+  o.turn_cost = 1.5;
+  const Coverage_plan by_cost = plan_coverage_path(S, o);
+  const std::size_t turns_by_length = internal::path_turns(by_length.path), turns_by_cost = internal::path_turns(by_cost.path);
+  std::cout << "turn cost 0: " << by_length.path.length() << " long, " << turns_by_length << " turns; turn cost 1.5: "
+            << by_cost.path.length() << " long, " << turns_by_cost << " turns\n";
+  EXPECT_LT(double(turns_by_cost), 0.8 * double(turns_by_length));
+  EXPECT_LT(by_length.path.length(), by_cost.path.length());
+  o.turn_cost = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_THROW(plan_coverage_path(S, o), Error);
+}
+
 // The first and last lanes leave the band along the boundary to the perimeter pass:
 // on a long field whose sides cross the leaves at a slant, the last lane once ran all
 // along the side inside that band.
@@ -879,6 +903,57 @@ TEST(PathPieces, RunOrderIsAShortTourOverTheRuns) {
     // the faces follow their points
     EXPECT_EQ(order[i].front().faces.front(), int(order[i].front().points.front().x()));
   }
+}
+
+// Re xi along the leaves of the donut's strips (Lane_builder::abscissa), the
+// coordinate by which the sub-strips compare the lanes of a strip. A leaf that crosses
+// a cut of the natural coordinates (xi -> +-xi + c: the donut's cuts run from its
+// zeros to the holes) gets one too, continued across the cut: monotone along the
+// leaf, and as long as the leaf is in xi (|grad Re xi| = |grad Im xi|, the
+// coordinates are conformal). Before, such leaves had none, and a strip holding one
+// was never split into sub-strips.
+TEST(PathPieces, LeavesAcrossCutsHaveAnAbscissa) {
+  Surface_mesh m = mesh_polygon_domain(three_hole_donut());
+  const auto S = decompose_surface(m);
+  const auto& A = S.arrays();
+  const auto& N = S.coordinates;
+  internal::Lane_builder B(S);
+  auto crosses_cut = [&](const internal::Lane& l) {
+    for (std::size_t i = 0; i + 1 < l.faces.size(); ++i)
+      for (int a = 0; a < 3; ++a)
+        for (int b = 0; b < 3; ++b)
+          if (l.faces[i] != l.faces[i + 1] && A.corner[l.faces[i]][a] == A.corner[l.faces[i + 1]][b] &&
+              N.wedge[l.faces[i]][a] != N.wedge[l.faces[i + 1]][b])
+            return true;
+    return false;
+  };
+  std::size_t leaves = 0, across_cuts = 0;
+  for (const Cell& c : S.cells.cells) {
+    if (c.kind != Cell_kind::strip) continue;
+    const std::size_t stride = std::max<std::size_t>(1, c.pieces.size() / 40);
+    for (std::size_t i = 0; i < c.pieces.size(); i += stride) {
+      const Face_piece& piece = S.cells.pieces[c.pieces[i]];
+      const internal::Lane leaf = B.leaf_through({piece.face, piece.centroid()});
+      if (leaf.points.size() < 2 || leaf.closed) continue;
+      ++leaves;
+      const bool cut = crosses_cut(leaf);
+      across_cuts += cut;
+      const std::vector<double> r = B.abscissa(leaf, piece.centroid());
+      ASSERT_EQ(r.size(), leaf.points.size()) << "a leaf " << (cut ? "across a cut " : "") << "without an abscissa";
+      double up = 0, down = 0, in_xi = 0;
+      for (std::size_t k = 0; k + 1 < r.size(); ++k) {
+        (r[k + 1] > r[k] ? up : down) += std::abs(r[k + 1] - r[k]);
+        in_xi += B.level_gradient(leaf.faces[k]).norm() * (leaf.points[k + 1] - leaf.points[k]).norm();
+      }
+      EXPECT_LT(std::min(up, down), 1e-3 * (up + down));
+      EXPECT_NEAR(up + down, in_xi, 0.05 * in_xi);
+      EXPECT_LE(*std::min_element(r.begin(), r.end()), 1e-9);  // 0 at the origin
+      EXPECT_GE(*std::max_element(r.begin(), r.end()), -1e-9);
+    }
+  }
+  EXPECT_GT(leaves, 100u);
+  EXPECT_GT(across_cuts, 5u);  // what the test is about
+  std::cout << leaves << " leaves, " << across_cuts << " across a cut\n";
 }
 
 TEST(PathPieces, StraightWalkPassesThroughVertices) {

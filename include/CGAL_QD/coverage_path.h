@@ -109,6 +109,15 @@ struct Coverage_options {
   Lane_direction lane_direction = Lane_direction::automatic; ///< strips only; rings and cylinders keep closed leaves
   Lane_density lane_density = Lane_density::need; ///< guaranteed mode, any surface, closed leaves too (sub-strips: planar domains); step mode keeps whole leaves
   Path_objective objective = Path_objective::length; ///< which plan `Lane_direction::automatic` keeps; `turns` also keeps strips whole (no sub-strips)
+  /// `Path_objective::length`: what a turn costs, as a length. Of the layouts tried
+  /// (lane directions, strip sweeps, sub-strips, run orders) the one with the least
+  /// length + turn_cost × turns is kept. The default, a tenth of the radius, is a
+  /// tie-break: it refuses a layout that saves less than that per turn it adds
+  /// (sub-strips on the terrain of examples/data: 0.06 % shorter with 39 % more
+  /// turns) and leaves real savings alone. Larger values trade length for turns
+  /// (the radius: nl_field_188 1.45 -> 1.53 times the lower bound, 428 -> 254 turns).
+  /// Negative: a tenth of the radius; 0: the length alone.
+  double turn_cost = -1;
   /// Strips on the tour: interlaced (two crossings, every other lane each), swept
   /// once (every lane on the first crossing: a turn joins neighbouring lanes, one gap
   /// apart instead of two, and the strip may be split into sub-strips where the lanes
@@ -181,6 +190,9 @@ struct Coverage_plan {
   std::vector<std::pair<std::string, double>> timings;
 };
 
+/// \brief The length a turn costs in `opt` (`Coverage_options::turn_cost`, its default resolved).
+inline double turn_cost(const Coverage_options& opt) { return opt.turn_cost < 0 ? 0.1 * opt.radius : opt.turn_cost; }
+
 namespace internal {
 
 /// Heading changes of more than 45 degrees along the whole path (all robots).
@@ -195,11 +207,18 @@ inline std::size_t path_turns(const Coverage_path& path) {
   return turns;
 }
 
+/// What `Path_objective::length` minimises over the layouts tried (`Coverage_options::turn_cost`).
+inline double path_cost(const Coverage_path& path, const Coverage_options& opt) {
+  const double per_turn = turn_cost(opt);
+  return path.length() + (per_turn > 0 ? per_turn * double(path_turns(path)) : 0.0);
+}
+
 inline void check_coverage_options(const Coverage_options& opt) {
   if (!(opt.radius > 0) || !std::isfinite(opt.radius))
     throw invalid_argument("the tool radius must be a positive number (got " + std::to_string(opt.radius) + ")");
   if (opt.step < 0 || !std::isfinite(opt.step)) throw invalid_argument("the lane step must be >= 0");
   if (opt.robots < 1) throw invalid_argument("the number of robots must be at least 1");
+  if (!std::isfinite(opt.turn_cost)) throw invalid_argument("the turn cost must be a finite number");
 }
 
 /// The clearance curves and the lane ends need edges of about delta / 2 near the
@@ -250,7 +269,7 @@ inline Cell_lane_options cell_lane_options(const Coverage_options& opt, bool pla
   o.miss.grid_cell = 2 * o.spacing.target;
   o.thin = opt.lane_density != Lane_density::full && opt.step <= 0;
   // (sub-strips shorten the lanes and add turns)
-  o.sub_strips = opt.lane_density == Lane_density::need && opt.step <= 0 && planar && opt.objective == Path_objective::length;
+  o.sub_strips = opt.lane_density == Lane_density::need && opt.step <= 0 && opt.objective == Path_objective::length;
   o.reorder_runs = o.thin;
   o.sweep_strips_once = opt.strip_sweep == Strip_sweep::once;
   // (the pass sweeps up to c + delta; straight turns between the shortened ends, walked
@@ -377,7 +396,10 @@ Coverage_plan assemble_plan(const Surface_decomposition<TriangleMesh>& S, Path_s
     if ((k == 1 && !any_nearest_first) || (k >= 2 && !any_split) || (k == 3 && !split_reordered && !any_nearest_first))
       continue;
     Layout other = assemble(k);
-    if (other.assembled.path.length() < best.assembled.path.length()) { best = std::move(other); kept = k; }
+    const bool shorter = opt.objective == Path_objective::turns
+                             ? other.assembled.path.length() < best.assembled.path.length()
+                             : path_cost(other.assembled.path, opt) < path_cost(best.assembled.path, opt);
+    if (shorter) { best = std::move(other); kept = k; }
   }
   // the warnings of the lanes driven (a split cell's own, not its whole strip's)
   for (std::size_t ci = 0; ci < nc; ++ci) {
@@ -493,7 +515,7 @@ Coverage_plan plan_coverage_path(const Surface_decomposition<TriangleMesh>& S, c
   });
   auto better = [&](const Coverage_plan& a, const Coverage_plan& b) {
     return opt.objective == Path_objective::turns ? path_turns(a.path) < path_turns(b.path)
-                                                  : a.path.length() < b.path.length();
+                                                  : path_cost(a.path, opt) < path_cost(b.path, opt);
   };
   // The lanes are planned once, for strips swept once when that may be kept: the
   // interlaced layout is the same lanes, alternately in the two crossings, without

@@ -153,20 +153,30 @@ public:
 
   const Mesh_arrays& arrays() const { return A_; }
 
-  /// Re xi along an open lane (a leaf), 0 at the point nearest to `origin`; empty when
-  /// the lane crosses a cut of the coordinates (where xi may change sign, so values on
-  /// different lanes need not agree) or is not monotone in Re xi.
+  /// Re xi along an open lane (a leaf), continued along the lane from the point
+  /// nearest to `origin`, where it is 0, in the sheet of the coordinates there; empty
+  /// when the lane is not monotone in Re xi (not a leaf) or leaves the mesh.
+  ///
+  /// Across a cut the coordinates jump, xi -> +-xi + c. The constant does not matter
+  /// (only increments are summed), the sign does: where the gradients of Re xi on the
+  /// two sides are opposite, the increments beyond the cut change sign. So a lane that
+  /// crosses cuts gets the abscissa of the analytic continuation, which is what the
+  /// sub-strips compare across the lanes of a strip (before, such lanes had none, and
+  /// a strip with one of them was never split: every big strip of a holed domain).
   std::vector<double> abscissa(const Lane& lane, const Vec3& origin) const {
     const std::size_t n = lane.points.size();
     if (n < 2 || lane.closed) return {};
     std::vector<double> r(n, 0.0);
+    std::vector<double> sheet(n, 1.0);  // the sign of Re xi at point i against the first point's sheet
     double forward = 0, backward = 0;
     for (std::size_t i = 0; i + 1 < n; ++i) {
       const int f = lane.faces[i], g = lane.faces[i + 1];
-      if (f < 0 || g < 0 || (f != g && cut_between(f, g))) return {};
-      const Vec3 grad = 0.5 * (A_.gradient(f, r_face(f)) + A_.gradient(g, r_face(g)));
-      const double d = grad.dot(lane.points[i + 1] - lane.points[i]);
+      if (f < 0 || g < 0) return {};
+      const Vec3 gf = A_.gradient(f, r_face(f)), gg = A_.gradient(g, r_face(g));
+      const double flip = f != g && cut_between(f, g) && gf.dot(gg) < 0 ? -1.0 : 1.0;
+      const double d = sheet[i] * 0.5 * (gf + flip * gg).dot(lane.points[i + 1] - lane.points[i]);
       r[i + 1] = r[i] + d;
+      sheet[i + 1] = sheet[i] * flip;
       (d < 0 ? backward : forward) += std::abs(d);
     }
     if (std::min(forward, backward) > 1e-3 * (forward + backward)) return {};
@@ -179,7 +189,7 @@ public:
       if (d2 < best_d2) { best_d2 = d2; best = i; best_t = t; }
     }
     const double r0 = r[best] + best_t * (r[best + 1] - r[best]);
-    for (double& x : r) x -= r0;
+    for (double& x : r) x = sheet[best] * (x - r0);
     return r;
   }
 
