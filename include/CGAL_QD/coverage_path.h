@@ -107,7 +107,7 @@ struct Coverage_options {
   unsigned threads = 0;
   std::size_t max_lanes = 200000; ///< bound on the total number of lanes
   Lane_direction lane_direction = Lane_direction::automatic; ///< strips only; rings and cylinders keep closed leaves
-  Lane_density lane_density = Lane_density::need; ///< guaranteed mode, any surface, closed leaves too (sub-strips: planar domains); step mode keeps whole leaves
+  Lane_density lane_density = Lane_density::need; ///< guaranteed mode, any surface, closed leaves too, sub-strips too; step mode keeps whole leaves
   Path_objective objective = Path_objective::length; ///< which plan `Lane_direction::automatic` keeps; `turns` also keeps strips whole (no sub-strips)
   /// `Path_objective::length`: what a turn costs, as a length. Of the layouts tried
   /// (lane directions, strip sweeps, sub-strips, run orders) the one with the least

@@ -111,6 +111,13 @@ private:
     return a.y() + t * (b.y() - a.y());
   }
 
+  static Error not_simple(const P2& v) {
+    return invalid_input("boustrophedon decomposition: the polygon is not simple near (" + std::to_string(v.x()) +
+                         ", " + std::to_string(v.y()) + "); rings must not touch or cross");
+  }
+
+  /// The sweep over the vertices in lexicographic order; each event opens, closes or
+  /// continues the cells it touches.
   void sweep() {
     struct Event { std::size_t ring, index; };
     std::vector<Event> ev;
@@ -119,29 +126,6 @@ private:
     std::sort(ev.begin(), ev.end(), [&](const Event& a, const Event& b) {
       return lex_less(pt(a.ring, a.index), pt(b.ring, b.index));
     });
-    std::vector<std::size_t> active;  // indices into cells_
-    auto bad = [&](const P2& v) {
-      return invalid_input("boustrophedon decomposition: the polygon is not simple near (" + std::to_string(v.x()) +
-                           ", " + std::to_string(v.y()) + "); rings must not touch or cross");
-    };
-    auto open = [&](double x, Bcd_edge_ref bot, Bcd_edge_ref top) {
-      Cell c;
-      c.x_open = x;
-      c.trap_open = x;
-      c.slices.push_back({x, bot, top});
-      cells_.push_back(c);
-      active.push_back(cells_.size() - 1);
-      return cells_.size() - 1;
-    };
-    auto close = [&](std::size_t k, double x) {
-      cells_[k].x_close = x;
-      if (x > cells_[k].trap_open) ++trapezoids_;
-      active.erase(std::find(active.begin(), active.end(), k));
-    };
-    auto link = [&](std::size_t a, std::size_t b) {
-      cells_[a].nbrs.push_back(b);
-      cells_[b].nbrs.push_back(a);
-    };
     for (const Event& e : ev) {
       const std::size_t r = e.ring, n = rings_[r].size(), i = e.index;
       const P2& v = pt(r, i);
@@ -153,70 +137,105 @@ private:
       if (p_after && q_after) {
         // the edge to the lower neighbour is the lower edge
         const bool q_low = CGAL::orientation(v, q, p) == CGAL::LEFT_TURN;
-        const Bcd_edge_ref lo = q_low ? en : ep, hi = q_low ? ep : en;
-        if (convex) {
-          open(v.x(), lo, hi);  // start
-        } else {               // split
-          std::size_t c = std::size_t(-1);
-          for (std::size_t k : active) {
-            const Slice& s = cells_[k].slices.back();
-            if (above(v, s.bot) && !above(v, s.top)) { c = k; break; }
-          }
-          if (c == std::size_t(-1)) throw bad(v);
-          const Slice s = cells_[c].slices.back();
-          close(c, v.x());
-          const std::size_t a = open(v.x(), s.bot, lo);
-          const std::size_t b = open(v.x(), hi, s.top);
-          link(c, a);
-          link(c, b);
-        }
+        start_or_split(v, q_low ? en : ep, q_low ? ep : en, convex);
       } else if (!p_after && !q_after) {
-        if (convex) {  // end
-          std::size_t c = std::size_t(-1);
-          for (std::size_t k : active) {
-            const Slice& s = cells_[k].slices.back();
-            if ((s.bot == ep || s.bot == en) && (s.top == ep || s.top == en)) { c = k; break; }
-          }
-          if (c == std::size_t(-1)) throw bad(v);
-          close(c, v.x());
-        } else {  // merge
-          std::size_t lo = std::size_t(-1), hi = std::size_t(-1);
-          for (std::size_t k : active) {
-            const Slice& s = cells_[k].slices.back();
-            if (s.top == ep || s.top == en) lo = k;
-            if (s.bot == ep || s.bot == en) hi = k;
-          }
-          if (lo == std::size_t(-1) || hi == std::size_t(-1) || lo == hi) throw bad(v);
-          const Bcd_edge_ref bot = cells_[lo].slices.back().bot, top = cells_[hi].slices.back().top;
-          close(lo, v.x());
-          close(hi, v.x());
-          const std::size_t c = open(v.x(), bot, top);
-          link(lo, c);
-          link(hi, c);
-        }
+        end_or_merge(v, ep, en, convex);
       } else {  // regular: one edge ends here, the other begins
-        const Bcd_edge_ref ending = p_after ? en : ep, starting = p_after ? ep : en;
-        bool found = false;
-        for (std::size_t k : active) {
-          Slice s = cells_[k].slices.back();
-          if (s.bot == ending) s.bot = starting;
-          else if (s.top == ending) s.top = starting;
-          else continue;
-          s.x = v.x();
-          cells_[k].slices.push_back(s);
-          if (v.x() > cells_[k].trap_open) ++trapezoids_;
-          cells_[k].trap_open = v.x();
-          found = true;
-          break;
-        }
-        if (!found) throw bad(v);
+        go_on(v, p_after ? en : ep, p_after ? ep : en);
       }
     }
-    if (!active.empty()) throw invalid_input("boustrophedon decomposition: the sweep did not close every cell");
+    if (!active_.empty()) throw invalid_input("boustrophedon decomposition: the sweep did not close every cell");
+  }
+
+  std::size_t open(double x, Bcd_edge_ref bot, Bcd_edge_ref top) {
+    Cell c;
+    c.x_open = x;
+    c.trap_open = x;
+    c.slices.push_back({x, bot, top});
+    cells_.push_back(c);
+    active_.push_back(cells_.size() - 1);
+    return cells_.size() - 1;
+  }
+  void close(std::size_t k, double x) {
+    cells_[k].x_close = x;
+    if (x > cells_[k].trap_open) ++trapezoids_;
+    active_.erase(std::find(active_.begin(), active_.end(), k));
+  }
+  void link(std::size_t a, std::size_t b) {
+    cells_[a].nbrs.push_back(b);
+    cells_[b].nbrs.push_back(a);
+  }
+
+  /// Both edges at v go on to the right (lo below hi): a convex v starts a cell, a
+  /// reflex one splits the cell it lies in.
+  void start_or_split(const P2& v, Bcd_edge_ref lo, Bcd_edge_ref hi, bool convex) {
+    if (convex) {
+      open(v.x(), lo, hi);
+      return;
+    }
+    std::size_t c = std::size_t(-1);
+    for (std::size_t k : active_) {
+      const Slice& s = cells_[k].slices.back();
+      if (above(v, s.bot) && !above(v, s.top)) { c = k; break; }
+    }
+    if (c == std::size_t(-1)) throw not_simple(v);
+    const Slice s = cells_[c].slices.back();
+    close(c, v.x());
+    const std::size_t a = open(v.x(), s.bot, lo);
+    const std::size_t b = open(v.x(), hi, s.top);
+    link(c, a);
+    link(c, b);
+  }
+
+  /// Both edges at v (ep, en) end here: a convex v ends the cell between them, a
+  /// reflex one merges the cells below and above it.
+  void end_or_merge(const P2& v, Bcd_edge_ref ep, Bcd_edge_ref en, bool convex) {
+    auto is_one = [&](const Bcd_edge_ref& x) { return x == ep || x == en; };
+    if (convex) {
+      std::size_t c = std::size_t(-1);
+      for (std::size_t k : active_) {
+        const Slice& s = cells_[k].slices.back();
+        if (is_one(s.bot) && is_one(s.top)) { c = k; break; }
+      }
+      if (c == std::size_t(-1)) throw not_simple(v);
+      close(c, v.x());
+      return;
+    }
+    std::size_t lo = std::size_t(-1), hi = std::size_t(-1);
+    for (std::size_t k : active_) {
+      const Slice& s = cells_[k].slices.back();
+      if (is_one(s.top)) lo = k;
+      if (is_one(s.bot)) hi = k;
+    }
+    if (lo == std::size_t(-1) || hi == std::size_t(-1) || lo == hi) throw not_simple(v);
+    const Bcd_edge_ref bot = cells_[lo].slices.back().bot, top = cells_[hi].slices.back().top;
+    close(lo, v.x());
+    close(hi, v.x());
+    const std::size_t c = open(v.x(), bot, top);
+    link(lo, c);
+    link(hi, c);
+  }
+
+  /// One edge ends at v and the next begins: the cell bounded by it goes on with a
+  /// new slice (a new trapezoid).
+  void go_on(const P2& v, Bcd_edge_ref ending, Bcd_edge_ref starting) {
+    for (std::size_t k : active_) {
+      Slice s = cells_[k].slices.back();
+      if (s.bot == ending) s.bot = starting;
+      else if (s.top == ending) s.top = starting;
+      else continue;
+      s.x = v.x();
+      cells_[k].slices.push_back(s);
+      if (v.x() > cells_[k].trap_open) ++trapezoids_;
+      cells_[k].trap_open = v.x();
+      return;
+    }
+    throw not_simple(v);
   }
 
   const std::vector<std::vector<P2>>& rings_;
   std::vector<Cell> cells_;
+  std::vector<std::size_t> active_;  // the cells the sweep line crosses
   std::size_t trapezoids_ = 0;
 };
 

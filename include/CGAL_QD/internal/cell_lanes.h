@@ -30,7 +30,7 @@ struct Cell_lane_options {
   Lane_spacing_rule spacing;
   Miss_rule miss;
   bool thin = false;             ///< need-based density (partial lanes)
-  bool sub_strips = false;       ///< strips split where the need changes (horizontal lanes, planar domains)
+  bool sub_strips = false;       ///< strips split where the need changes (horizontal lanes, any surface)
   bool reorder_runs = false;     ///< cells swept once: offer their runs nearest first (Cell_lanes::nearest_first)
   /// Strips on the tour are swept on their first crossing (every lane in pass 0, the
   /// second crossing drives none), like the strips off the tour (Strip_sweep::once).
