@@ -60,13 +60,16 @@ public:
             rev_[c][std::size_t(v)] = w;
   }
 
-  /// Greedy, then 2-opt and Or-opt until no move shortens the tour (at most
-  /// `max_rounds` rounds of each), the variants re-chosen after every round.
-  Open_tour solve(std::size_t max_rounds = 50) {
+  /// Greedy, then 2-opt and Or-opt until no move shortens the tour, the variants
+  /// re-chosen after every round: at most `max_rounds` rounds, and at most
+  /// `max_work` move evaluations (a round costs about 6.5 n^2 of them; the runs of a
+  /// big cell swept once are a thousand stops).
+  Open_tour solve(std::size_t max_rounds = 50, double max_work = 5e7) {
     Open_tour t = greedy();
     if (t.order.size() < 2) return t;
     choose_variants(t);
-    for (std::size_t round = 0; round < max_rounds; ++round) {
+    const double n = double(t.order.size()), per_round = 6.5 * n * n;
+    for (std::size_t round = 0; round < max_rounds && double(round) * per_round < max_work; ++round) {
       const bool a = two_opt(t);
       const bool b = or_opt(t);
       choose_variants(t);
