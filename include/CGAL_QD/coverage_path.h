@@ -390,16 +390,20 @@ Coverage_plan assemble_plan(const Surface_decomposition<TriangleMesh>& S, Path_s
   const bool split_reordered = std::any_of(cells.begin(), cells.end(), [](const Cell_lanes& cl) {
     return cl.split && !cl.split->nearest_first.empty();
   });
+  // (with the turns objective there are no sub-strips, so the layouts differ only by
+  // their run orders, and they are compared by length, as before)
+  auto cost = [&](const Layout& l) {
+    return opt.objective == Path_objective::turns ? l.assembled.path.length() : path_cost(l.assembled.path, opt);
+  };
   Layout best = assemble(0);
+  double best_cost = cost(best);
   int kept = 0;
   for (int k = 1; k < 4; ++k) {
     if ((k == 1 && !any_nearest_first) || (k >= 2 && !any_split) || (k == 3 && !split_reordered && !any_nearest_first))
       continue;
     Layout other = assemble(k);
-    const bool shorter = opt.objective == Path_objective::turns
-                             ? other.assembled.path.length() < best.assembled.path.length()
-                             : path_cost(other.assembled.path, opt) < path_cost(best.assembled.path, opt);
-    if (shorter) { best = std::move(other); kept = k; }
+    const double other_cost = cost(other);
+    if (other_cost < best_cost) { best = std::move(other); best_cost = other_cost; kept = k; }
   }
   // the warnings of the lanes driven (a split cell's own, not its whole strip's)
   for (std::size_t ci = 0; ci < nc; ++ci) {

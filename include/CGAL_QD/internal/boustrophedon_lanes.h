@@ -36,7 +36,9 @@ struct Bcd_lane_rule {
   double spacing = 0;    ///< between neighbouring lanes
   bool headland = true;  ///< a headland pass sweeps the band within c + δ of the boundary
   double end_margin = 0.05;  ///< the end lanes sit δ(1 − end_margin) from the clearance end
-  /// How near the lanes come to the boundary (where they are placed across the sweep).
+  /// How near the lanes come to the boundary (where they are placed across the
+  /// sweep): the headland sweeps everything within c + δ of it, so with one the lanes
+  /// need to come only that close (less overlap, same coverage).
   double lane_clearance() const { return headland ? clearance + delta : clearance; }
 };
 

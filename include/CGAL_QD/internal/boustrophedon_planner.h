@@ -44,15 +44,14 @@ public:
     : rule_(lane_rule(radius, opt)),
       // the grid reaches as far as the lanes are held off the boundary
       g_(std::move(rings), std::max(rule_.lane_clearance(), radius)), d_(g_.rings()), lanes_(g_, d_, rule_),
-      delta_(radius), perimeter_(opt.perimeter_pass), order_(opt.cell_order), clearance_(rule_.clearance),
-      spacing_(rule_.spacing), shared_(shared), cos_a_(cos_a), sin_a_(sin_a) {}
+      order_(opt.cell_order), shared_(shared), cos_a_(cos_a), sin_a_(sin_a) {}
 
   /// A cheap stand-in for the path at this sweep direction (`Bcd_lanes::estimate`).
   std::pair<double, std::size_t> estimate() const { return lanes_.estimate(); }
 
   Boustrophedon_result run() {
     Boustrophedon_result R;
-    R.clearance = clearance_;
+    R.clearance = rule_.clearance;
     R.bcd_cell_count = d_.cell_count();
     R.trapezoid_count = d_.trapezoid_count();
     for (const Bcd_decomposition::Cell& c : d_.cells()) {
@@ -72,8 +71,6 @@ private:
     r.delta = radius;
     r.clearance = opt.clearance < 0 ? radius : opt.clearance;
     r.spacing = opt.lane_spacing > 0 ? opt.lane_spacing : 2 * radius;
-    // the headland pass sweeps everything within c + δ of the boundary, so the
-    // lanes need to come only that close (less overlap, same coverage)
     r.headland = opt.perimeter_pass;
     return r;
   }
@@ -81,7 +78,7 @@ private:
   /// Drives the pockets the lanes and the headland left (`bcd_missed_pockets`),
   /// nearest first, after the rest of the path.
   void cover_missed_pockets(Boustrophedon_result& R) {
-    std::vector<std::vector<Vec3d>> chains = bcd_missed_pockets(g_, R.path, delta_, clearance_);
+    std::vector<std::vector<Vec3d>> chains = bcd_missed_pockets(g_, R.path, rule_.delta, rule_.clearance);
     std::vector<char> driven(chains.size(), 0);
     for (std::size_t it = 0; it < chains.size(); ++it) {
       std::size_t best = chains.size();
@@ -151,7 +148,7 @@ private:
   }
 
   struct Piece { double y0, y1; std::size_t comp; };
-  struct Cell_lanes {
+  struct Cell_pieces {
     std::vector<double> xs;
     std::vector<std::vector<Piece>> pieces;  // per abscissa, bottom to top
   };
@@ -203,7 +200,7 @@ private:
   using Cell_sweep = std::vector<std::pair<double, std::vector<std::pair<double, double>>>>;
 
   /// The lanes of part k in cell ci (empty lanes left out).
-  static Cell_sweep sweep_of(std::size_t k, const Cell_lanes& cl) {
+  static Cell_sweep sweep_of(std::size_t k, const Cell_pieces& cl) {
     Cell_sweep s;
     for (std::size_t l = 0; l < cl.xs.size(); ++l) {
       std::vector<std::pair<double, double>> ps;
@@ -298,7 +295,7 @@ private:
 
   /// The lane pieces of part k, cell by cell in the order of `cell_order`, and in a
   /// tour also its headland loops round the holes.
-  void plan_lanes(std::size_t k, const std::vector<std::size_t>& order, const std::vector<Cell_lanes>& all,
+  void plan_lanes(std::size_t k, const std::vector<std::size_t>& order, const std::vector<Cell_pieces>& all,
                   Boustrophedon_result& R) {
     std::vector<std::size_t> cells;
     std::vector<Cell_sweep> sweeps;
@@ -311,7 +308,7 @@ private:
       sweeps.push_back(std::move(s));
     }
     const auto& loops = space_->parts()[k].loops;
-    const bool with_loops = perimeter_ && order_ == Boustrophedon_cell_order::tour;
+    const bool with_loops = rule_.headland && order_ == Boustrophedon_cell_order::tour;
     for (std::size_t j = 1; j < loops.size() && with_loops; ++j) tc.push_back(tour_loop(loops[j]));
     for (const auto& [i, v] : cell_order(tc, R)) {
       const double before = R.components[k].path_length;
@@ -326,7 +323,7 @@ private:
       for (const auto& [a, b] : driven(sweeps[i], v)) {
         if (have_pos_) {
           // a short straight hop to the next lane is a turn; anything else a transfer
-          const Path_tag t = norm3(sub3(a, cur_)) <= 2.5 * spacing_ ? Path_tag::turn : Path_tag::transfer;
+          const Path_tag t = norm3(sub3(a, cur_)) <= 2.5 * rule_.spacing ? Path_tag::turn : Path_tag::transfer;
           if (move_to(a, Path_tag::transfer, t, R) == Move::none) { ++R.unreachable_lanes; continue; }
           if (first_piece) R.cell_transfer_length += R.components[k].path_length - before;
         } else {
@@ -343,20 +340,20 @@ private:
 
   void plan(Boustrophedon_result& R) {
     if (!shared_) {
-      own_router_ = std::make_unique<Bcd_passage_router>(g_, clearance_);
+      own_router_ = std::make_unique<Bcd_passage_router>(g_, rule_.clearance);
       cos_a_ = 1;
       sin_a_ = 0;
     }
     router_ = std::make_unique<Bcd_frame_router>(shared_ ? *shared_ : *own_router_, cos_a_, sin_a_);
-    space_.emplace(g_, clearance_);
+    space_.emplace(g_, rule_.clearance);
     const std::vector<Bcd_free_part>& parts = space_->parts();
     const std::vector<std::size_t> order = d_.depth_first_order();
     // every lane piece, with the part of the free space that holds it
-    std::vector<Cell_lanes> all(d_.cells().size());
+    std::vector<Cell_pieces> all(d_.cells().size());
     std::vector<std::vector<Vec3d>> anchors(parts.size());  // where a part can be entered
     std::size_t first = parts.size();
     for (std::size_t ci : order) {
-      Cell_lanes& cl = all[ci];
+      Cell_pieces& cl = all[ci];
       cl.xs = lanes_.positions(ci);
       for (double X : cl.xs) {
         cl.pieces.emplace_back();
@@ -370,7 +367,7 @@ private:
         }
       }
     }
-    if (perimeter_)
+    if (rule_.headland)
       for (std::size_t k = 0; k < parts.size(); ++k)
         for (const auto& loop : space_->parts()[k].loops) anchors[k].insert(anchors[k].end(), loop.begin(), loop.end());
     R.components.assign(parts.size(), Boustrophedon_component{});
@@ -401,13 +398,13 @@ private:
       // the outer headland first; in a tour, the loops round the holes are stops of
       // the tour (driven where the path passes them), else all of them first
       const bool tour = order_ == Boustrophedon_cell_order::tour;
-      if (perimeter_) plan_perimeter(k, 0, tour ? 1 : space_->parts()[k].loops.size(), R);
+      if (rule_.headland) plan_perimeter(k, 0, tour ? 1 : space_->parts()[k].loops.size(), R);
       plan_lanes(k, order, all, R);
     }
-    if (perimeter_) cover_missed_pockets(R);
+    if (rule_.headland) cover_missed_pockets(R);
     // what the user must know: moves below the clearance, and anything left out
     if (!R.passages.empty()) {
-      double len = 0, below = 0, kept = clearance_;
+      double len = 0, below = 0, kept = rule_.clearance;
       for (const auto& p : R.passages) { len += p.length; below += p.length_below_clearance; kept = std::min(kept, p.clearance_kept); }
       // unit-free, so that it reads the same whatever the caller's scale
       double total = 0;
@@ -421,7 +418,7 @@ private:
                            std::to_string(R.passages.size()) + " narrow passages join them (" +
                            pct(len / std::max(total, 1e-300)) + " of the path length, " +
                            pct(below / std::max(total, 1e-300)) + " closer to the boundary than the clearance, down to " +
-                           pct(kept / clearance_) + " of it)");
+                           pct(kept / rule_.clearance) + " of it)");
     }
     if (R.unreachable_lanes > 0)
       R.warnings.push_back(std::to_string(R.unreachable_lanes) +
@@ -433,10 +430,7 @@ private:
   Bcd_geometry g_;
   Bcd_decomposition d_;
   Bcd_lanes lanes_;
-  double delta_;
-  bool perimeter_;
   Boustrophedon_cell_order order_;
-  double clearance_, spacing_;
   std::optional<Bcd_free_space> space_;
   Bcd_passage_router* shared_;
   double cos_a_, sin_a_;
