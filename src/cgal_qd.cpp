@@ -19,6 +19,7 @@
 
 #include <cmath>
 #include <iostream>
+#include <limits>
 #include <sstream>
 
 namespace {
@@ -184,8 +185,9 @@ int main(int argc, char** argv) {
   std::string island_text = "auto";
   plan->add_option("--island-size", island_text, "polygon domains: holes at most this wide (input units, metres for "
                                                  "lon/lat) are islands that the lanes are cut by and the path goes "
-                                                 "round, instead of shaping the lanes; auto: a tenth of the outer "
-                                                 "ring's diameter; 0: none");
+                                                 "round, instead of shaping the lanes; auto: planned with a tenth of "
+                                                 "the outer ring's diameter and with every hole an island, the "
+                                                 "better path kept by --objective; all: every hole; 0: none");
   bool no_remesh = false;
   plan->add_flag("--no-remesh", no_remesh, "polygon domains: mesh uniformly (--max-edge, --target-faces) instead of "
                                           "from the tool (edges of R/2 near the boundary, graded coarser inside); "
@@ -238,10 +240,12 @@ int main(int argc, char** argv) {
                          : strip_sweep == "once"     ? CGAL_QD::Strip_sweep::once
                                                      : CGAL_QD::Strip_sweep::automatic;
       if (!no_remesh) in_opt.tool_radius = copt.radius;
-      if (island_text != "auto") {
+      if (island_text == "all") {
+        in_opt.island_size = std::numeric_limits<double>::infinity();
+      } else if (island_text != "auto") {
         in_opt.island_size = parse_number(island_text, "--island-size");
         if (!(in_opt.island_size >= 0) || !std::isfinite(in_opt.island_size))
-          throw CGAL_QD::invalid_argument("--island-size must be a finite number >= 0 (0: no islands) or auto");
+          throw CGAL_QD::invalid_argument("--island-size must be a finite number >= 0 (0: no islands), all or auto");
       }
       Boustrophedon_cli_options bcd;
       if (sweep_angle_text != "auto") bcd.sweep_angle_deg = parse_number(sweep_angle_text, "--sweep-angle");

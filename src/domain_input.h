@@ -23,8 +23,9 @@ struct Input_options {
   std::string geographic = "auto"; // auto | yes | no
   double max_edge = 0;             // 0: automatic
   std::size_t target_faces = 20000;
-  /// plan, polygon domains: holes at most this wide become islands; negative: a
-  /// tenth of the outer ring's diameter; 0: none
+  /// plan, polygon domains: holes at most this wide become islands; negative: each
+  /// of CGAL_QD::automatic_island_sizes, the better plan kept; infinity: every hole;
+  /// 0: none
   double island_size = -1;
   /// > 0: mesh for a tool of this radius. Polygon domains: edges of radius / 2 near
   /// the boundary, graded coarser inside (Polygon_meshing_options::tool_radius);

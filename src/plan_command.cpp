@@ -15,6 +15,8 @@
 #include <CGAL_QD/report_json.h>
 
 #include <chrono>
+#include <memory>
+#include <vector>
 #include <optional>
 #include <cmath>
 #include <iostream>
@@ -32,6 +34,52 @@ Plan_outputs reserve_plan_outputs(Output_files& outputs, const std::string& inpu
   return tmp;
 }
 
+namespace {
+
+// One decomposition and plan of the domain with one choice of islands, in the
+// computation's units. Not movable: the decomposition refers to `filled`.
+struct Island_run {
+  double island_size = 0;
+  CGAL_QD::Island_split islands;
+  CGAL_QD::Surface_mesh filled; ///< the domain with the islands meshed through (unused without islands)
+  std::optional<CGAL_QD::Surface_decomposition<CGAL_QD::Surface_mesh>> S;
+  CGAL_QD::Coverage_options options; ///< in the computation's units, with the islands
+  CGAL_QD::Coverage_plan plan;
+  CGAL_QD::Coverage_measures measures;
+  double decompose_seconds = 0, plan_seconds = 0, measure_seconds = 0;
+
+  Island_run() = default;
+  Island_run(const Island_run&) = delete;
+  Island_run& operator=(const Island_run&) = delete;
+  bool has_islands() const { return !islands.islands.empty(); }
+  const CGAL_QD::Surface_mesh& decomposed(const CGAL_QD::Surface_mesh& domain) const {
+    return has_islands() ? filled : domain;
+  }
+};
+
+// The island sizes to plan with: the user's, or those of automatic_island_sizes
+// (infinity: every hole an island).
+std::vector<double> island_sizes(const Loaded_domain& d, const Input_options& in_opt) {
+  if (!d.polygon || in_opt.island_size == 0) return {0};
+  if (in_opt.island_size < 0) return CGAL_QD::automatic_island_sizes(*d.polygon);
+  if (std::isinf(in_opt.island_size)) return {CGAL_QD::every_hole_island_size(*d.polygon)};
+  return {in_opt.island_size};
+}
+
+// Whether run a is the better plan: coverage first (more than half a point apart),
+// then the objective (CGAL_QD::better_plan).
+bool better_run(const Island_run& a, const Island_run& b) {
+  if (std::abs(a.measures.coverage_rate - b.measures.coverage_rate) > 0.005)
+    return a.measures.coverage_rate > b.measures.coverage_rate;
+  return CGAL_QD::better_plan(a.plan, b.plan, a.options);
+}
+
+std::string islands_label(const Island_run& r, std::size_t holes) {
+  return std::to_string(r.islands.islands.size()) + " of " + std::to_string(holes) + " holes as islands";
+}
+
+} // namespace
+
 int run_plan_qd(const std::string& input, const Input_options& in_opt, const CGAL_QD::Coverage_options& opt,
                 const std::string& out_path, const std::string& svg, const std::string& report_file, bool check,
                 bool quiet) {
@@ -45,42 +93,30 @@ int run_plan_qd(const std::string& input, const Input_options& in_opt, const CGA
   const Plan_outputs tmp = reserve_plan_outputs(outputs, input, out_path, svg, report_file);
   auto t0 = std::chrono::steady_clock::now();
   Loaded_domain d = load_domain(input, in_opt, false);
-  // Small holes become islands: the decomposition runs on the domain with them
-  // meshed through, the path goes round them, the measures are taken on the domain.
-  CGAL_QD::Island_split islands;
-  double island_size = 0;
-  CGAL_QD::Surface_mesh filled;
-  if (d.polygon && in_opt.island_size != 0) {
-    island_size = in_opt.island_size < 0 ? 0.1 * CGAL_QD::outer_diameter(*d.polygon) : in_opt.island_size;
-    islands = CGAL_QD::split_islands(*d.polygon, island_size);
+  // Holes that are islands: the decomposition runs on the domain with them meshed
+  // through, the path goes round them, the measures are taken on the domain. With no
+  // size given, each split of automatic_island_sizes is planned and the better kept.
+  std::vector<std::unique_ptr<Island_run>> runs;
+  for (double size : island_sizes(d, in_opt)) {
+    runs.push_back(std::make_unique<Island_run>());
+    runs.back()->island_size = size;
+    if (size > 0) runs.back()->islands = CGAL_QD::split_islands(*d.polygon, size);
   }
-  const bool has_islands = !islands.islands.empty();
   if (d.polygon) {
-    // the two meshes are independent: one per core
-    CGAL_QD::internal::parallel_for(has_islands ? 2 : 1, opt.threads, [&](std::size_t k) {
+    // the meshes are independent: one per core
+    CGAL_QD::internal::parallel_for(runs.size() + 1, opt.threads, [&](std::size_t k) {
       if (k == 0) d.mesh = mesh_polygon_input(*d.polygon, in_opt, input);
-      else filled = mesh_polygon_input(islands.domain, in_opt, input, islands.islands);
+      else if (runs[k - 1]->has_islands())
+        runs[k - 1]->filled = mesh_polygon_input(runs[k - 1]->islands.domain, in_opt, input, runs[k - 1]->islands.islands);
     });
   }
   check_tool_fits(d.mesh, opt.radius, opt.clearance);
   auto t_read = std::chrono::steady_clock::now();
   // The computation runs on the domain scaled by a power of two (see Normalization);
-  // `iopt` holds the tool in those units, every output is scaled back.
+  // each run's options hold the tool in those units, every output is scaled back.
   const Normalization n = normalization_for(d.mesh, input);
   apply_normalization(n, d.mesh);
-  if (has_islands) apply_normalization(n, filled);
-  const CGAL_QD::Surface_mesh& decomposed = has_islands ? filled : d.mesh;
-  CGAL_QD::Coverage_options iopt = opt;
-  for (auto ring : islands.islands) {
-    for (auto& p : ring) p = CGAL_QD::Point_2(n.to_internal(p.x()), n.to_internal(p.y()));
-    iopt.islands.push_back(std::move(ring));
-  }
-  iopt.radius = n.to_internal(opt.radius);
-  if (opt.clearance >= 0) iopt.clearance = n.to_internal(opt.clearance);
-  iopt.step = n.to_internal(opt.step);
-  CGAL_QD::Decomposition_options dopt;
   Progress_line progress(quiet);
-  dopt.progress = [&progress](const std::string& stage) { progress.stage(stage); };
   // Mesh inputs too coarse for the tool are remeshed (polygons were meshed for it).
   std::optional<CGAL_QD::Tool_remeshing> remeshing;
   const auto t_remesh = std::chrono::steady_clock::now();
@@ -89,18 +125,56 @@ int run_plan_qd(const std::string& input, const Input_options& in_opt, const CGA
     remeshing = CGAL_QD::remesh_for_tool(d.mesh, n.to_internal(in_opt.tool_radius));
   }
   const auto t_decompose = std::chrono::steady_clock::now();
-  auto S = CGAL_QD::decompose_surface(decomposed, dopt);
-  progress.stage("lanes and tour");
-  iopt.progress = [&progress](std::size_t done, std::size_t cells, std::size_t lanes) {
-    progress.cells(done, cells, lanes);
-  };
-  auto t1 = std::chrono::steady_clock::now();
-  CGAL_QD::Coverage_plan plan = CGAL_QD::plan_coverage_path(S, iopt);
-  auto t2 = std::chrono::steady_clock::now();
-  progress.stage("measuring the path");
-  CGAL_QD::Measure_options measure_options = CGAL_QD::report_measure_options(iopt.radius);
+  CGAL_QD::Measure_options measure_options = CGAL_QD::report_measure_options(n.to_internal(opt.radius));
   measure_options.threads = opt.threads;
-  CGAL_QD::Coverage_measures M = CGAL_QD::measure_coverage(d.mesh, plan.path, iopt.radius, measure_options);
+  for (auto& run : runs) {
+    Island_run& r = *run;
+    const std::string which = runs.size() > 1 ? " (" + islands_label(r, d.polygon->holes.size()) + ")" : "";
+    if (r.has_islands()) apply_normalization(n, r.filled);
+    r.options = opt;
+    for (auto ring : r.islands.islands) {
+      for (auto& p : ring) p = CGAL_QD::Point_2(n.to_internal(p.x()), n.to_internal(p.y()));
+      r.options.islands.push_back(std::move(ring));
+    }
+    r.options.radius = n.to_internal(opt.radius);
+    if (opt.clearance >= 0) r.options.clearance = n.to_internal(opt.clearance);
+    r.options.step = n.to_internal(opt.step);
+    CGAL_QD::Decomposition_options dopt;
+    dopt.progress = [&progress, which](const std::string& stage) { progress.stage(stage + which); };
+    auto c0 = std::chrono::steady_clock::now();
+    r.S.emplace(CGAL_QD::decompose_surface(r.decomposed(d.mesh), dopt));
+    progress.stage("lanes and tour" + which);
+    r.options.progress = [&progress](std::size_t done, std::size_t cells, std::size_t lanes) {
+      progress.cells(done, cells, lanes);
+    };
+    auto c1 = std::chrono::steady_clock::now();
+    r.plan = CGAL_QD::plan_coverage_path(*r.S, r.options);
+    auto c2 = std::chrono::steady_clock::now();
+    progress.stage("measuring the path" + which);
+    r.measures = CGAL_QD::measure_coverage(d.mesh, r.plan.path, r.options.radius, measure_options);
+    auto c3 = std::chrono::steady_clock::now();
+    r.decompose_seconds = std::chrono::duration<double>(c1 - c0).count();
+    r.plan_seconds = std::chrono::duration<double>(c2 - c1).count();
+    r.measure_seconds = std::chrono::duration<double>(c3 - c2).count();
+  }
+  std::size_t kept = 0;
+  for (std::size_t k = 1; k < runs.size(); ++k)
+    if (better_run(*runs[k], *runs[kept])) kept = k;
+  Island_run& run = *runs[kept];
+  const auto& S = *run.S;
+  CGAL_QD::Coverage_plan& plan = run.plan;
+  const CGAL_QD::Coverage_options& iopt = run.options;
+  const CGAL_QD::Surface_mesh& decomposed = run.decomposed(d.mesh);
+  const auto& islands = run.islands;
+  const bool has_islands = run.has_islands();
+  // every run's length and turns, in input units, for the report
+  nlohmann::json island_candidates = nlohmann::json::array();
+  for (const auto& r : runs)
+    island_candidates.push_back({{"size", r->island_size}, {"islands", r->islands.islands.size()},
+                                 {"length", n.to_input(r->measures.length)}, {"turns", r->measures.turns},
+                                 {"coverage_rate", r->measures.coverage_rate},
+                                 {"seconds", r->decompose_seconds + r->plan_seconds + r->measure_seconds}});
+  CGAL_QD::Coverage_measures& M = run.measures;
   auto t3 = std::chrono::steady_clock::now();
   std::optional<CGAL_QD::Point_coverage> point_check;
   if (check) {
@@ -154,9 +228,11 @@ int run_plan_qd(const std::string& input, const Input_options& in_opt, const CGA
     nlohmann::json isl = nlohmann::json::array();
     for (std::size_t k = 0; k < islands.islands.size(); ++k)
       isl.push_back({{"hole", islands.island_hole[k] + 1}, {"diameter", islands.island_diameter[k]}});
-    j["islands"] = {{"size", island_size}, {"islands", isl},
+    j["islands"] = {{"size", run.island_size}, {"islands", isl}, {"candidates", island_candidates},
                     {"why", "holes at most `size` across are islands: the decomposition ignores them, the path goes "
-                            "round them (hole numbers are 1-based, in file order)"}};
+                            "round them (hole numbers are 1-based, in file order); without --island-size, each "
+                            "of the candidates (a tenth of the outer ring's diameter, every hole) is planned and "
+                            "the one with the higher coverage (by more than 0.5 %), else the better objective, kept"}};
   }
   nlohmann::json cells = nlohmann::json::array();
   for (std::size_t i = 0; i < plan.cells.size(); ++i)
@@ -187,16 +263,23 @@ int run_plan_qd(const std::string& input, const Input_options& in_opt, const CGA
   if (plan.warnings.size() > 3) std::cerr << "cgal_qd: " << plan.warnings.size() - 3 << " more warnings in the report\n";
   j["timings"]["read_and_mesh"] = std::chrono::duration<double>(t_read - t0).count();
   if (remeshing) j["timings"]["remesh"] = std::chrono::duration<double>(t_decompose - t_remesh).count();
-  j["timings"]["decompose"] = std::chrono::duration<double>(t1 - t_decompose).count();
-  j["timings"]["plan"] = std::chrono::duration<double>(t2 - t1).count();
+  // every run's time: the candidates not kept were part of the work
+  double decompose_seconds = 0, plan_seconds = 0, measure_seconds = 0;
+  for (const auto& r : runs) {
+    decompose_seconds += r->decompose_seconds;
+    plan_seconds += r->plan_seconds;
+    measure_seconds += r->measure_seconds;
+  }
+  j["timings"]["decompose"] = decompose_seconds;
+  j["timings"]["plan"] = plan_seconds;
   for (const auto& [stage, seconds] : plan.timings) j["timings"]["plan_" + stage] = seconds;
-  j["timings"]["measure"] = std::chrono::duration<double>(t3 - t2).count();
+  j["timings"]["measure"] = measure_seconds;
   j["timings"]["total"] = std::chrono::duration<double>(t3 - t0).count();
   if (!report_file.empty()) write_json_report(tmp.report, report_file, j);
   if (remeshing && remeshing->done)
     std::cout << "remeshed for the tool: " << remeshing->faces_before << " -> " << remeshing->faces_after
               << " triangles, edges of " << n.to_input(remeshing->target_edge) << " (--no-remesh keeps the input mesh)\n";
-  if (has_islands) std::cout << islands.islands.size() << " of " << d.polygon->holes.size() << " holes are islands (at most " << island_size << " across); ";
+  if (has_islands) std::cout << islands.islands.size() << " of " << d.polygon->holes.size() << " holes are islands (at most " << run.island_size << " across); ";
   std::cout << S.zeros.zeros.size() << " zeros, " << S.cells.cells.size() << " cells, " << plan.lanes << " lanes; path "
             << M.length << " long (" << M.length_ratio << " x the lower bound A/2delta), " << M.turns << " turns; coverage "
             << 100 * M.coverage_rate << " %, overlap " << 100 * M.overlap_rate << " %\n";

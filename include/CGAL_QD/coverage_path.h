@@ -213,6 +213,20 @@ inline double path_cost(const Coverage_path& path, const Coverage_options& opt) 
   return path.length() + (per_turn > 0 ? per_turn * double(path_turns(path)) : 0.0);
 }
 
+} // namespace internal
+
+/// \brief Whether plan `a` is better than plan `b` of the same domain by
+/// `opt.objective`: fewer turns, or the least length + turn_cost(opt) x turns.
+/// Every automatic choice of `plan_coverage_path` keeps the better one by this; so
+/// does a caller choosing among plans of its own (`cgal_qd plan` among the islands
+/// of `automatic_island_sizes`).
+inline bool better_plan(const Coverage_plan& a, const Coverage_plan& b, const Coverage_options& opt) {
+  if (opt.objective == Path_objective::turns) return internal::path_turns(a.path) < internal::path_turns(b.path);
+  return internal::path_cost(a.path, opt) < internal::path_cost(b.path, opt);
+}
+
+namespace internal {
+
 inline void check_coverage_options(const Coverage_options& opt) {
   if (!(opt.radius > 0) || !std::isfinite(opt.radius))
     throw invalid_argument("the tool radius must be a positive number (got " + std::to_string(opt.radius) + ")");
@@ -517,10 +531,7 @@ Coverage_plan plan_coverage_path(const Surface_decomposition<TriangleMesh>& S, c
   const bool strips_on_tour = std::any_of(S.cells.cells.begin(), S.cells.cells.end(), [](const Cell& c) {
     return c.kind == Cell_kind::strip && (c.zeros.size() == 1 || c.zeros.size() == 2);
   });
-  auto better = [&](const Coverage_plan& a, const Coverage_plan& b) {
-    return opt.objective == Path_objective::turns ? path_turns(a.path) < path_turns(b.path)
-                                                  : path_cost(a.path, opt) < path_cost(b.path, opt);
-  };
+  auto better = [&](const Coverage_plan& a, const Coverage_plan& b) { return better_plan(a, b, opt); };
   // The lanes are planned once, for strips swept once when that may be kept: the
   // interlaced layout is the same lanes, alternately in the two crossings, without
   // the sub-strips and the run orders (interlaced_layout).

@@ -33,6 +33,7 @@
 #include <CGAL_QD/exceptions.h>
 #include <CGAL_QD/polygon_domain.h>
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 #include <vector>
@@ -79,6 +80,39 @@ inline Island_split split_islands(const Polygon_domain& domain, double max_islan
     }
   }
   return s;
+}
+
+/// The smallest island size that makes every hole of `domain` an island: the largest
+/// hole's diameter (0 when there is no hole).
+inline double every_hole_island_size(const Polygon_domain& domain) {
+  double d = 0;
+  for (const auto& hole : domain.holes) d = std::max(d, ring_diameter(hole));
+  return d;
+}
+
+/// \brief The island sizes worth planning with when the user gives none, each
+/// giving a different split, smallest first.
+///
+/// - A tenth of the outer ring's diameter: the small obstacles are islands, the big
+///   holes shape the foliation. On an annulus this keeps the rings that wrap round
+///   the hole, with no turn.
+/// - Every hole an island: the foliation is the outer ring's alone and the holes only
+///   cut the lanes. This wins wherever big holes would draw fans of converging
+///   leaves (a square with three round holes: 1.59 -> 1.23 x the lower bound).
+///
+/// Neither wins everywhere, so the caller plans with each and keeps the better path
+/// (the `cgal_qd plan` default).
+inline std::vector<double> automatic_island_sizes(const Polygon_domain& domain) {
+  std::vector<double> sizes{0.1 * outer_diameter(domain)};
+  const double all = every_hole_island_size(domain);
+  const auto islands_at = [&](double size) {
+    std::size_t n = 0;
+    for (const auto& hole : domain.holes) n += ring_diameter(hole) <= size;
+    return n;
+  };
+  // the splits are nested (a threshold on the diameter): the same count, the same split
+  if (all > sizes[0] && islands_at(all) != islands_at(sizes[0])) sizes.push_back(all);
+  return sizes;
 }
 
 } // namespace CGAL_QD

@@ -18,7 +18,11 @@
 // path goes from its point nearest to q straight to q, keeping the clearance, and
 // back (a spur, tagged as a turn). Points that a spur of this round already covers
 // get none. A point with no witness is one no disk inside the domain reaches.
+// The same curve cuts every convex corner of the exact offset (the corner lies
+// inside a face), so the points within 0.98 delta of each offset corner, towards
+// the domain's corner, are checked too.
 
+#include <CGAL_QD/internal/boundary_loops.h>
 #include <CGAL_QD/internal/mesh_arrays.h>
 #include <CGAL_QD/internal/path_routing.h>
 #include <CGAL_QD/internal/segment_proximity.h>
@@ -209,6 +213,30 @@ inline Spur_report add_spurs_to_missed_points(const Mesh_arrays& P, const Bounda
       const Vec3& b = P.position[P.corner[f][(k + 1) % 3]];
       check(0.5 * (a + b));
       check(0.5 * (a + g));
+    }
+  }
+  // and the reachable points nearest each convex corner: the clearance curve as the
+  // mesh resolves it cuts the corner of the exact offset o, the perimeter pass with it
+  for (const Array_loop& loop : boundary_loops(P, true)) {
+    const std::size_t n = loop.vertices.size();
+    for (std::size_t k = 0; k < n; ++k) {
+      const Vec3& u = P.position[std::size_t(loop.vertices[(k + n - 1) % n])];
+      const Vec3& v = P.position[std::size_t(loop.vertices[k])];
+      const Vec3& w = P.position[std::size_t(loop.vertices[(k + 1) % n])];
+      const Vec3 e1 = v - u, e2 = w - v;
+      const double l1 = e1.norm(), l2 = e2.norm();
+      if (!(l1 > 0) || !(l2 > 0)) continue;
+      // the surface is on the left: a left turn of more than 10 degrees is a convex corner
+      const double turn = (e1.x() * e2.y() - e1.y() * e2.x()) / (l1 * l2);
+      if (!(turn > std::sin(10 * M_PI / 180))) continue;
+      const Vec3 n1(-e1.y() / l1, e1.x() / l1, 0), n2(-e2.y() / l2, e2.x() / l2, 0);
+      const Vec3 o = v + (opt.clearance / (1 + n1.dot(n2))) * (n1 + n2); // c from both edges
+      const Vec3 to_v = v - o;
+      const double lv = to_v.norm();
+      if (!(lv > 0)) continue;
+      const double a0 = std::atan2(to_v.y(), to_v.x());
+      for (double da : {0.0, -0.4, 0.4, -0.8, 0.8})
+        check(o + 0.98 * opt.reach * Vec3(std::cos(a0 + da), std::sin(a0 + da), 0));
     }
   }
   if (targets.empty()) return R;
