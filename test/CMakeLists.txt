@@ -43,6 +43,9 @@ set_tests_properties(cli_evaluate PROPERTIES TIMEOUT 300)
 add_test(NAME cli_islands COMMAND ${CMAKE_COMMAND}
   -DCGAL_QD=$<TARGET_FILE:cgal_qd> -DFIELD=${CMAKE_CURRENT_SOURCE_DIR}/data/ee_field_103_obstacles.wkt
   -DSAMPLE2=${CMAKE_CURRENT_SOURCE_DIR}/data/sample_2.dat
+  -DDONUT=${PROJECT_SOURCE_DIR}/examples/data/three_hole_donut.wkt
+  -DANNULUS=${PROJECT_SOURCE_DIR}/examples/data/annulus.wkt
+  -DFOUR=${PROJECT_SOURCE_DIR}/examples/data/four_hole_domain.wkt
   -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli_islands -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_islands.cmake)
 set_tests_properties(cli_islands PROPERTIES TIMEOUT 300)
 

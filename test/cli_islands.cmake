@@ -10,7 +10,15 @@ cmake_minimum_required(VERSION 3.19)  # string(JSON)
 # wide): the point check finds no missed point, thanks to the spurs into the tongues
 # of the free space that the mesh's clearance curve stops short of.
 #
-# Usage: cmake -DCGAL_QD=<cgal_qd> -DFIELD=<wkt> -DSAMPLE2=<dat> -DWORK=<scratch dir> -P cli_islands.cmake
+# Without --island-size, a domain with big holes is planned twice, with the holes as
+# holes and as islands, and the better path kept: on the three-hole donut every hole
+# becomes an island (1.59 -> 1.23 x the lower bound; the fans round the holes are
+# gone); on an annulus the hole stays a hole (rings round it, a handful of turns,
+# against some 120 as an island). The four-hole domain's convex corners, which the
+# mesh's clearance curve cuts, get spurs: no missed point.
+#
+# Usage: cmake -DCGAL_QD=<cgal_qd> -DFIELD=<wkt> -DSAMPLE2=<dat> -DDONUT=<wkt> -DANNULUS=<wkt>
+#        -DFOUR=<wkt> -DWORK=<scratch dir> -P cli_islands.cmake
 file(MAKE_DIRECTORY ${WORK})
 include(${CMAKE_CURRENT_LIST_DIR}/cli_check.cmake)
 
@@ -48,6 +56,37 @@ string(JSON spurs GET "${j}" path spurs)
 check("sample_2: spurs into the tongues (${spurs})" spurs GREATER 0)
 string(JSON outside GET "${j}" measures length_outside_domain)
 check("sample_2: nothing outside the domain (${outside})" outside EQUAL 0)
+
+execute_process(COMMAND ${CGAL_QD} plan ${DONUT} --radius 0.15 --quiet --report ${WORK}/donut.json
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+check("donut: plan exits 0 (${rc})" rc EQUAL 0)
+file(READ ${WORK}/donut.json j)
+string(JSON n LENGTH "${j}" islands candidates)
+check("donut: two island splits planned (${n})" n EQUAL 2)
+string(JSON n LENGTH "${j}" islands islands)
+check("donut: every hole kept as an island (${n})" n EQUAL 3)
+string(JSON ratio GET "${j}" measures length_ratio)
+check("donut: length ratio <= 1.30 (${ratio})" ratio LESS_EQUAL 1.30)
+
+execute_process(COMMAND ${CGAL_QD} plan ${ANNULUS} --radius 0.3 --quiet --report ${WORK}/annulus.json
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+check("annulus: plan exits 0 (${rc})" rc EQUAL 0)
+file(READ ${WORK}/annulus.json j)
+string(JSON n LENGTH "${j}" islands candidates)
+check("annulus: two island splits planned (${n})" n EQUAL 2)
+string(JSON n LENGTH "${j}" islands islands)
+check("annulus: the hole kept as a hole (${n} islands)" n EQUAL 0)
+string(JSON turns GET "${j}" measures turns)
+check("annulus: rings, at most 20 turns (${turns})" turns LESS_EQUAL 20)
+
+execute_process(COMMAND ${CGAL_QD} plan ${FOUR} --radius 0.15 --check --quiet --report ${WORK}/four.json
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+check("four-hole: plan --check exits 0 (${rc})" rc EQUAL 0)
+file(READ ${WORK}/four.json j)
+string(JSON missed GET "${j}" point_check missed)
+check("four-hole: no missed point (${missed})" missed EQUAL 0)
+string(JSON ratio GET "${j}" measures length_ratio)
+check("four-hole: length ratio <= 1.45 (${ratio})" ratio LESS_EQUAL 1.45)
 
 foreach(bad -1 x nan)
   execute_process(COMMAND ${CGAL_QD} plan ${FIELD} --radius 1.5 --island-size ${bad}

@@ -8,6 +8,7 @@
 
 #include <CGAL_QD/exceptions.h>
 #include <CGAL_QD/geographic_projection.h>
+#include <CGAL_QD/islands.h>
 #include <CGAL_QD/mesh_polygon_domain.h>
 #include <CGAL_QD/polygon_domain.h>
 #include <CGAL_QD/synthetic_domains.h>
@@ -695,6 +696,7 @@ TEST(SyntheticDomains, ExampleFilesMatchTheirGenerators)
   EXPECT_EQ(donut.holes, three_hole_donut().holes);
   EXPECT_EQ(read_polygon_domain(examples_data + "/four_hole_domain.wkt").holes, four_hole_domain().holes);
   EXPECT_EQ(read_polygon_domain(examples_data + "/five_hole_domain.wkt").holes, five_hole_domain().holes);
+  EXPECT_EQ(read_polygon_domain(examples_data + "/annulus.wkt").holes, annulus(7, 10).holes);
   const Polygon_domain km2 = read_polygon_domain(examples_data + "/square_kilometre_field.wkt");
   EXPECT_EQ(km2.outer, square_kilometre_field().outer);
   EXPECT_EQ(km2.holes, square_kilometre_field().holes);
@@ -703,6 +705,37 @@ TEST(SyntheticDomains, ExampleFilesMatchTheirGenerators)
   EXPECT_GT(terrain.number_of_faces(), 6000u);
   EXPECT_LT(terrain.number_of_faces(), 10000u);
   EXPECT_EQ(count_boundary_loops(terrain), 4u);
+}
+
+// `cgal_qd plan` without --island-size plans with each split of
+// automatic_island_sizes and keeps the better path: a tenth of the outer ring's
+// diameter, then every hole, only where the two splits differ.
+TEST(Islands, AutomaticSizesOfferEachDifferentSplitOnce)
+{
+  auto islands_at = [](const Polygon_domain& d, double size) { return split_islands(d, size).islands.size(); };
+  // the donut's holes (2-2.6 across) are above a tenth of 14.1: holes, or all islands
+  const Polygon_domain donut = three_hole_donut();
+  const std::vector<double> sizes = automatic_island_sizes(donut);
+  ASSERT_EQ(sizes.size(), 2u);
+  EXPECT_NEAR(sizes[0], 0.1 * std::sqrt(200.0), 1e-12);
+  EXPECT_EQ(islands_at(donut, sizes[0]), 0u);
+  EXPECT_EQ(islands_at(donut, sizes[1]), 3u);
+  EXPECT_NEAR(every_hole_island_size(donut), 2.6, 1e-9);
+  // an annulus: the hole as a hole (rings round it), or as an island
+  const Polygon_domain ring = annulus(7, 10);
+  ASSERT_EQ(automatic_island_sizes(ring).size(), 2u);
+  EXPECT_EQ(islands_at(ring, automatic_island_sizes(ring)[1]), 1u);
+  // small obstacles only: the tenth already makes every hole an island, one split
+  Polygon_domain poles;
+  poles.outer = {Point_2(0, 0), Point_2(100, 0), Point_2(100, 60), Point_2(0, 60)};
+  poles.holes = {circle_ring(30, 30, 1, 8), circle_ring(70, 20, 1.5, 8)};
+  for (auto& h : poles.holes) std::reverse(h.begin(), h.end());
+  ASSERT_EQ(automatic_island_sizes(poles).size(), 1u);
+  EXPECT_EQ(islands_at(poles, automatic_island_sizes(poles)[0]), 2u);
+  // no hole: one split, no island
+  const std::vector<double> none = automatic_island_sizes(rectangle(3, 1));
+  ASSERT_EQ(none.size(), 1u);
+  EXPECT_EQ(every_hole_island_size(rectangle(3, 1)), 0.0);
 }
 
 } // namespace

@@ -6,7 +6,7 @@
 //
 //   generate_data <output directory>
 //
-// Writes three_hole_donut.wkt, four_hole_domain.wkt, five_hole_domain.wkt,
+// Writes three_hole_donut.wkt, four_hole_domain.wkt, five_hole_domain.wkt, annulus.wkt,
 // square_kilometre_field.wkt, field_lonlat.geojson and terrain_three_lakes.off.
 
 #include <CGAL_QD/geographic_projection.h>
@@ -88,6 +88,7 @@ int main(int argc, char** argv)
     write_text(dir + "three_hole_donut.wkt", CGAL_QD::to_wkt(CGAL_QD::three_hole_donut()));
     write_text(dir + "four_hole_domain.wkt", CGAL_QD::to_wkt(CGAL_QD::four_hole_domain()));
     write_text(dir + "five_hole_domain.wkt", CGAL_QD::to_wkt(CGAL_QD::five_hole_domain()));
+    write_text(dir + "annulus.wkt", CGAL_QD::to_wkt(CGAL_QD::annulus(7, 10)));
     write_text(dir + "square_kilometre_field.wkt", CGAL_QD::to_wkt(CGAL_QD::square_kilometre_field()));
     write_text(dir + "field_lonlat.geojson", field_lonlat_geojson());
     const CGAL_QD::Surface_mesh terrain = CGAL_QD::terrain_with_three_lakes(8000);
