@@ -8,6 +8,7 @@
 #include <CGAL_QD/coverage_path.h>
 #include <CGAL_QD/decompose_surface.h>
 #include <CGAL_QD/islands.h>
+#include <CGAL_QD/mesh_islands.h>
 #include <CGAL_QD/internal/parallel_for.h>
 #include <CGAL_QD/path_io.h>
 #include <CGAL_QD/plan_svg.h>
@@ -39,9 +40,12 @@ namespace {
 // One decomposition and plan of the domain with one choice of islands, in the
 // computation's units. Not movable: the decomposition refers to `filled`.
 struct Island_run {
-  double island_size = 0;
-  CGAL_QD::Island_split islands;
-  CGAL_QD::Surface_mesh filled; ///< the domain with the islands meshed through (unused without islands)
+  double island_size = 0; ///< in input units
+  CGAL_QD::Island_split polygon_islands;  ///< polygon domains: the split
+  std::vector<std::size_t> island_faces;  ///< mesh domains: the faces of `filled` that fill the islands
+  std::vector<std::size_t> island_hole;   ///< per island: its index among the holes
+  std::vector<double> island_diameter;    ///< per island, in input units
+  CGAL_QD::Surface_mesh filled; ///< the domain with the islands meshed through or filled (unused without islands)
   std::optional<CGAL_QD::Surface_decomposition<CGAL_QD::Surface_mesh>> S;
   CGAL_QD::Coverage_options options; ///< in the computation's units, with the islands
   CGAL_QD::Coverage_plan plan;
@@ -51,18 +55,21 @@ struct Island_run {
   Island_run() = default;
   Island_run(const Island_run&) = delete;
   Island_run& operator=(const Island_run&) = delete;
-  bool has_islands() const { return !islands.islands.empty(); }
+  bool has_islands() const { return !island_hole.empty(); }
   const CGAL_QD::Surface_mesh& decomposed(const CGAL_QD::Surface_mesh& domain) const {
     return has_islands() ? filled : domain;
   }
 };
 
-// The island sizes to plan with: the user's, or those of automatic_island_sizes
+// The island sizes to plan with, in input units, for a domain with holes
+// `hole_diameters` across: the user's, or those of automatic_island_sizes
 // (infinity: every hole an island).
-std::vector<double> island_sizes(const Loaded_domain& d, const Input_options& in_opt) {
-  if (!d.polygon || in_opt.island_size == 0) return {0};
-  if (in_opt.island_size < 0) return CGAL_QD::automatic_island_sizes(*d.polygon);
-  if (std::isinf(in_opt.island_size)) return {CGAL_QD::every_hole_island_size(*d.polygon)};
+std::vector<double> island_sizes(double outer_diameter, const std::vector<double>& hole_diameters,
+                                 const Input_options& in_opt, double largest_fraction = 1) {
+  if (hole_diameters.empty() || in_opt.island_size == 0) return {0};
+  if (in_opt.island_size < 0)
+    return CGAL_QD::automatic_island_sizes(outer_diameter, hole_diameters, largest_fraction);
+  if (std::isinf(in_opt.island_size)) return {CGAL_QD::every_hole_island_size(hole_diameters)};
   return {in_opt.island_size};
 }
 
@@ -75,7 +82,7 @@ bool better_run(const Island_run& a, const Island_run& b) {
 }
 
 std::string islands_label(const Island_run& r, std::size_t holes) {
-  return std::to_string(r.islands.islands.size()) + " of " + std::to_string(holes) + " holes as islands";
+  return std::to_string(r.island_hole.size()) + " of " + std::to_string(holes) + " holes as islands";
 }
 
 } // namespace
@@ -94,20 +101,27 @@ int run_plan_qd(const std::string& input, const Input_options& in_opt, const CGA
   auto t0 = std::chrono::steady_clock::now();
   Loaded_domain d = load_domain(input, in_opt, false);
   // Holes that are islands: the decomposition runs on the domain with them meshed
-  // through, the path goes round them, the measures are taken on the domain. With no
-  // size given, each split of automatic_island_sizes is planned and the better kept.
+  // through (polygons) or filled (meshes), the path goes round them, the measures are
+  // taken on the domain. With no size given, each split of automatic_island_sizes is
+  // planned and the better kept.
   std::vector<std::unique_ptr<Island_run>> runs;
-  for (double size : island_sizes(d, in_opt)) {
-    runs.push_back(std::make_unique<Island_run>());
-    runs.back()->island_size = size;
-    if (size > 0) runs.back()->islands = CGAL_QD::split_islands(*d.polygon, size);
-  }
+  std::size_t holes = 0;
   if (d.polygon) {
+    holes = d.polygon->holes.size();
+    for (double size : island_sizes(CGAL_QD::outer_diameter(*d.polygon), CGAL_QD::hole_diameters(*d.polygon), in_opt)) {
+      runs.push_back(std::make_unique<Island_run>());
+      Island_run& r = *runs.back();
+      r.island_size = size;
+      if (size > 0) r.polygon_islands = CGAL_QD::split_islands(*d.polygon, size);
+      r.island_hole = r.polygon_islands.island_hole;
+      r.island_diameter = r.polygon_islands.island_diameter;
+    }
     // the meshes are independent: one per core
     CGAL_QD::internal::parallel_for(runs.size() + 1, opt.threads, [&](std::size_t k) {
       if (k == 0) d.mesh = mesh_polygon_input(*d.polygon, in_opt, input);
       else if (runs[k - 1]->has_islands())
-        runs[k - 1]->filled = mesh_polygon_input(runs[k - 1]->islands.domain, in_opt, input, runs[k - 1]->islands.islands);
+        runs[k - 1]->filled = mesh_polygon_input(runs[k - 1]->polygon_islands.domain, in_opt, input,
+                                                 runs[k - 1]->polygon_islands.islands);
     });
   }
   check_tool_fits(d.mesh, opt.radius, opt.clearance);
@@ -125,17 +139,40 @@ int run_plan_qd(const std::string& input, const Input_options& in_opt, const CGA
     remeshing = CGAL_QD::remesh_for_tool(d.mesh, n.to_internal(in_opt.tool_radius));
   }
   const auto t_decompose = std::chrono::steady_clock::now();
+  double fill_seconds = 0;
+  if (!d.polygon) { // a mesh's holes are filled as islands, after the remeshing
+    CGAL_QD::Mesh_loop_diameters D = CGAL_QD::mesh_loop_diameters(d.mesh);
+    D.outer = n.to_input(D.outer);
+    for (double& x : D.holes) x = n.to_input(x);
+    holes = D.holes.size();
+    // (holes over half the outer loop's diameter are the ends of tubes: never filled unasked)
+    for (double size : island_sizes(D.outer, D.holes, in_opt, 0.5)) {
+      runs.push_back(std::make_unique<Island_run>());
+      Island_run& r = *runs.back();
+      r.island_size = size;
+      if (!(size > 0)) continue;
+      progress.stage("filling the holes at most " + std::to_string(size) + " across");
+      const auto f0 = std::chrono::steady_clock::now();
+      CGAL_QD::Mesh_island_fill fill = CGAL_QD::fill_mesh_islands(d.mesh, n.to_internal(size));
+      fill_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - f0).count();
+      r.filled = std::move(fill.filled);
+      r.island_faces = std::move(fill.island_faces);
+      r.island_hole = fill.island_hole;
+      for (double x : fill.island_diameter) r.island_diameter.push_back(n.to_input(x));
+    }
+  }
   CGAL_QD::Measure_options measure_options = CGAL_QD::report_measure_options(n.to_internal(opt.radius));
   measure_options.threads = opt.threads;
   for (auto& run : runs) {
     Island_run& r = *run;
-    const std::string which = runs.size() > 1 ? " (" + islands_label(r, d.polygon->holes.size()) + ")" : "";
-    if (r.has_islands()) apply_normalization(n, r.filled);
+    const std::string which = runs.size() > 1 ? " (" + islands_label(r, holes) + ")" : "";
+    if (r.has_islands() && d.polygon) apply_normalization(n, r.filled);
     r.options = opt;
-    for (auto ring : r.islands.islands) {
+    for (auto ring : r.polygon_islands.islands) {
       for (auto& p : ring) p = CGAL_QD::Point_2(n.to_internal(p.x()), n.to_internal(p.y()));
       r.options.islands.push_back(std::move(ring));
     }
+    r.options.island_faces = r.island_faces;
     r.options.radius = n.to_internal(opt.radius);
     if (opt.clearance >= 0) r.options.clearance = n.to_internal(opt.clearance);
     r.options.step = n.to_internal(opt.step);
@@ -165,12 +202,10 @@ int run_plan_qd(const std::string& input, const Input_options& in_opt, const CGA
   CGAL_QD::Coverage_plan& plan = run.plan;
   const CGAL_QD::Coverage_options& iopt = run.options;
   const CGAL_QD::Surface_mesh& decomposed = run.decomposed(d.mesh);
-  const auto& islands = run.islands;
-  const bool has_islands = run.has_islands();
   // every run's length and turns, in input units, for the report
   nlohmann::json island_candidates = nlohmann::json::array();
   for (const auto& r : runs)
-    island_candidates.push_back({{"size", r->island_size}, {"islands", r->islands.islands.size()},
+    island_candidates.push_back({{"size", r->island_size}, {"islands", r->island_hole.size()},
                                  {"length", n.to_input(r->measures.length)}, {"turns", r->measures.turns},
                                  {"coverage_rate", r->measures.coverage_rate},
                                  {"seconds", r->decompose_seconds + r->plan_seconds + r->measure_seconds}});
@@ -224,15 +259,18 @@ int run_plan_qd(const std::string& input, const Input_options& in_opt, const CGA
   j["lane_density"] = opt.lane_density == CGAL_QD::Lane_density::need      ? "need"
                       : opt.lane_density == CGAL_QD::Lane_density::partial ? "partial"
                                                                            : "full";
-  if (d.polygon) {
+  if (holes > 0) {
     nlohmann::json isl = nlohmann::json::array();
-    for (std::size_t k = 0; k < islands.islands.size(); ++k)
-      isl.push_back({{"hole", islands.island_hole[k] + 1}, {"diameter", islands.island_diameter[k]}});
+    for (std::size_t k = 0; k < run.island_hole.size(); ++k)
+      isl.push_back({{"hole", run.island_hole[k] + 1}, {"diameter", run.island_diameter[k]}});
     j["islands"] = {{"size", run.island_size}, {"islands", isl}, {"candidates", island_candidates},
-                    {"why", "holes at most `size` across are islands: the decomposition ignores them, the path goes "
-                            "round them (hole numbers are 1-based, in file order); without --island-size, each "
-                            "of the candidates (a tenth of the outer ring's diameter, every hole) is planned and "
-                            "the one with the higher coverage (by more than 0.5 %), else the better objective, kept"}};
+                    {"why", std::string("holes at most `size` across are islands: the decomposition ignores them "
+                                        "(") + (d.polygon ? "meshed through" : "filled") +
+                                "), the path goes round them (hole numbers are 1-based, in file order for polygons, "
+                                "in the order of the report's boundary loops without the outer one for meshes); "
+                                "without --island-size, each of the candidates (a tenth of the outer boundary's "
+                                "diameter, every hole) is planned and the one with the higher coverage (by more "
+                                "than 0.5 %), else the better objective, kept"}};
   }
   nlohmann::json cells = nlohmann::json::array();
   for (std::size_t i = 0; i < plan.cells.size(); ++i)
@@ -270,6 +308,7 @@ int run_plan_qd(const std::string& input, const Input_options& in_opt, const CGA
     plan_seconds += r->plan_seconds;
     measure_seconds += r->measure_seconds;
   }
+  if (fill_seconds > 0) j["timings"]["fill_islands"] = fill_seconds;
   j["timings"]["decompose"] = decompose_seconds;
   j["timings"]["plan"] = plan_seconds;
   for (const auto& [stage, seconds] : plan.timings) j["timings"]["plan_" + stage] = seconds;
@@ -279,7 +318,9 @@ int run_plan_qd(const std::string& input, const Input_options& in_opt, const CGA
   if (remeshing && remeshing->done)
     std::cout << "remeshed for the tool: " << remeshing->faces_before << " -> " << remeshing->faces_after
               << " triangles, edges of " << n.to_input(remeshing->target_edge) << " (--no-remesh keeps the input mesh)\n";
-  if (has_islands) std::cout << islands.islands.size() << " of " << d.polygon->holes.size() << " holes are islands (at most " << run.island_size << " across); ";
+  if (run.has_islands())
+    std::cout << run.island_hole.size() << " of " << holes << " holes are islands (at most " << run.island_size
+              << " across); ";
   std::cout << S.zeros.zeros.size() << " zeros, " << S.cells.cells.size() << " cells, " << plan.lanes << " lanes; path "
             << M.length << " long (" << M.length_ratio << " x the lower bound A/2delta), " << M.turns << " turns; coverage "
             << 100 * M.coverage_rate << " %, overlap " << 100 * M.overlap_rate << " %\n";

@@ -15,10 +15,11 @@ cmake_minimum_required(VERSION 3.19)  # string(JSON)
 # becomes an island (1.59 -> 1.23 x the lower bound; the fans round the holes are
 # gone); on an annulus the hole stays a hole (rings round it, a handful of turns,
 # against some 120 as an island). The four-hole domain's convex corners, which the
-# mesh's clearance curve cuts, get spurs: no missed point.
+# mesh's clearance curve cuts, get spurs: no missed point. A mesh's holes are filled
+# as islands the same way (terrain_three_lakes.off).
 #
 # Usage: cmake -DCGAL_QD=<cgal_qd> -DFIELD=<wkt> -DSAMPLE2=<dat> -DDONUT=<wkt> -DANNULUS=<wkt>
-#        -DFOUR=<wkt> -DWORK=<scratch dir> -P cli_islands.cmake
+#        -DFOUR=<wkt> -DTERRAIN=<off> -DWORK=<scratch dir> -P cli_islands.cmake
 file(MAKE_DIRECTORY ${WORK})
 include(${CMAKE_CURRENT_LIST_DIR}/cli_check.cmake)
 
@@ -87,6 +88,25 @@ string(JSON missed GET "${j}" point_check missed)
 check("four-hole: no missed point (${missed})" missed EQUAL 0)
 string(JSON ratio GET "${j}" measures length_ratio)
 check("four-hole: length ratio <= 1.45 (${ratio})" ratio LESS_EQUAL 1.45)
+
+# the terrain's lakes filled as islands: rows across the terrain instead of fans
+# into every lake (1.67 -> 1.34 x the lower bound, 454 -> 115 turns)
+execute_process(COMMAND ${CGAL_QD} plan ${TERRAIN} --radius 1.5 --check --quiet --report ${WORK}/terrain.json
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+check("terrain: plan --check exits 0 (${rc})" rc EQUAL 0)
+file(READ ${WORK}/terrain.json j)
+string(JSON n LENGTH "${j}" islands candidates)
+check("terrain: two island splits planned (${n})" n EQUAL 2)
+string(JSON n LENGTH "${j}" islands islands)
+check("terrain: the three lakes kept as islands (${n})" n EQUAL 3)
+string(JSON missed GET "${j}" point_check missed)
+check("terrain: no missed point (${missed})" missed EQUAL 0)
+string(JSON ratio GET "${j}" measures length_ratio)
+check("terrain: length ratio <= 1.45 (${ratio})" ratio LESS_EQUAL 1.45)
+string(JSON turns GET "${j}" measures turns)
+check("terrain: at most 200 turns (${turns})" turns LESS_EQUAL 200)
+string(JSON outside GET "${j}" measures length_outside_domain)
+check("terrain: nothing outside the domain (${outside})" outside EQUAL 0)
 
 foreach(bad -1 x nan)
   execute_process(COMMAND ${CGAL_QD} plan ${FIELD} --radius 1.5 --island-size ${bad}

@@ -3,6 +3,7 @@
 #include <CGAL_QD/default_types.h>
 #include <CGAL_QD/internal/level_set_tracer.h>
 #include <CGAL_QD/mesh_io.h>
+#include <CGAL_QD/mesh_islands.h>
 #include <CGAL_QD/mesh_polygon_domain.h>
 #include <CGAL_QD/polygon_domain.h>
 #include <CGAL_QD/synthetic_domains.h>
@@ -166,6 +167,54 @@ TEST(Decomposition, TerrainWithThreeLakesAndFineDonut) {
     expect_strip_decomposition(decompose_surface(t), 4, 6);
   }
   expect_strip_decomposition(decompose_surface(donut(100000)), 4, 6);
+}
+
+// The terrain's lakes filled as islands (mesh_islands.h): the lakes are 20, 16.5
+// and 22 m across, the outline 128 m, so a tenth of it keeps them as holes and the
+// second automatic split fills all three. Each patch fills its lake exactly: its
+// projection onto the ground is the lake's polygon (the patch is a disk on the
+// shore, no fold), and the filled terrain is a disk, decomposed by the rectangle map.
+// The same on a Polyhedron_3.
+template <class Mesh>
+void check_terrain_islands(const Mesh& terrain) {
+  const Mesh_loop_diameters D = mesh_loop_diameters(terrain);
+  ASSERT_EQ(D.holes.size(), 3u);
+  EXPECT_NEAR(D.outer, std::sqrt(100.0 * 100 + 80 * 80), 1e-6);
+  const std::vector<double> sizes = automatic_island_sizes(D.outer, D.holes, 0.5);
+  ASSERT_EQ(sizes.size(), 2u);
+  EXPECT_EQ(fill_mesh_islands(terrain, sizes[0]).island_faces.size(), 0u);
+  EXPECT_EQ(fill_mesh_islands(terrain, 17.0).island_hole.size(), 1u); // the lobed lake only
+  const Mesh_island_fill F = fill_mesh_islands(terrain, sizes[1]);
+  ASSERT_EQ(F.island_hole.size(), 3u);
+  EXPECT_EQ(F.island_faces.size(), F.filled.number_of_faces() - std::size_t(num_faces(terrain)));
+  auto projected_area = [](const Point_3& a, const Point_3& b, const Point_3& c) {
+    return 0.5 * ((b.x() - a.x()) * (c.y() - a.y()) - (c.x() - a.x()) * (b.y() - a.y()));
+  };
+  double patches = 0;
+  for (std::size_t f : F.island_faces) {
+    const auto fd = Surface_mesh::Face_index(static_cast<Surface_mesh::size_type>(f));
+    std::vector<Point_3> p;
+    for (auto v : vertices_around_face(F.filled.halfedge(fd), F.filled)) p.push_back(F.filled.point(v));
+    const double a = projected_area(p[0], p[1], p[2]);
+    EXPECT_GT(a, 0) << "a patch triangle folds over";
+    patches += a;
+  }
+  double lakes = 0;
+  for (const auto& lake : terrain_three_lakes_domain().holes) lakes += std::abs(internal::signed_ring_area(lake));
+  EXPECT_NEAR(patches, lakes, 1e-3 * lakes);
+  const auto S = decompose_surface(F.filled);
+  EXPECT_EQ(S.topology.boundary_loops.size(), 1u);
+  EXPECT_EQ(S.zeros.zeros.size(), 0u);
+  EXPECT_EQ(S.cells.cells.size(), 1u);
+  EXPECT_THROW(fill_mesh_islands(terrain, -1.0), CGAL_QD::invalid_argument);
+}
+
+TEST(MeshIslands, TerrainLakesFilledOnTwoMeshTypes) {
+  const Surface_mesh terrain = terrain_with_three_lakes(8000);
+  check_terrain_islands(terrain);
+  CGAL::Polyhedron_3<Kernel> poly;
+  CGAL::copy_face_graph(terrain, poly);
+  check_terrain_islands(poly);
 }
 
 TEST(Decomposition, GenusTwoStrebelCylinders) {

@@ -728,7 +728,7 @@ TEST(Islands, AutomaticSizesOfferEachDifferentSplitOnce)
   // small obstacles only: the tenth already makes every hole an island, one split
   Polygon_domain poles;
   poles.outer = {Point_2(0, 0), Point_2(100, 0), Point_2(100, 60), Point_2(0, 60)};
-  poles.holes = {circle_ring(30, 30, 1, 8), circle_ring(70, 20, 1.5, 8)};
+  poles.holes = {internal::circle_ring(30, 30, 1, 8), internal::circle_ring(70, 20, 1.5, 8)};
   for (auto& h : poles.holes) std::reverse(h.begin(), h.end());
   ASSERT_EQ(automatic_island_sizes(poles).size(), 1u);
   EXPECT_EQ(islands_at(poles, automatic_island_sizes(poles)[0]), 2u);

@@ -137,6 +137,10 @@ struct Coverage_options {
   /// path goes round them: lanes are cut at their clearance curves, turns and
   /// transfers keep the clearance from them, and each gets a perimeter pass.
   std::vector<std::vector<Point_2>> islands;
+  /// Any surface: faces of the decomposed mesh, by their index in `faces(tm)`, that
+  /// fill islands (see `fill_mesh_islands()`: the filled lakes of a terrain). Treated
+  /// like `islands`: the decomposition ran over them, the path goes round them.
+  std::vector<std::size_t> island_faces;
   /// Called after the lanes of each cell are traced, with the cells done, the cells in
   /// all and the lanes so far: progress on big domains (the lanes are most of the
   /// plan's time). `Lane_direction::automatic` plans the strips that prefer vertical
@@ -517,7 +521,7 @@ Coverage_plan plan_coverage_path(const Surface_decomposition<TriangleMesh>& S, c
     throw invalid_argument("islands are planar polygons: they apply to planar domains only");
   // Lanes are traced on the decomposed mesh; the path runs in the free space, which is
   // that mesh without its islands (the same mesh when there are none).
-  Path_space space(S.mesh.arrays, opt.islands, c, delta);
+  Path_space space(S.mesh.arrays, opt.islands, opt.island_faces, c, delta);
   std::vector<std::string> mesh_warnings;
   warn_if_coarse_near_boundary(space.mesh(), space.distance(), c, delta, mesh_warnings);
   timings.emplace_back("path_space", lap(clock));

@@ -82,37 +82,54 @@ inline Island_split split_islands(const Polygon_domain& domain, double max_islan
   return s;
 }
 
-/// The smallest island size that makes every hole of `domain` an island: the largest
-/// hole's diameter (0 when there is no hole).
-inline double every_hole_island_size(const Polygon_domain& domain) {
-  double d = 0;
-  for (const auto& hole : domain.holes) d = std::max(d, ring_diameter(hole));
+/// The diameters of the holes of `domain`, in order.
+inline std::vector<double> hole_diameters(const Polygon_domain& domain) {
+  std::vector<double> d;
+  for (const auto& hole : domain.holes) d.push_back(ring_diameter(hole));
   return d;
 }
 
+/// The smallest island size that makes every hole an island: the largest hole
+/// diameter (0 when there is no hole).
+inline double every_hole_island_size(const std::vector<double>& hole_diameters) {
+  double d = 0;
+  for (double x : hole_diameters) d = std::max(d, x);
+  return d;
+}
+inline double every_hole_island_size(const Polygon_domain& domain) { return every_hole_island_size(hole_diameters(domain)); }
+
 /// \brief The island sizes worth planning with when the user gives none, each
-/// giving a different split, smallest first.
+/// giving a different split, smallest first; for a domain whose outer boundary is
+/// `outer_diameter` across, with holes `hole_diameters` across.
 ///
-/// - A tenth of the outer ring's diameter: the small obstacles are islands, the big
-///   holes shape the foliation. On an annulus this keeps the rings that wrap round
-///   the hole, with no turn.
-/// - Every hole an island: the foliation is the outer ring's alone and the holes only
-///   cut the lanes. This wins wherever big holes would draw fans of converging
+/// - A tenth of the outer diameter: the small obstacles are islands, the big holes
+///   shape the foliation. On an annulus this keeps the rings that wrap round the
+///   hole, with no turn.
+/// - Every hole an island: the foliation is the outer boundary's alone and the holes
+///   only cut the lanes. This wins wherever big holes would draw fans of converging
 ///   leaves (a square with three round holes: 1.59 -> 1.23 x the lower bound).
 ///
 /// Neither wins everywhere, so the caller plans with each and keeps the better path
-/// (the `cgal_qd plan` default).
-inline std::vector<double> automatic_island_sizes(const Polygon_domain& domain) {
-  std::vector<double> sizes{0.1 * outer_diameter(domain)};
-  const double all = every_hole_island_size(domain);
+/// (the `cgal_qd plan` default, polygons and meshes: `mesh_islands.h`).
+///
+/// Holes more than `largest_fraction` of the outer diameter across stay holes in the
+/// second split: on a mesh, a hole as wide as the outer loop is the other end of a
+/// tube (a blade, a hull), and filling it makes a cap unlike the surface.
+inline std::vector<double> automatic_island_sizes(double outer_diameter, const std::vector<double>& hole_diameters,
+                                                  double largest_fraction = 1) {
+  std::vector<double> sizes{0.1 * outer_diameter};
+  double all = 0;
+  for (double d : hole_diameters)
+    if (d <= largest_fraction * outer_diameter) all = std::max(all, d);
   const auto islands_at = [&](double size) {
-    std::size_t n = 0;
-    for (const auto& hole : domain.holes) n += ring_diameter(hole) <= size;
-    return n;
+    return std::count_if(hole_diameters.begin(), hole_diameters.end(), [size](double d) { return d <= size; });
   };
   // the splits are nested (a threshold on the diameter): the same count, the same split
   if (all > sizes[0] && islands_at(all) != islands_at(sizes[0])) sizes.push_back(all);
   return sizes;
+}
+inline std::vector<double> automatic_island_sizes(const Polygon_domain& domain) {
+  return automatic_island_sizes(outer_diameter(domain), hole_diameters(domain));
 }
 
 } // namespace CGAL_QD

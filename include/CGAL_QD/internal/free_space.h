@@ -3,8 +3,9 @@
 #ifndef CGAL_QD_INTERNAL_FREE_SPACE_H
 #define CGAL_QD_INTERNAL_FREE_SPACE_H
 
-// The free space of a planar domain with islands (DESIGN.md §3b, remedy 3): the
-// decomposed mesh minus the faces inside the islands. Small obstacles are meshed
+// The free space of a domain with islands (DESIGN.md §3b, remedy 3): the
+// decomposed mesh minus the faces inside the islands (polygons of a planar domain,
+// or the faces that fill a mesh's holes: mesh_islands.h). Small obstacles are meshed
 // through (their outlines are constraint edges of the mesh, their insides are
 // triangulated) so that they do not shape the foliation; the path is planned in the
 // free space, where the islands are holes: lanes are cut at their clearance curves
@@ -34,19 +35,28 @@ struct Free_space {
 };
 
 /// The faces of `A` whose centroid lies inside one of `islands` (planar, in the xy
-/// plane) are removed. Without islands the free space is `A` itself (shared, no copy).
+/// plane), and the faces `island_faces` (any surface), are removed. Without islands
+/// the free space is `A` itself (shared, no copy).
 inline Free_space make_free_space(const std::shared_ptr<const Mesh_arrays>& A,
-                                  const std::vector<std::vector<Point_2>>& islands) {
+                                  const std::vector<std::vector<Point_2>>& islands,
+                                  const std::vector<std::size_t>& island_faces = {}) {
   Free_space F;
   const int nf = A->num_faces();
   F.free_face.resize(nf);
-  if (islands.empty()) {
+  if (islands.empty() && island_faces.empty()) {
     for (int f = 0; f < nf; ++f) F.free_face[f] = f;
     F.arrays = A;
     return F;
   }
   for (const auto& ring : islands)
     if (ring.size() < 3) throw invalid_argument("an island needs at least three vertices");
+  std::vector<char> listed(std::size_t(nf), 0);
+  for (std::size_t f : island_faces) {
+    if (f >= std::size_t(nf))
+      throw invalid_argument("island face " + std::to_string(f) + " is not a face of the mesh (" + std::to_string(nf) +
+                             " faces)");
+    listed[f] = 1;
+  }
   std::vector<CGAL::Bbox_2> boxes;
   for (const auto& ring : islands) boxes.push_back(CGAL::bbox_2(ring.begin(), ring.end()));
   Surface_mesh sub;
@@ -57,7 +67,7 @@ inline Free_space make_free_space(const std::shared_ptr<const Mesh_arrays>& A,
   for (int f = 0; f < nf; ++f) {
     const Vec3 c = A->centroid(f);
     const Point_2 q(c.x(), c.y());
-    bool inside = false;
+    bool inside = listed[std::size_t(f)] != 0;
     for (std::size_t k = 0; k < islands.size() && !inside; ++k)
       inside = q.x() >= boxes[k].xmin() && q.x() <= boxes[k].xmax() && q.y() >= boxes[k].ymin() &&
                q.y() <= boxes[k].ymax() &&

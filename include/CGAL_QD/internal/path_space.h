@@ -26,8 +26,8 @@ public:
   /// `decomposed`: the mesh the lanes are traced on; `c`: the clearance; `delta`: the
   /// tool radius (the distance is exact up to where the lane spacing looks, c + 2 delta).
   Path_space(const std::shared_ptr<const Mesh_arrays>& decomposed, const std::vector<std::vector<Point_2>>& islands,
-             double c, double delta)
-      : free_space_(make_free_space(decomposed, islands)),
+             const std::vector<std::size_t>& island_faces, double c, double delta)
+      : free_space_(make_free_space(decomposed, islands, island_faces)),
         dist_(*free_space_.arrays,
               std::max(2 * std::max(c, delta), c + 2 * delta) + free_space_.arrays->mean_edge_length),
         curves_(*free_space_.arrays, dist_, c), router_(*free_space_.arrays, dist_, c * (1 - 1e-9)), c_(c) {}
