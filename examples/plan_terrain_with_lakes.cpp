@@ -1,6 +1,7 @@
 // A terrain with lakes: a height field (a surface in 3D, not a plane) with three
 // holes, e.g. a field on a hillside to be sprayed around its ponds. The distances
-// (lane spacing, clearance from the shores) are measured on the surface. Writes
+// (lane spacing, clearance from the shores) are measured on the surface. The lakes
+// are planned as holes and filled as islands, and the shorter path kept. Writes
 // the path (CSV: x,y,z,tag per point) and its picture (SVG, seen from above).
 //
 //   plan_terrain_with_lakes [TERRAIN.off] [RADIUS] [OUT.csv] [OUT.svg]
@@ -12,6 +13,7 @@
 #include <CGAL_QD/coverage_path.h>
 #include <CGAL_QD/decompose_surface.h>
 #include <CGAL_QD/mesh_io.h>
+#include <CGAL_QD/mesh_islands.h>
 #include <CGAL_QD/path_io.h>
 #include <CGAL_QD/plan_svg.h>
 #include <CGAL_QD/synthetic_domains.h>
@@ -32,22 +34,37 @@ int main(int argc, char** argv) {
     else
       terrain = CGAL_QD::terrain_with_three_lakes(20000);
 
-    // 2. the decomposition: an annulus-like domain with three holes (genus 0, four
-    //    boundary loops), so Phi has zeros and the cells are strips between them
-    auto decomposition = CGAL_QD::decompose_surface(terrain);
-    std::cout << CGAL_QD::to_string(decomposition.topology.surface_class) << ", "
-              << decomposition.topology.boundary_loops.size() << " boundary loops: "
-              << decomposition.zeros.zeros.size() << " zeros, " << decomposition.cells.cells.size() << " cells\n";
+    // 2. the lakes as holes, or filled as islands: as holes every lake draws a fan of
+    //    lanes from the whole terrain; filled (faired patches), the decomposition sees
+    //    a disk and the lanes are only cut at the shores. Plan both, keep the better.
+    const CGAL_QD::Mesh_loop_diameters loops = CGAL_QD::mesh_loop_diameters(terrain);
+    CGAL_QD::Mesh_island_fill lakes_filled =
+        CGAL_QD::fill_mesh_islands(terrain, CGAL_QD::every_hole_island_size(loops.holes));
+    auto with_holes = CGAL_QD::decompose_surface(terrain);
+    auto with_islands = CGAL_QD::decompose_surface(lakes_filled.filled);
+    std::cout << CGAL_QD::to_string(with_holes.topology.surface_class) << ", "
+              << with_holes.topology.boundary_loops.size() << " boundary loops: " << with_holes.zeros.zeros.size()
+              << " zeros, " << with_holes.cells.cells.size() << " cells; with the " << lakes_filled.island_hole.size()
+              << " lakes filled: " << with_islands.zeros.zeros.size() << " zeros, " << with_islands.cells.cells.size()
+              << " cells\n";
 
-    // 3. the path, keeping the tool radius from the shores and the field's edge
+    // 3. the paths, keeping the tool radius from the shores and the field's edge
     CGAL_QD::Coverage_options options;
     options.radius = radius;
-    CGAL_QD::Coverage_plan plan = CGAL_QD::plan_coverage_path(decomposition, options);
+    CGAL_QD::Coverage_plan plan = CGAL_QD::plan_coverage_path(with_holes, options);
+    CGAL_QD::Coverage_options island_options = options;
+    island_options.island_faces = lakes_filled.island_faces;
+    CGAL_QD::Coverage_plan island_plan = CGAL_QD::plan_coverage_path(with_islands, island_options);
+    std::cout << "lakes as holes: " << plan.path.length() << " m; as islands: " << island_plan.path.length() << " m\n";
+    const bool islands_win = CGAL_QD::better_plan(island_plan, plan, options);
+    if (islands_win) plan = std::move(island_plan);
+    const auto& decomposition = islands_win ? with_islands : with_holes;
 
-    // 4. the measures (on a surface: 3D distances to the path)
+    // 4. the measures, on the terrain with its lakes (on a surface: 3D distances to the path)
     CGAL_QD::Coverage_measures m = CGAL_QD::measure_coverage(terrain, plan.path, radius);
-    std::cout << plan.lanes << " lanes, length " << m.length << " m, coverage " << 100 * m.coverage_rate
-              << " % (" << m.method << "), overlap " << 100 * m.overlap_rate << " %\n";
+    std::cout << "kept the lakes as " << (islands_win ? "islands" : "holes") << ": " << plan.lanes
+              << " lanes, length " << m.length << " m, coverage " << 100 * m.coverage_rate << " % (" << m.method
+              << "), overlap " << 100 * m.overlap_rate << " %\n";
     for (const std::string& w : plan.warnings) std::cout << "warning: " << w << "\n";
 
     // 5. the path and its picture

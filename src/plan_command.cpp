@@ -165,7 +165,6 @@ int run_plan_qd(const std::string& input, const Input_options& in_opt, const CGA
   measure_options.threads = opt.threads;
   for (auto& run : runs) {
     Island_run& r = *run;
-    const std::string which = runs.size() > 1 ? " (" + islands_label(r, holes) + ")" : "";
     if (r.has_islands() && d.polygon) apply_normalization(n, r.filled);
     r.options = opt;
     for (auto ring : r.polygon_islands.islands) {
@@ -176,23 +175,38 @@ int run_plan_qd(const std::string& input, const Input_options& in_opt, const CGA
     r.options.radius = n.to_internal(opt.radius);
     if (opt.clearance >= 0) r.options.clearance = n.to_internal(opt.clearance);
     r.options.step = n.to_internal(opt.step);
+  }
+  // Two island splits are planned side by side, a core each (the plans do not depend
+  // on the threads). Only the run without islands reads the domain's mesh then; the
+  // measures, which all read it, come after.
+  const bool side_by_side = runs.size() > 1 && CGAL_QD::internal::thread_count(opt.threads) > 1;
+  if (side_by_side) progress.stage("planning with " + std::to_string(runs.size()) + " choices of islands, side by side");
+  CGAL_QD::internal::parallel_for(runs.size(), side_by_side ? opt.threads : 1, [&](std::size_t k) {
+    Island_run& r = *runs[k];
+    const std::string which = runs.size() > 1 ? " (" + islands_label(r, holes) + ")" : "";
+    if (side_by_side) r.options.threads = 1;
     CGAL_QD::Decomposition_options dopt;
-    dopt.progress = [&progress, which](const std::string& stage) { progress.stage(stage + which); };
+    if (!side_by_side) {
+      dopt.progress = [&progress, which](const std::string& stage) { progress.stage(stage + which); };
+      r.options.progress = [&progress](std::size_t done, std::size_t cells, std::size_t lanes) {
+        progress.cells(done, cells, lanes);
+      };
+    }
     auto c0 = std::chrono::steady_clock::now();
     r.S.emplace(CGAL_QD::decompose_surface(r.decomposed(d.mesh), dopt));
-    progress.stage("lanes and tour" + which);
-    r.options.progress = [&progress](std::size_t done, std::size_t cells, std::size_t lanes) {
-      progress.cells(done, cells, lanes);
-    };
+    if (!side_by_side) progress.stage("lanes and tour" + which);
     auto c1 = std::chrono::steady_clock::now();
     r.plan = CGAL_QD::plan_coverage_path(*r.S, r.options);
     auto c2 = std::chrono::steady_clock::now();
-    progress.stage("measuring the path" + which);
-    r.measures = CGAL_QD::measure_coverage(d.mesh, r.plan.path, r.options.radius, measure_options);
-    auto c3 = std::chrono::steady_clock::now();
     r.decompose_seconds = std::chrono::duration<double>(c1 - c0).count();
     r.plan_seconds = std::chrono::duration<double>(c2 - c1).count();
-    r.measure_seconds = std::chrono::duration<double>(c3 - c2).count();
+  });
+  for (auto& run : runs) {
+    Island_run& r = *run;
+    progress.stage("measuring the path" + (runs.size() > 1 ? " (" + islands_label(r, holes) + ")" : std::string()));
+    auto c2 = std::chrono::steady_clock::now();
+    r.measures = CGAL_QD::measure_coverage(d.mesh, r.plan.path, r.options.radius, measure_options);
+    r.measure_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - c2).count();
   }
   std::size_t kept = 0;
   for (std::size_t k = 1; k < runs.size(); ++k)
@@ -207,8 +221,7 @@ int run_plan_qd(const std::string& input, const Input_options& in_opt, const CGA
   for (const auto& r : runs)
     island_candidates.push_back({{"size", r->island_size}, {"islands", r->island_hole.size()},
                                  {"length", n.to_input(r->measures.length)}, {"turns", r->measures.turns},
-                                 {"coverage_rate", r->measures.coverage_rate},
-                                 {"seconds", r->decompose_seconds + r->plan_seconds + r->measure_seconds}});
+                                 {"coverage_rate", r->measures.coverage_rate}});
   CGAL_QD::Coverage_measures& M = run.measures;
   auto t3 = std::chrono::steady_clock::now();
   std::optional<CGAL_QD::Point_coverage> point_check;
@@ -309,6 +322,11 @@ int run_plan_qd(const std::string& input, const Input_options& in_opt, const CGA
     measure_seconds += r->measure_seconds;
   }
   if (fill_seconds > 0) j["timings"]["fill_islands"] = fill_seconds;
+  if (runs.size() > 1) { // per candidate of `islands.candidates`, in its order
+    j["timings"]["island_candidates"] = nlohmann::json::array();
+    for (const auto& r : runs)
+      j["timings"]["island_candidates"].push_back(r->decompose_seconds + r->plan_seconds + r->measure_seconds);
+  }
   j["timings"]["decompose"] = decompose_seconds;
   j["timings"]["plan"] = plan_seconds;
   for (const auto& [stage, seconds] : plan.timings) j["timings"]["plan_" + stage] = seconds;

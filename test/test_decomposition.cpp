@@ -206,7 +206,7 @@ void check_terrain_islands(const Mesh& terrain) {
   EXPECT_EQ(S.topology.boundary_loops.size(), 1u);
   EXPECT_EQ(S.zeros.zeros.size(), 0u);
   EXPECT_EQ(S.cells.cells.size(), 1u);
-  EXPECT_THROW(fill_mesh_islands(terrain, -1.0), CGAL_QD::invalid_argument);
+  EXPECT_THROW(fill_mesh_islands(terrain, -1.0), Error);
 }
 
 TEST(MeshIslands, TerrainLakesFilledOnTwoMeshTypes) {
