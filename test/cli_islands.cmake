@@ -23,6 +23,23 @@ cmake_minimum_required(VERSION 3.19)  # string(JSON)
 file(MAKE_DIRECTORY ${WORK})
 include(${CMAKE_CURRENT_LIST_DIR}/cli_check.cmake)
 
+# Checks that the report `j` planned `splits` island splits and kept `islands` islands.
+macro(check_islands tag splits islands)
+  string(JSON n LENGTH "${j}" islands candidates)
+  check("${tag}: ${splits} island splits planned (${n})" n EQUAL ${splits})
+  string(JSON n LENGTH "${j}" islands islands)
+  check("${tag}: ${islands} holes kept as islands (${n})" n EQUAL ${islands})
+endmacro()
+
+# Runs `cgal_qd plan ARGN --report WORK/TAG.json`, checks it exits 0, reads the report into `j`.
+macro(plan_report tag)
+  execute_process(COMMAND ${CGAL_QD} plan ${ARGN} --report ${WORK}/${tag}.json
+                  RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  check("${tag}: plan exits 0 (${rc})" rc EQUAL 0)
+  file(READ ${WORK}/${tag}.json j)
+endmacro()
+
+
 execute_process(COMMAND ${CGAL_QD} plan ${FIELD} --radius 1.5 --report ${WORK}/islands.json
                 RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
 check("plan exits 0 (${rc})" rc EQUAL 0)
@@ -58,32 +75,17 @@ check("sample_2: spurs into the tongues (${spurs})" spurs GREATER 0)
 string(JSON outside GET "${j}" measures length_outside_domain)
 check("sample_2: nothing outside the domain (${outside})" outside EQUAL 0)
 
-execute_process(COMMAND ${CGAL_QD} plan ${DONUT} --radius 0.15 --quiet --report ${WORK}/donut.json
-                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
-check("donut: plan exits 0 (${rc})" rc EQUAL 0)
-file(READ ${WORK}/donut.json j)
-string(JSON n LENGTH "${j}" islands candidates)
-check("donut: two island splits planned (${n})" n EQUAL 2)
-string(JSON n LENGTH "${j}" islands islands)
-check("donut: every hole kept as an island (${n})" n EQUAL 3)
+plan_report(donut ${DONUT} --radius 0.15 --quiet)
+check_islands(donut 2 3)
 string(JSON ratio GET "${j}" measures length_ratio)
 check("donut: length ratio <= 1.30 (${ratio})" ratio LESS_EQUAL 1.30)
 
-execute_process(COMMAND ${CGAL_QD} plan ${ANNULUS} --radius 0.3 --quiet --report ${WORK}/annulus.json
-                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
-check("annulus: plan exits 0 (${rc})" rc EQUAL 0)
-file(READ ${WORK}/annulus.json j)
-string(JSON n LENGTH "${j}" islands candidates)
-check("annulus: two island splits planned (${n})" n EQUAL 2)
-string(JSON n LENGTH "${j}" islands islands)
-check("annulus: the hole kept as a hole (${n} islands)" n EQUAL 0)
+plan_report(annulus ${ANNULUS} --radius 0.3 --quiet)
+check_islands(annulus 2 0)
 string(JSON turns GET "${j}" measures turns)
 check("annulus: rings, at most 20 turns (${turns})" turns LESS_EQUAL 20)
 
-execute_process(COMMAND ${CGAL_QD} plan ${FOUR} --radius 0.15 --check --quiet --report ${WORK}/four.json
-                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
-check("four-hole: plan --check exits 0 (${rc})" rc EQUAL 0)
-file(READ ${WORK}/four.json j)
+plan_report(four ${FOUR} --radius 0.15 --check --quiet)
 string(JSON missed GET "${j}" point_check missed)
 check("four-hole: no missed point (${missed})" missed EQUAL 0)
 string(JSON ratio GET "${j}" measures length_ratio)
@@ -91,14 +93,8 @@ check("four-hole: length ratio <= 1.45 (${ratio})" ratio LESS_EQUAL 1.45)
 
 # the terrain's lakes filled as islands: rows across the terrain instead of fans
 # into every lake (1.67 -> 1.34 x the lower bound, 454 -> 115 turns)
-execute_process(COMMAND ${CGAL_QD} plan ${TERRAIN} --radius 1.5 --check --quiet --report ${WORK}/terrain.json
-                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
-check("terrain: plan --check exits 0 (${rc})" rc EQUAL 0)
-file(READ ${WORK}/terrain.json j)
-string(JSON n LENGTH "${j}" islands candidates)
-check("terrain: two island splits planned (${n})" n EQUAL 2)
-string(JSON n LENGTH "${j}" islands islands)
-check("terrain: the three lakes kept as islands (${n})" n EQUAL 3)
+plan_report(terrain ${TERRAIN} --radius 1.5 --check --quiet)
+check_islands(terrain 2 3)
 string(JSON missed GET "${j}" point_check missed)
 check("terrain: no missed point (${missed})" missed EQUAL 0)
 string(JSON ratio GET "${j}" measures length_ratio)
