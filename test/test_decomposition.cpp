@@ -179,7 +179,9 @@ template <class Mesh>
 void check_terrain_islands(const Mesh& terrain) {
   const Mesh_loop_diameters D = mesh_loop_diameters(terrain);
   ASSERT_EQ(D.holes.size(), 3u);
-  EXPECT_NEAR(D.outer, std::sqrt(100.0 * 100 + 80 * 80), 1e-6);
+  // the outline's diagonal, in 3D: its corners are up to the relief (about 25 m) apart in height
+  EXPECT_GE(D.outer, std::sqrt(100.0 * 100 + 80 * 80) - 1e-9);
+  EXPECT_LE(D.outer, std::sqrt(100.0 * 100 + 80 * 80 + 25 * 25));
   const std::vector<double> sizes = automatic_island_sizes(D.outer, D.holes, 0.5);
   ASSERT_EQ(sizes.size(), 2u);
   EXPECT_EQ(fill_mesh_islands(terrain, sizes[0]).island_faces.size(), 0u);

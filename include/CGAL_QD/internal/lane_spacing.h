@@ -148,21 +148,8 @@ private:
     const double boundary_target = rule_.perimeter_pass ? rule_.clearance + rule_.target : rule_.clearance * 1.01;
     const double start_target = T.zero_at_start < 0 ? boundary_target : rule_.side_target;
     const double end_target = T.zero_at_end < 0 ? boundary_target : rule_.side_target;
-    Lane side = lane_at(g, 0);
-    Lane far_side = T.closed ? Lane{} : lane_at(g, Lt);
-    // Without a perimeter pass the lanes next to a boundary side run along its
-    // clearance: each of their points within c (1.01) of the side's leaf. The leaf's
-    // own points need no lane near them: it is traced along the boundary, where it may
-    // follow the boundary round a corner of the cell, and no lane goes there (nor
-    // needs to: the lanes' ends cover the boundary round the corner). So only the
-    // lanes' points count (a one-sided gap: shark 1.63 -> 1.55 x the lower bound).
-    if (!rule_.perimeter_pass && !dist_.empty() && !T.closed) {
-      const double on_boundary = 0.05 * rule_.clearance;
-      if (T.zero_at_start < 0 && !T.points.empty() && dist_(T.points.front()) <= on_boundary)
-        side.clear.assign(side.points.size(), 0);
-      if (T.zero_at_end < 0 && !T.points.empty() && dist_(T.points.back()) <= on_boundary)
-        far_side.clear.assign(far_side.points.size(), 0);
-    }
+    const Lane side = lane_at(g, 0);
+    const Lane far_side = T.closed ? Lane{} : lane_at(g, Lt);
     const Lane_distance far_distance(far_side, cap);
     Lane prev = side;
     Lane_distance prev_distance(prev, cap);
