@@ -148,8 +148,13 @@ private:
     const double boundary_target = rule_.perimeter_pass ? rule_.clearance + rule_.target : rule_.clearance * 1.01;
     const double start_target = T.zero_at_start < 0 ? boundary_target : rule_.side_target;
     const double end_target = T.zero_at_end < 0 ? boundary_target : rule_.side_target;
-    const Lane side = lane_at(g, 0);
-    const Lane far_side = T.closed ? Lane{} : lane_at(g, Lt);
+    // Without a perimeter pass a boundary side's leaf is traced a little inside: the
+    // leaf through the boundary itself runs along it, may leave the mesh early, and
+    // then every lane is too far from it (the terrain with its lakes filled, a disk;
+    // three_peaks.off: "lane spacing could not be kept" at both ends).
+    const double inset = rule_.perimeter_pass ? 0.0 : std::min(0.02 * rule_.delta, 0.01 * Lt);
+    const Lane side = lane_at(g, T.zero_at_start < 0 ? inset : 0.0);
+    const Lane far_side = T.closed ? Lane{} : lane_at(g, T.zero_at_end < 0 ? Lt - inset : Lt);
     const Lane_distance far_distance(far_side, cap);
     Lane prev = side;
     Lane_distance prev_distance(prev, cap);
