@@ -85,6 +85,87 @@ std::string islands_label(const Island_run& r, std::size_t holes) {
   return std::to_string(r.island_hole.size()) + " of " + std::to_string(holes) + " holes as islands";
 }
 
+// A mesh's runs (after its remeshing): one per island size, each with its holes of
+// that size filled (mesh_islands.h); holes over half the outer loop's diameter are
+// the ends of tubes, never filled unasked. Returns the seconds the filling took.
+double add_mesh_island_runs(const CGAL_QD::Surface_mesh& mesh, const Normalization& n, const Input_options& in_opt,
+                            Progress_line& progress, std::vector<std::unique_ptr<Island_run>>& runs,
+                            std::size_t& holes) {
+  CGAL_QD::Mesh_loop_diameters D = CGAL_QD::mesh_loop_diameters(mesh);
+  D.outer = n.to_input(D.outer);
+  for (double& x : D.holes) x = n.to_input(x);
+  holes = D.holes.size();
+  double seconds = 0;
+  for (double size : island_sizes(D.outer, D.holes, in_opt, 0.5)) {
+    runs.push_back(std::make_unique<Island_run>());
+    Island_run& r = *runs.back();
+    r.island_size = size;
+    if (!(size > 0)) continue;
+    progress.stage("filling the holes at most " + std::to_string(size) + " across");
+    const auto f0 = std::chrono::steady_clock::now();
+    CGAL_QD::Mesh_island_fill fill = CGAL_QD::fill_mesh_islands(mesh, n.to_internal(size));
+    seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - f0).count();
+    r.filled = std::move(fill.filled);
+    r.island_faces = std::move(fill.island_faces);
+    r.island_hole = fill.island_hole;
+    for (double x : fill.island_diameter) r.island_diameter.push_back(n.to_input(x));
+  }
+  return seconds;
+}
+
+// Decomposes, plans and measures every run, in the computation's units. Two island
+// splits are planned side by side, a core each (the plans do not depend on the
+// threads). Only the run without islands reads the domain's mesh then; the measures,
+// which all read it, come after.
+void plan_island_runs(const CGAL_QD::Surface_mesh& domain, bool polygon, const Normalization& n,
+                      const CGAL_QD::Coverage_options& opt, const CGAL_QD::Measure_options& measure_options,
+                      std::size_t holes, Progress_line& progress, std::vector<std::unique_ptr<Island_run>>& runs) {
+  for (auto& run : runs) {
+    Island_run& r = *run;
+    if (r.has_islands() && polygon) apply_normalization(n, r.filled);
+    r.options = opt;
+    for (auto ring : r.polygon_islands.islands) {
+      for (auto& p : ring) p = CGAL_QD::Point_2(n.to_internal(p.x()), n.to_internal(p.y()));
+      r.options.islands.push_back(std::move(ring));
+    }
+    r.options.island_faces = r.island_faces;
+    r.options.radius = n.to_internal(opt.radius);
+    if (opt.clearance >= 0) r.options.clearance = n.to_internal(opt.clearance);
+    r.options.step = n.to_internal(opt.step);
+  }
+  const bool side_by_side = runs.size() > 1 && CGAL_QD::internal::thread_count(opt.threads) > 1;
+  if (side_by_side) progress.stage("planning with " + std::to_string(runs.size()) + " choices of islands, side by side");
+  auto which = [&](const Island_run& r) {
+    return runs.size() > 1 ? " (" + islands_label(r, holes) + ")" : std::string();
+  };
+  CGAL_QD::internal::parallel_for(runs.size(), side_by_side ? opt.threads : 1, [&](std::size_t k) {
+    Island_run& r = *runs[k];
+    if (side_by_side) r.options.threads = 1;
+    CGAL_QD::Decomposition_options dopt;
+    if (!side_by_side) {
+      dopt.progress = [&progress, w = which(r)](const std::string& stage) { progress.stage(stage + w); };
+      r.options.progress = [&progress](std::size_t done, std::size_t cells, std::size_t lanes) {
+        progress.cells(done, cells, lanes);
+      };
+    }
+    auto c0 = std::chrono::steady_clock::now();
+    r.S.emplace(CGAL_QD::decompose_surface(r.decomposed(domain), dopt));
+    if (!side_by_side) progress.stage("lanes and tour" + which(r));
+    auto c1 = std::chrono::steady_clock::now();
+    r.plan = CGAL_QD::plan_coverage_path(*r.S, r.options);
+    auto c2 = std::chrono::steady_clock::now();
+    r.decompose_seconds = std::chrono::duration<double>(c1 - c0).count();
+    r.plan_seconds = std::chrono::duration<double>(c2 - c1).count();
+  });
+  for (auto& run : runs) {
+    Island_run& r = *run;
+    progress.stage("measuring the path" + which(r));
+    auto c2 = std::chrono::steady_clock::now();
+    r.measures = CGAL_QD::measure_coverage(domain, r.plan.path, r.options.radius, measure_options);
+    r.measure_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - c2).count();
+  }
+}
+
 } // namespace
 
 int run_plan_qd(const std::string& input, const Input_options& in_opt, const CGAL_QD::Coverage_options& opt,
@@ -140,74 +221,10 @@ int run_plan_qd(const std::string& input, const Input_options& in_opt, const CGA
   }
   const auto t_decompose = std::chrono::steady_clock::now();
   double fill_seconds = 0;
-  if (!d.polygon) { // a mesh's holes are filled as islands, after the remeshing
-    CGAL_QD::Mesh_loop_diameters D = CGAL_QD::mesh_loop_diameters(d.mesh);
-    D.outer = n.to_input(D.outer);
-    for (double& x : D.holes) x = n.to_input(x);
-    holes = D.holes.size();
-    // (holes over half the outer loop's diameter are the ends of tubes: never filled unasked)
-    for (double size : island_sizes(D.outer, D.holes, in_opt, 0.5)) {
-      runs.push_back(std::make_unique<Island_run>());
-      Island_run& r = *runs.back();
-      r.island_size = size;
-      if (!(size > 0)) continue;
-      progress.stage("filling the holes at most " + std::to_string(size) + " across");
-      const auto f0 = std::chrono::steady_clock::now();
-      CGAL_QD::Mesh_island_fill fill = CGAL_QD::fill_mesh_islands(d.mesh, n.to_internal(size));
-      fill_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - f0).count();
-      r.filled = std::move(fill.filled);
-      r.island_faces = std::move(fill.island_faces);
-      r.island_hole = fill.island_hole;
-      for (double x : fill.island_diameter) r.island_diameter.push_back(n.to_input(x));
-    }
-  }
+  if (!d.polygon) fill_seconds = add_mesh_island_runs(d.mesh, n, in_opt, progress, runs, holes);
   CGAL_QD::Measure_options measure_options = CGAL_QD::report_measure_options(n.to_internal(opt.radius));
   measure_options.threads = opt.threads;
-  for (auto& run : runs) {
-    Island_run& r = *run;
-    if (r.has_islands() && d.polygon) apply_normalization(n, r.filled);
-    r.options = opt;
-    for (auto ring : r.polygon_islands.islands) {
-      for (auto& p : ring) p = CGAL_QD::Point_2(n.to_internal(p.x()), n.to_internal(p.y()));
-      r.options.islands.push_back(std::move(ring));
-    }
-    r.options.island_faces = r.island_faces;
-    r.options.radius = n.to_internal(opt.radius);
-    if (opt.clearance >= 0) r.options.clearance = n.to_internal(opt.clearance);
-    r.options.step = n.to_internal(opt.step);
-  }
-  // Two island splits are planned side by side, a core each (the plans do not depend
-  // on the threads). Only the run without islands reads the domain's mesh then; the
-  // measures, which all read it, come after.
-  const bool side_by_side = runs.size() > 1 && CGAL_QD::internal::thread_count(opt.threads) > 1;
-  if (side_by_side) progress.stage("planning with " + std::to_string(runs.size()) + " choices of islands, side by side");
-  CGAL_QD::internal::parallel_for(runs.size(), side_by_side ? opt.threads : 1, [&](std::size_t k) {
-    Island_run& r = *runs[k];
-    const std::string which = runs.size() > 1 ? " (" + islands_label(r, holes) + ")" : "";
-    if (side_by_side) r.options.threads = 1;
-    CGAL_QD::Decomposition_options dopt;
-    if (!side_by_side) {
-      dopt.progress = [&progress, which](const std::string& stage) { progress.stage(stage + which); };
-      r.options.progress = [&progress](std::size_t done, std::size_t cells, std::size_t lanes) {
-        progress.cells(done, cells, lanes);
-      };
-    }
-    auto c0 = std::chrono::steady_clock::now();
-    r.S.emplace(CGAL_QD::decompose_surface(r.decomposed(d.mesh), dopt));
-    if (!side_by_side) progress.stage("lanes and tour" + which);
-    auto c1 = std::chrono::steady_clock::now();
-    r.plan = CGAL_QD::plan_coverage_path(*r.S, r.options);
-    auto c2 = std::chrono::steady_clock::now();
-    r.decompose_seconds = std::chrono::duration<double>(c1 - c0).count();
-    r.plan_seconds = std::chrono::duration<double>(c2 - c1).count();
-  });
-  for (auto& run : runs) {
-    Island_run& r = *run;
-    progress.stage("measuring the path" + (runs.size() > 1 ? " (" + islands_label(r, holes) + ")" : std::string()));
-    auto c2 = std::chrono::steady_clock::now();
-    r.measures = CGAL_QD::measure_coverage(d.mesh, r.plan.path, r.options.radius, measure_options);
-    r.measure_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - c2).count();
-  }
+  plan_island_runs(d.mesh, bool(d.polygon), n, opt, measure_options, holes, progress, runs);
   std::size_t kept = 0;
   for (std::size_t k = 1; k < runs.size(); ++k)
     if (better_run(*runs[k], *runs[kept])) kept = k;

@@ -49,10 +49,10 @@ struct Mesh_loop_diameters {
   std::vector<std::size_t> hole_loop; ///< per hole: its index in `Topology::boundary_loops`
 };
 
-/// The largest distance between two vertices of each boundary loop of `tm`.
-template <class TriangleMesh>
-Mesh_loop_diameters mesh_loop_diameters(const TriangleMesh& tm) {
-  const auto T = compute_topology(tm);
+/// The largest distance between two vertices of each boundary loop of `tm`, whose
+/// topology is `T`.
+template <class TriangleMesh, class Topology_of_mesh>
+Mesh_loop_diameters mesh_loop_diameters(const TriangleMesh& tm, const Topology_of_mesh& T) {
   const auto vpm = get(CGAL::vertex_point, tm);
   Mesh_loop_diameters D;
   for (std::size_t k = 0; k < T.boundary_loops.size(); ++k) {
@@ -72,6 +72,12 @@ Mesh_loop_diameters mesh_loop_diameters(const TriangleMesh& tm) {
     }
   }
   return D;
+}
+
+/// The largest distance between two vertices of each boundary loop of `tm`.
+template <class TriangleMesh>
+Mesh_loop_diameters mesh_loop_diameters(const TriangleMesh& tm) {
+  return mesh_loop_diameters(tm, compute_topology(tm));
 }
 
 /// \brief A mesh with some of its holes filled as islands.
@@ -96,8 +102,8 @@ Mesh_island_fill fill_mesh_islands(const TriangleMesh& tm, double max_island_dia
   Mesh_island_fill F;
   CGAL::copy_face_graph(tm, F.filled);
   if (max_island_diameter == 0) return F;
-  const Mesh_loop_diameters D = mesh_loop_diameters(F.filled);
   const auto T = compute_topology(F.filled);
+  const Mesh_loop_diameters D = mesh_loop_diameters(F.filled, T);
   using face_descriptor = Surface_mesh::Face_index;
   std::vector<face_descriptor> added;
   for (std::size_t k = 0; k < D.holes.size(); ++k) {
@@ -105,12 +111,12 @@ Mesh_island_fill fill_mesh_islands(const TriangleMesh& tm, double max_island_dia
     const auto h = T.boundary_loops[D.hole_loop[k]].halfedges.front();
     std::vector<face_descriptor> patch;
     std::vector<Surface_mesh::Vertex_index> inner;
-    const bool faired = std::get<0>(
-        PMP::triangulate_refine_and_fair_hole(F.filled, h, std::back_inserter(patch), std::back_inserter(inner)));
+    // (an unfaired patch is still a patch: its faces are cut away again, so the
+    // fairing's success is not asked)
+    PMP::triangulate_refine_and_fair_hole(F.filled, h, std::back_inserter(patch), std::back_inserter(inner));
     if (patch.empty())
       throw invalid_input("hole " + std::to_string(k + 1) + " could not be filled as an island; make it a hole "
                                                            "(--island-size 0 or smaller)");
-    (void)faired; // an unfaired patch is still a patch: its faces are cut away again
     added.insert(added.end(), patch.begin(), patch.end());
     F.island_hole.push_back(k);
     F.island_diameter.push_back(D.holes[k]);
