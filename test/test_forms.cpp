@@ -237,6 +237,42 @@ TEST(HarmonicForms, DiskCornersGiveEvenLanesOnAJaggedStrip) {
   }
 }
 
+// A C-shaped field: a 60 x 60 square less a 40 x 30 notch from its right side. The
+// rectangle map across the C (from its outer side to the notch) fans out from the
+// notch's reflex corners. The domain's two ends, the arm tips, are a candidate: the
+// leaves then run along the arms, and that map is the most even one.
+TEST(HarmonicForms, DiskCornersOnTheEndsOfACShapedField) {
+  Polygon_domain d;
+  for (auto [x, y] : std::vector<std::pair<double, double>>{
+           {0, 0}, {60, 0}, {60, 15}, {20, 15}, {20, 45}, {60, 45}, {60, 60}, {0, 60}})
+    d.outer.push_back(Point_2(x, y));
+  Polygon_meshing_options mo;
+  mo.target_faces = 6000;
+  Surface_mesh m = mesh_polygon_domain(d, mo);
+  auto M = indexed(m);
+  Harmonic_one_forms H = compute_harmonic_one_forms(M.A(), 0);
+  ASSERT_EQ(H.kind, One_form_kind::disk_rectangle);
+  ASSERT_GE(H.disk_corner_spreads.size(), 3u);
+  const double chosen = internal::lane_spread(M.A(), H.potential[0]);
+  for (double s : H.disk_corner_spreads) EXPECT_LE(chosen, s * (1 + 1e-9));
+  // the arms' tips are the fixed arcs: u is 0 on one, 1 on the other
+  std::vector<std::pair<double, double>> tips{{60, 0}, {60, 15}, {60, 45}, {60, 60}};
+  for (int v : H.disk_corners[0]) {
+    const internal::Vec3& p = M.A().position[v];
+    double nearest = 1e300;
+    for (auto [x, y] : tips) nearest = std::min(nearest, std::hypot(p.x() - x, p.y() - y));
+    EXPECT_LT(nearest, 1.0) << "corner vertex at " << p.transpose();
+  }
+  // and u runs along the C: it is 1/2 in the middle of the spine, not on a side
+  double mid = 0, best = 1e300;
+  for (int v = 0; v < M.A().num_vertices(); ++v) {
+    const internal::Vec3& p = M.A().position[v];
+    const double dist = std::hypot(p.x() - 10, p.y() - 30);
+    if (dist < best) { best = dist; mid = H.potential[0][v]; }
+  }
+  EXPECT_NEAR(mid, 0.5, 0.05);
+}
+
 TEST(HarmonicForms, SameOnPolyhedron) {
   using Polyhedron = CGAL::Polyhedron_3<Kernel>;
   Polyhedron p;

@@ -25,6 +25,7 @@
 
 #include <boost/graph/adjacency_list.hpp>
 #include <boost/graph/breadth_first_search.hpp>
+#include <boost/graph/dijkstra_shortest_paths.hpp>
 
 #include <Eigen/Dense>
 
@@ -49,7 +50,7 @@ struct Harmonic_one_forms {
   std::vector<std::vector<internal::Vec3>> face_gradient; ///< the constant covector of omega_k on each face
   Eigen::MatrixXd flux;            ///< exact forms: flux(k, m) of u_k through loop m (outward conormal)
   std::vector<std::array<int, 4>> disk_corners; ///< disk: the four corner vertices
-  /// disk, corners chosen automatically: the lane spread (`internal::lane_spread`)
+  /// disk, corners chosen automatically: the lane excess (`internal::lane_spread`)
   /// of each candidate corner set tried; the one with the smallest is used
   std::vector<double> disk_corner_spreads;
   std::vector<std::vector<int>> generator_loops; ///< closed: the 2g homology generators (vertex cycles)
@@ -100,16 +101,17 @@ inline Eigen::VectorXd loop_fluxes(const Mesh_arrays& A, const Cotangent_weights
   return F;
 }
 
+/// Interior angle of the surface at a boundary vertex: the sum of its faces' corner angles.
+inline double interior_angle(const Mesh_arrays& A, int v) {
+  double ang = 0;
+  for (int f : A.vertex_faces[v]) ang += corner_angle(A, f, corner_of(A, f, v));
+  return ang;
+}
+
 /// Interior angle deviation |pi - angle| at every vertex of the loop.
 inline std::vector<double> loop_turns(const Mesh_arrays& A, const Array_loop& L) {
   std::vector<double> turn(L.vertices.size(), 0.0);
-  for (std::size_t i = 0; i < L.vertices.size(); ++i) {
-    // interior angle at the vertex = sum of the corner angles of its faces
-    const int v = L.vertices[i];
-    double ang = 0;
-    for (int f : A.vertex_faces[v]) ang += corner_angle(A, f, corner_of(A, f, v));
-    turn[i] = std::abs(M_PI - ang);
-  }
+  for (std::size_t i = 0; i < L.vertices.size(); ++i) turn[i] = std::abs(M_PI - interior_angle(A, L.vertices[i]));
   return turn;
 }
 
@@ -184,6 +186,87 @@ inline bool enclosing_rectangle_corners(const Mesh_arrays& A, const Array_loop& 
   return std::adjacent_find(pick.begin(), pick.end()) == pick.end();
 }
 
+/// Shortest-path lengths along the mesh edges (Boost.Graph's Dijkstra): a cheap
+/// intrinsic distance, exact enough to find the ends of a domain.
+class Edge_path_distances {
+  using Graph = boost::adjacency_list<boost::vecS, boost::vecS, boost::undirectedS, boost::no_property,
+                                      boost::property<boost::edge_weight_t, double>>;
+  Graph graph_;
+
+public:
+  explicit Edge_path_distances(const Mesh_arrays& A) : graph_(A.num_vertices()) {
+    for (const auto& e : A.edge_vertices)
+      boost::add_edge(e[0], e[1], (A.position[e[0]] - A.position[e[1]]).norm(), graph_);
+  }
+  std::vector<double> from(int source) const {
+    std::vector<double> d(boost::num_vertices(graph_));
+    boost::dijkstra_shortest_paths(
+        graph_, boost::vertex(source, graph_),
+        boost::distance_map(boost::make_iterator_property_map(d.begin(), boost::get(boost::vertex_index, graph_))));
+    return d;
+  }
+};
+
+/// The loop index farthest from `d`'s source.
+inline int farthest_loop_vertex(const Array_loop& L, const std::vector<double>& d) {
+  int far = 0;
+  for (int i = 1; i < int(L.vertices.size()); ++i)
+    if (d[L.vertices[i]] > d[L.vertices[far]]) far = i;
+  return far;
+}
+
+/// The boundary arc at one end `e` of the domain, as two loop indices: the sharpest
+/// convex turns (above 20°) within `window` arc length on either side; when `e`
+/// is such a corner itself, the arc runs from it to the side's corner that lies
+/// farther from the other end (`from_other`), so that the arc faces away from it.
+inline std::array<int, 2> end_arc(const Mesh_arrays& A, const Array_loop& L, const std::vector<double>& s,
+                                  int e, double window, const std::vector<double>& from_other) {
+  const int n = int(L.vertices.size());
+  const double sharp = 20.0 * M_PI / 180.0;
+  auto arc_length = [&](int i, int j) { // forward from i to j
+    const double d = s[j] - s[i];
+    return d >= 0 ? d : d + s[n];
+  };
+  auto sharpest_side = [&](int dir) {
+    int best = -1, halfway = e;
+    double best_turn = sharp;
+    for (int k = 1; k < n / 2; ++k) {
+      const int i = ((e + dir * k) % n + n) % n;
+      const double along = dir > 0 ? arc_length(e, i) : arc_length(i, e);
+      if (along > window) break;
+      if (along <= 0.5 * window) halfway = i;
+      const double turn = M_PI - interior_angle(A, L.vertices[i]);
+      if (turn > best_turn) { best_turn = turn; best = i; }
+    }
+    return best >= 0 ? best : halfway;
+  };
+  const int before = sharpest_side(-1), after = sharpest_side(+1);
+  if (M_PI - interior_angle(A, L.vertices[e]) > sharp)
+    return {e, from_other[L.vertices[before]] > from_other[L.vertices[after]] ? before : after};
+  return {before, after};
+}
+
+/// Corners that put the two ends of the domain on the rectangle map's fixed arcs,
+/// so that the leaves run along its length: along the arms of an L- or C-shaped
+/// field, where the map across them fans out from the reflex corners. The ends are
+/// the two boundary vertices of a double-sweep diameter of the edge graph. False
+/// if the arcs are not four distinct corners.
+inline bool domain_end_corners(const Mesh_arrays& A, const Array_loop& L, std::array<int, 4>& pick) {
+  const int n = int(L.vertices.size());
+  std::vector<double> s(n + 1, 0.0);
+  for (int i = 0; i < n; ++i) s[i + 1] = s[i] + (A.position[L.vertices[(i + 1) % n]] - A.position[L.vertices[i]]).norm();
+  const Edge_path_distances distances(A);
+  const int a = farthest_loop_vertex(L, distances.from(L.vertices[0]));
+  const std::vector<double> from_a = distances.from(L.vertices[a]);
+  const int b = farthest_loop_vertex(L, from_a);
+  const std::vector<double> from_b = distances.from(L.vertices[b]);
+  const double window = s[n] / 8.0;
+  const std::array<int, 2> at_a = end_arc(A, L, s, a, window, from_b), at_b = end_arc(A, L, s, b, window, from_a);
+  pick = {at_a[0], at_a[1], at_b[0], at_b[1]};
+  std::sort(pick.begin(), pick.end());
+  return std::adjacent_find(pick.begin(), pick.end()) == pick.end();
+}
+
 /// The rectangle map's boundary data: u = 0 on the arc [c0, c1], 1 on [c2, c3]
 /// (fixed), zero Neumann data on the two other arcs.
 inline void rectangle_map_boundary(const Array_loop& L, const std::array<int, 4>& c, int nv, std::vector<char>& fixed,
@@ -194,12 +277,14 @@ inline void rectangle_map_boundary(const Array_loop& L, const std::array<int, 4>
 }
 
 /// Candidate corner sets of a disk, each four increasing indices into L.vertices:
-/// the enclosing rectangle's, the four sharpest turns, the quarter arc lengths.
+/// the enclosing rectangle's, the domain's two ends, the four sharpest turns, the
+/// quarter arc lengths.
 inline std::vector<std::array<int, 4>> disk_corner_candidates(const Mesh_arrays& A, const Array_loop& L) {
   if (L.vertices.size() < 4) throw invalid_input("the disk's boundary has fewer than four vertices");
   std::vector<std::array<int, 4>> c;
   std::array<int, 4> pick;
   if (enclosing_rectangle_corners(A, L, pick)) c.push_back(pick);
+  if (domain_end_corners(A, L, pick)) c.push_back(pick);
   if (sharpest_four_corners(A, L, pick)) c.push_back(pick);
   c.push_back(quarter_arc_corners(A, L));
   std::sort(c.begin(), c.end());
@@ -207,26 +292,46 @@ inline std::vector<std::array<int, 4>> disk_corner_candidates(const Mesh_arrays&
   return c;
 }
 
-/// How unevenly the lanes of a rectangle map would be spaced: the ratio of the 90th
-/// to the 10th percentile (by area) of |grad u|. Lanes are level lines of u or of
-/// its conjugate, spaced as 1/|grad u|, so this is their convergence ratio away from
-/// the four corner singularities (conformal crowding in a lobe makes it huge).
+/// How many more lanes than the area needs a rectangle map would take: lanes along
+/// the level lines of u are spaced as 1/|grad u|, and each is placed where the gap
+/// beside it is widest, so within a band of u (one of 40) the lanes are as dense
+/// everywhere as the band needs where |grad u| is smallest (its 5th percentile by
+/// area, so that the corner singularities do not decide). The measure is the area
+/// mean of |grad u| over that low value: 1 for an affine map, large where the lanes
+/// fan out from a reflex corner or crowd in a lobe. (The ratio of |grad u|'s
+/// percentiles over the whole disk, used before, also counts the change of spacing
+/// from one lane to the next, which costs nothing, and chose worse on the
+/// four-hole domain and on C-shaped fields.)
 inline double lane_spread(const Mesh_arrays& A, const std::vector<double>& u) {
-  std::vector<std::pair<double, double>> g; // (|grad u|, area)
-  g.reserve(A.num_faces());
-  double total = 0;
+  constexpr int bands = 40;
+  std::vector<std::vector<std::pair<double, double>>> in_band(bands); // (|grad u|, area)
+  std::vector<double> grad(A.num_faces());
+  std::vector<int> band_of(A.num_faces());
   for (int f = 0; f < A.num_faces(); ++f) {
-    g.push_back({A.gradient(f, {u[A.corner[f][0]], u[A.corner[f][1]], u[A.corner[f][2]]}).norm(), A.area[f]});
-    total += A.area[f];
+    const std::array<double, 3> uf = {u[A.corner[f][0]], u[A.corner[f][1]], u[A.corner[f][2]]};
+    grad[f] = A.gradient(f, uf).norm();
+    band_of[f] = std::clamp(int(std::floor((uf[0] + uf[1] + uf[2]) / 3.0 * bands)), 0, bands - 1);
+    in_band[band_of[f]].push_back({grad[f], A.area[f]});
   }
-  std::sort(g.begin(), g.end());
-  double acc = 0, q10 = 0, q90 = 0;
-  for (const auto& [x, a] : g) {
-    if (acc < 0.1 * total) q10 = x;
-    if (acc < 0.9 * total) q90 = x;
-    acc += a;
+  std::vector<double> low(bands, 0.0);
+  for (int k = 0; k < bands; ++k) {
+    std::vector<std::pair<double, double>>& b = in_band[k];
+    std::sort(b.begin(), b.end());
+    double total = 0, acc = 0;
+    for (const auto& x : b) total += x.second;
+    for (const auto& [g, a] : b) {
+      if (acc < 0.05 * total) low[k] = g;
+      acc += a;
+    }
   }
-  return q10 > 0 ? q90 / q10 : std::numeric_limits<double>::infinity();
+  double excess = 0, area = 0;
+  for (int f = 0; f < A.num_faces(); ++f) {
+    const double lo = low[band_of[f]];
+    if (!(lo > 0)) return std::numeric_limits<double>::infinity();
+    excess += A.area[f] * std::max(1.0, grad[f] / lo);
+    area += A.area[f];
+  }
+  return excess / area;
 }
 
 /// Tree-cotree (Eppstein): a BFS spanning tree of the vertices, a BFS spanning tree
