@@ -45,6 +45,9 @@ struct Island_run {
   std::vector<std::size_t> island_faces;  ///< mesh domains: the faces of `filled` that fill the islands
   std::vector<std::size_t> island_hole;   ///< per island: its index among the holes
   std::vector<double> island_diameter;    ///< per island, in input units
+  std::vector<int> disk_corners; ///< a disk's rectangle corners (empty: chosen by the decomposition)
+  std::vector<double> disk_corner_excess; ///< a disk's candidate corner sets: their lane excess
+  int disk_corner_set = -1;               ///< which of them this run used
   CGAL_QD::Surface_mesh filled; ///< the domain with the islands meshed through or filled (unused without islands)
   std::optional<CGAL_QD::Surface_decomposition<CGAL_QD::Surface_mesh>> S;
   CGAL_QD::Coverage_options options; ///< in the computation's units, with the islands
@@ -113,10 +116,67 @@ double add_mesh_island_runs(const CGAL_QD::Surface_mesh& mesh, const Normalizati
   return seconds;
 }
 
-// Decomposes, plans and measures every run, in the computation's units. Two island
-// splits are planned side by side, a core each (the plans do not depend on the
-// threads). Only the run without islands reads the domain's mesh then; the measures,
-// which all read it, come after.
+std::string run_label(const Island_run& r, std::size_t holes) {
+  return islands_label(r, holes) + (r.disk_corners.empty() ? std::string() : ", other disk corners");
+}
+
+// The same islands with the disk corners of the decomposition's candidate `set`.
+std::unique_ptr<Island_run> with_disk_corners(const Island_run& r, std::size_t set) {
+  const CGAL_QD::Harmonic_one_forms& H = r.S->harmonic;
+  auto alt = std::make_unique<Island_run>();
+  alt->island_size = r.island_size;
+  alt->polygon_islands = r.polygon_islands;
+  alt->island_faces = r.island_faces;
+  alt->island_hole = r.island_hole;
+  alt->island_diameter = r.island_diameter;
+  alt->disk_corners.assign(H.disk_corner_sets[set].begin(), H.disk_corner_sets[set].end());
+  alt->disk_corner_excess = r.disk_corner_excess;
+  alt->disk_corner_set = int(set);
+  alt->filled = r.filled;
+  alt->options = r.options;
+  return alt;
+}
+
+// Decomposes and plans runs[first ...], side by side (a core each) when there are
+// several: the plans do not depend on the threads.
+void decompose_and_plan(const CGAL_QD::Surface_mesh& domain, const CGAL_QD::Coverage_options& opt,
+                        std::size_t holes, Progress_line& progress, std::vector<std::unique_ptr<Island_run>>& runs,
+                        std::size_t first) {
+  const std::size_t count = runs.size() - first;
+  const bool side_by_side = count > 1 && CGAL_QD::internal::thread_count(opt.threads) > 1;
+  if (side_by_side) progress.stage("planning " + std::to_string(count) + " choices of islands and corners, side by side");
+  auto which = [&](const Island_run& r) { return runs.size() > 1 ? " (" + run_label(r, holes) + ")" : std::string(); };
+  CGAL_QD::internal::parallel_for(count, side_by_side ? opt.threads : 1, [&](std::size_t k) {
+    Island_run& r = *runs[first + k];
+    r.options.threads = side_by_side ? 1 : opt.threads;
+    CGAL_QD::Decomposition_options dopt;
+    dopt.forms.disk_corners = r.disk_corners;
+    if (!side_by_side) {
+      dopt.progress = [&progress, w = which(r)](const std::string& stage) { progress.stage(stage + w); };
+      r.options.progress = [&progress](std::size_t done, std::size_t cells, std::size_t lanes) {
+        progress.cells(done, cells, lanes);
+      };
+    }
+    auto c0 = std::chrono::steady_clock::now();
+    r.S.emplace(CGAL_QD::decompose_surface(r.decomposed(domain), dopt));
+    if (r.disk_corners.empty()) {
+      r.disk_corner_excess = r.S->harmonic.disk_corner_spreads;
+      r.disk_corner_set = CGAL_QD::chosen_disk_corner_set(r.S->harmonic);
+    }
+    if (!side_by_side) progress.stage("lanes and tour" + which(r));
+    auto c1 = std::chrono::steady_clock::now();
+    r.plan = CGAL_QD::plan_coverage_path(*r.S, r.options);
+    auto c2 = std::chrono::steady_clock::now();
+    r.decompose_seconds = std::chrono::duration<double>(c1 - c0).count();
+    r.plan_seconds = std::chrono::duration<double>(c2 - c1).count();
+  });
+}
+
+// Decomposes, plans and measures every run, in the computation's units: first the
+// island splits; then, for a split that is a disk, its other rectangle corners whose
+// lane excess is within 10 % of the chosen ones' (CGAL_QD::close_disk_corner_sets:
+// the excess only estimates the path). Only the runs without islands read the
+// domain's mesh while planning; the measures, which all read it, come after.
 void plan_island_runs(const CGAL_QD::Surface_mesh& domain, bool polygon, const Normalization& n,
                       const CGAL_QD::Coverage_options& opt, const CGAL_QD::Measure_options& measure_options,
                       std::size_t holes, Progress_line& progress, std::vector<std::unique_ptr<Island_run>>& runs) {
@@ -133,33 +193,15 @@ void plan_island_runs(const CGAL_QD::Surface_mesh& domain, bool polygon, const N
     if (opt.clearance >= 0) r.options.clearance = n.to_internal(opt.clearance);
     r.options.step = n.to_internal(opt.step);
   }
-  const bool side_by_side = runs.size() > 1 && CGAL_QD::internal::thread_count(opt.threads) > 1;
-  if (side_by_side) progress.stage("planning with " + std::to_string(runs.size()) + " choices of islands, side by side");
-  auto which = [&](const Island_run& r) {
-    return runs.size() > 1 ? " (" + islands_label(r, holes) + ")" : std::string();
-  };
-  CGAL_QD::internal::parallel_for(runs.size(), side_by_side ? opt.threads : 1, [&](std::size_t k) {
-    Island_run& r = *runs[k];
-    if (side_by_side) r.options.threads = 1;
-    CGAL_QD::Decomposition_options dopt;
-    if (!side_by_side) {
-      dopt.progress = [&progress, w = which(r)](const std::string& stage) { progress.stage(stage + w); };
-      r.options.progress = [&progress](std::size_t done, std::size_t cells, std::size_t lanes) {
-        progress.cells(done, cells, lanes);
-      };
-    }
-    auto c0 = std::chrono::steady_clock::now();
-    r.S.emplace(CGAL_QD::decompose_surface(r.decomposed(domain), dopt));
-    if (!side_by_side) progress.stage("lanes and tour" + which(r));
-    auto c1 = std::chrono::steady_clock::now();
-    r.plan = CGAL_QD::plan_coverage_path(*r.S, r.options);
-    auto c2 = std::chrono::steady_clock::now();
-    r.decompose_seconds = std::chrono::duration<double>(c1 - c0).count();
-    r.plan_seconds = std::chrono::duration<double>(c2 - c1).count();
-  });
+  decompose_and_plan(domain, opt, holes, progress, runs, 0);
+  const std::size_t splits = runs.size();
+  for (std::size_t k = 0; k < splits; ++k)
+    for (std::size_t set : CGAL_QD::close_disk_corner_sets(runs[k]->S->harmonic, 0.1))
+      runs.push_back(with_disk_corners(*runs[k], set));
+  if (runs.size() > splits) decompose_and_plan(domain, opt, holes, progress, runs, splits);
   for (auto& run : runs) {
     Island_run& r = *run;
-    progress.stage("measuring the path" + which(r));
+    progress.stage("measuring the path" + (runs.size() > 1 ? " (" + run_label(r, holes) + ")" : std::string()));
     auto c2 = std::chrono::steady_clock::now();
     r.measures = CGAL_QD::measure_coverage(domain, r.plan.path, r.options.radius, measure_options);
     r.measure_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - c2).count();
@@ -233,12 +275,18 @@ int run_plan_qd(const std::string& input, const Input_options& in_opt, const CGA
   CGAL_QD::Coverage_plan& plan = run.plan;
   const CGAL_QD::Coverage_options& iopt = run.options;
   const CGAL_QD::Surface_mesh& decomposed = run.decomposed(d.mesh);
-  // every run's length and turns, in input units, for the report
+  // every island split's length and turns (with the decomposition's disk corners), in input units
   nlohmann::json island_candidates = nlohmann::json::array();
+  auto run_summary = [&n](const Island_run& r) {
+    return nlohmann::json{{"length", n.to_input(r.measures.length)},
+                          {"turns", r.measures.turns},
+                          {"coverage_rate", r.measures.coverage_rate}};
+  };
   for (const auto& r : runs)
-    island_candidates.push_back({{"size", r->island_size}, {"islands", r->island_hole.size()},
-                                 {"length", n.to_input(r->measures.length)}, {"turns", r->measures.turns},
-                                 {"coverage_rate", r->measures.coverage_rate}});
+    if (r->disk_corners.empty()) {
+      island_candidates.push_back({{"size", r->island_size}, {"islands", r->island_hole.size()}});
+      island_candidates.back().update(run_summary(*r));
+    }
   CGAL_QD::Coverage_measures& M = run.measures;
   auto t3 = std::chrono::steady_clock::now();
   std::optional<CGAL_QD::Point_coverage> point_check;
@@ -301,6 +349,19 @@ int run_plan_qd(const std::string& input, const Input_options& in_opt, const CGA
                                 "without --island-size, each of the candidates (a tenth of the outer boundary's "
                                 "diameter, every hole) is planned and the one with the higher coverage (by more "
                                 "than 0.5 %), else the better objective, kept"}};
+  }
+  if (!run.disk_corner_excess.empty()) {
+    nlohmann::json planned = nlohmann::json::array();
+    for (const auto& r : runs)
+      if (r->island_size == run.island_size) {
+        planned.push_back({{"set", r->disk_corner_set}});
+        planned.back().update(run_summary(*r));
+      }
+    j["disk_corners"] = {{"lane_excess", run.disk_corner_excess}, {"used", run.disk_corner_set}, {"planned", planned},
+                         {"why", "a disk's rectangle map: candidate corner sets (the enclosing rectangle's, the "
+                                 "domain's two ends, the four sharpest turns, the quarter arcs) ranked by the "
+                                 "lanes' excess over the area's need; those within 10 % of the least are all "
+                                 "planned and the better path kept"}};
   }
   nlohmann::json cells = nlohmann::json::array();
   for (std::size_t i = 0; i < plan.cells.size(); ++i)

@@ -16,7 +16,8 @@ cmake_minimum_required(VERSION 3.19)  # string(JSON)
 # gone); on an annulus the hole stays a hole (rings round it, a handful of turns,
 # against some 120 as an island). The four-hole domain's convex corners, which the
 # mesh's clearance curve cuts, get spurs: no missed point. A mesh's holes are filled
-# as islands the same way (terrain_three_lakes.off).
+# as islands the same way (terrain_three_lakes.off). A disk whose best rectangle
+# corners are close in lane excess is planned with each (the four-hole domain).
 #
 # Usage: cmake -DCGAL_QD=<cgal_qd> -DFIELD=<wkt> -DSAMPLE2=<dat> -DDONUT=<wkt> -DANNULUS=<wkt>
 #        -DFOUR=<wkt> -DTERRAIN=<off> -DWORK=<scratch dir> -P cli_islands.cmake
@@ -90,6 +91,16 @@ string(JSON missed GET "${j}" point_check missed)
 check("four-hole: no missed point (${missed})" missed EQUAL 0)
 string(JSON ratio GET "${j}" measures length_ratio)
 check("four-hole: length ratio <= 1.45 (${ratio})" ratio LESS_EQUAL 1.45)
+# With its holes as islands the four-hole domain is a disk whose two best rectangle
+# corner sets are within 10 % in lane excess: both are planned, the shorter path kept.
+string(JSON planned LENGTH "${j}" disk_corners planned)
+check("four-hole: two disk corner sets planned (${planned})" planned EQUAL 2)
+string(JSON kept GET "${j}" measures length)
+math(EXPR last "${planned} - 1")
+foreach(k RANGE ${last})
+  string(JSON len GET "${j}" disk_corners planned ${k} length)
+  check("four-hole: the kept path (${kept}) is no longer than planned set ${k} (${len})" kept LESS_EQUAL ${len})
+endforeach()
 
 # the terrain's lakes filled as islands: rows across the terrain instead of fans
 # into every lake (1.67 -> 1.34 x the lower bound, 454 -> 115 turns)

@@ -195,6 +195,25 @@ TEST(HarmonicForms, DiskGetsRectangleMapWithFourCorners) {
   EXPECT_LT(gmax / gmin, 1.0 + 1e-6);
 }
 
+namespace {
+Surface_mesh mesh_of_about(const Polygon_domain& d, std::size_t faces) {
+  Polygon_meshing_options mo;
+  mo.target_faces = faces;
+  return mesh_polygon_domain(d, mo);
+}
+
+// The lane excess of a disk's chosen rectangle map, which no candidate's is below;
+// infinity if the surface is not a disk.
+double chosen_lane_excess(const internal::Mesh_arrays& A, const Harmonic_one_forms& H, std::size_t min_candidates) {
+  EXPECT_EQ(H.kind, One_form_kind::disk_rectangle);
+  EXPECT_GE(H.disk_corner_spreads.size(), min_candidates);
+  if (H.kind != One_form_kind::disk_rectangle) return std::numeric_limits<double>::infinity();
+  const double chosen = internal::lane_spread(A, H.potential[0]);
+  for (double s : H.disk_corner_spreads) EXPECT_LE(chosen, s * (1 + 1e-9));
+  return chosen;
+}
+} // namespace
+
 // A field outline is rarely a clean quadrilateral. A 40 x 10 strip with rounded
 // corners (turns of 11 degrees) and zigzag sides (turns of 28 degrees every unit) has
 // dozens of turns sharper than its corners, so "the four sharpest turns" would put
@@ -218,15 +237,11 @@ TEST(HarmonicForms, DiskCornersGiveEvenLanesOnAJaggedStrip) {
   arc(1, W - 1, 90);
   for (int i = 1; i <= 8; ++i) d.outer.push_back(Point_2(0, W - i));
   arc(1, 1, 180);
-  Polygon_meshing_options mo;
-  mo.target_faces = 6000;
-  Surface_mesh m = mesh_polygon_domain(d, mo);
+  Surface_mesh m = mesh_of_about(d, 6000);
   auto M = indexed(m);
   Harmonic_one_forms H = compute_harmonic_one_forms(M.A(), 0);
-  ASSERT_EQ(H.kind, One_form_kind::disk_rectangle);
-  ASSERT_GE(H.disk_corner_spreads.size(), 2u); // the rectangle's and another candidate were compared
-  const double chosen = internal::lane_spread(M.A(), H.potential[0]);
-  for (double s : H.disk_corner_spreads) EXPECT_LE(chosen, s * (1 + 1e-9));
+  // the rectangle's and another candidate were compared
+  const double chosen = chosen_lane_excess(M.A(), H, 2);
   EXPECT_LT(chosen, 1.6);
   for (int v : H.disk_corners[0]) {
     const internal::Vec3& p = M.A().position[v];
@@ -246,15 +261,11 @@ TEST(HarmonicForms, DiskCornersOnTheEndsOfACShapedField) {
   for (auto [x, y] : std::vector<std::pair<double, double>>{
            {0, 0}, {60, 0}, {60, 15}, {20, 15}, {20, 45}, {60, 45}, {60, 60}, {0, 60}})
     d.outer.push_back(Point_2(x, y));
-  Polygon_meshing_options mo;
-  mo.target_faces = 6000;
-  Surface_mesh m = mesh_polygon_domain(d, mo);
+  Surface_mesh m = mesh_of_about(d, 6000);
   auto M = indexed(m);
   Harmonic_one_forms H = compute_harmonic_one_forms(M.A(), 0);
-  ASSERT_EQ(H.kind, One_form_kind::disk_rectangle);
-  ASSERT_GE(H.disk_corner_spreads.size(), 3u);
-  const double chosen = internal::lane_spread(M.A(), H.potential[0]);
-  for (double s : H.disk_corner_spreads) EXPECT_LE(chosen, s * (1 + 1e-9));
+  const double chosen = chosen_lane_excess(M.A(), H, 3);
+  ASSERT_TRUE(std::isfinite(chosen));
   // the arms' tips are the fixed arcs: u is 0 on one, 1 on the other
   std::vector<std::pair<double, double>> tips{{60, 0}, {60, 15}, {60, 45}, {60, 60}};
   for (int v : H.disk_corners[0]) {
@@ -271,6 +282,19 @@ TEST(HarmonicForms, DiskCornersOnTheEndsOfACShapedField) {
     if (dist < best) { best = dist; mid = H.potential[0][v]; }
   }
   EXPECT_NEAR(mid, 0.5, 0.05);
+  // the candidates offered for planning besides it: within the tolerance, not it
+  const int used = chosen_disk_corner_set(H);
+  ASSERT_GE(used, 0);
+  EXPECT_EQ(H.disk_corner_sets.size(), H.disk_corner_spreads.size());
+  EXPECT_NEAR(H.disk_corner_spreads[used], chosen, 1e-9 * chosen);
+  for (double tolerance : {0.0, 0.1, 10.0}) {
+    std::size_t expected = 0;
+    for (std::size_t k = 0; k < H.disk_corner_spreads.size(); ++k)
+      expected += int(k) != used && H.disk_corner_spreads[k] <= chosen * (1 + tolerance);
+    const std::vector<std::size_t> close = close_disk_corner_sets(H, tolerance);
+    EXPECT_EQ(close.size(), expected) << "tolerance " << tolerance;
+    for (std::size_t k : close) EXPECT_NE(int(k), used);
+  }
 }
 
 TEST(HarmonicForms, SameOnPolyhedron) {

@@ -27,6 +27,7 @@
 
 #include <gtest/gtest.h>
 
+#include <numeric>
 #include <random>
 
 #include "test_data.h"
@@ -193,8 +194,9 @@ Coverage_measures plan_and_check(const Mesh& m, double radius, Expectation e, co
                                  Lane_direction direction = Lane_direction::automatic,
                                  Lane_density density = Lane_density::need, const Mesh* decomposed = nullptr,
                                  const std::vector<std::vector<Point_2>>& islands = {},
-                                 Strip_sweep sweep = Strip_sweep::automatic) {
-  auto S = decompose_surface(decomposed ? *decomposed : m);
+                                 Strip_sweep sweep = Strip_sweep::automatic,
+                                 const Decomposition_options& decomposition = {}) {
+  auto S = decompose_surface(decomposed ? *decomposed : m, decomposition);
   Coverage_options o;
   o.radius = radius;
   o.strip_sweep = sweep;
@@ -466,6 +468,23 @@ Field field_with_islands(const char* file) {
   return F;
 }
 
+// The rectangle map across nl_field_188's C, whose leaves fan out of the notch: the
+// corners chosen until session 16, now the candidate with the second-least lane
+// excess (the map along the C has the least). The tests of layouts on a fanning
+// field pin it.
+Decomposition_options fan_across_the_c(const Surface_mesh& filled) {
+  const Harmonic_one_forms H = decompose_surface(filled).harmonic;
+  std::vector<std::size_t> order(H.disk_corner_spreads.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    return H.disk_corner_spreads[a] < H.disk_corner_spreads[b];
+  });
+  Decomposition_options d;
+  if (order.size() >= 2) d.forms.disk_corners.assign(H.disk_corner_sets[order[1]].begin(), H.disk_corner_sets[order[1]].end());
+  EXPECT_EQ(d.forms.disk_corners.size(), 4u);
+  return d;
+}
+
 TEST(CoveragePath, FieldsWithIslands) {
   struct Case { const char* file; std::size_t islands; double max_ratio; };
   // (measured at session 7: 1.30 and 1.60; at session 6: 1.37 and 1.78)
@@ -483,7 +502,8 @@ TEST(CoveragePath, FieldsWithIslands) {
   }
 }
 
-// Sub-strips (DESIGN.md §3b, remedy 1): a field whose leaves fan out from a notch is
+// Sub-strips (DESIGN.md §3b, remedy 1): a field whose leaves fan out from a notch (the
+// rectangle map across nl_field_188's C, pinned: the map along it is chosen now) is
 // split along Re xi where the lanes it needs change, each part spaced on its own. The
 // guarantees of plan_and_check hold; the path is shorter than with partial lanes
 // alone (measured: 5.4 % at session 7; 2.1 % at session 9, since the lanes of both
@@ -494,31 +514,35 @@ TEST(CoveragePath, SubStripsShortenAFanningField) {
   const Island_split& split = F.split;
   const Surface_mesh& filled = F.filled;
   const Surface_mesh& m = F.domain;
+  const Decomposition_options fan = fan_across_the_c(filled);
   const auto partial = plan_and_check(m, 1.5, {0.995, true, 2e-4, 0.01, true}, "nl partial lanes",
-                                      Lane_direction::horizontal, Lane_density::partial, &filled, split.islands);
+                                      Lane_direction::horizontal, Lane_density::partial, &filled, split.islands,
+                                      Strip_sweep::automatic, fan);
   const auto need = plan_and_check(m, 1.5, {0.995, true, 2e-4, 0.01, true}, "nl sub-strips",
-                                   Lane_direction::horizontal, Lane_density::need, &filled, split.islands);
+                                   Lane_direction::horizontal, Lane_density::need, &filled, split.islands,
+                                   Strip_sweep::automatic, fan);
   EXPECT_LT(need.length, 0.99 * partial.length);
   Coverage_options o;
   o.radius = 1.5;
   o.islands = split.islands;
   o.lane_direction = Lane_direction::horizontal;
-  const Coverage_plan P = plan_coverage_path(decompose_surface(filled), o);
+  const auto S = decompose_surface(filled, fan);
+  const Coverage_plan P = plan_coverage_path(S, o);
   ASSERT_EQ(P.cells.size(), 1u); // a disk: the obstacles are islands
   EXPECT_GE(P.cells[0].sub_strips, 2u);
   EXPECT_EQ(lanes_inside_the_perimeter_band(m, P.path, 1.5), 0u);
   o.objective = Path_objective::turns; // fewer turns asked: the strip stays whole
-  EXPECT_EQ(plan_coverage_path(decompose_surface(filled), o).cells[0].sub_strips, 1u);
+  EXPECT_EQ(plan_coverage_path(S, o).cells[0].sub_strips, 1u);
 }
 
 // The turn cost (Coverage_options::turn_cost) decides between the layouts the plan
-// tries (lane directions, strip sweeps, sub-strips, run orders). On nl_field_188 the
-// length alone keeps a layout with many more turns than a cost of the radius per turn
-// does (measured with the CLI: 428 against 254 turns, 1.45 against 1.53 times the
+// tries (lane directions, strip sweeps, sub-strips, run orders). On nl_field_188, with
+// the rectangle map across its C, the length alone keeps a layout with many more
+// turns than a cost of the radius per turn does (measured with the CLI: 428 against 254 turns, 1.45 against 1.53 times the
 // lower bound); the default, a tenth of the radius, is a tie-break.
 TEST(CoveragePath, TurnCostDecidesBetweenLayouts) {
   const Field F = field_with_islands("nl_field_188_obstacles.wkt");
-  const auto S = decompose_surface(F.filled);
+  const auto S = decompose_surface(F.filled, fan_across_the_c(F.filled));
   Coverage_options o;
   o.radius = 1.5;
   o.islands = F.split.islands;

@@ -53,6 +53,9 @@ struct Harmonic_one_forms {
   /// disk, corners chosen automatically: the lane excess (`internal::lane_spread`)
   /// of each candidate corner set tried; the one with the smallest is used
   std::vector<double> disk_corner_spreads;
+  /// disk, corners chosen automatically: the candidate corner sets, as indices into
+  /// `loops[0].vertices`, in the order of `disk_corner_spreads`
+  std::vector<std::array<int, 4>> disk_corner_sets;
   std::vector<std::vector<int>> generator_loops; ///< closed: the 2g homology generators (vertex cycles)
   std::size_t negative_cotangent_edges = 0;
 
@@ -509,6 +512,7 @@ Harmonic_one_forms compute_harmonic_one_forms(const internal::Mesh_arrays& A, lo
         Dirichlet_solver<SparseSolver> D(A, W, fx, solver);
         const double spread = lane_spread(A, D.solve(val));
         H.disk_corner_spreads.push_back(spread);
+        H.disk_corner_sets.push_back(cand);
         if (spread < best) { best = spread; c = cand; }
       }
     }
@@ -544,6 +548,28 @@ Harmonic_one_forms compute_harmonic_one_forms(const internal::Mesh_arrays& A, lo
     H.potential.push_back(std::move(u));
   }
   return H;
+}
+
+/// \brief Disk, corners chosen automatically: the candidate used (the first with
+/// the least lane excess), an index into `disk_corner_sets`; -1 otherwise.
+inline int chosen_disk_corner_set(const Harmonic_one_forms& H) {
+  if (H.disk_corner_spreads.empty()) return -1;
+  return int(std::min_element(H.disk_corner_spreads.begin(), H.disk_corner_spreads.end()) -
+             H.disk_corner_spreads.begin());
+}
+
+/// \brief Disk, corners chosen automatically: the other candidate corner sets whose
+/// lane excess is within `tolerance` (relative) of the chosen one's, as indices into
+/// `disk_corner_sets`. The excess estimates the lanes, not the path (turns, partial
+/// lanes and sub-strips are not in it): a planner that can afford it plans these too
+/// (`Harmonic_one_form_options::disk_corners`) and keeps the best path.
+inline std::vector<std::size_t> close_disk_corner_sets(const Harmonic_one_forms& H, double tolerance = 0.1) {
+  std::vector<std::size_t> close;
+  const int chosen = chosen_disk_corner_set(H);
+  for (std::size_t k = 0; chosen >= 0 && k < H.disk_corner_spreads.size(); ++k)
+    if (int(k) != chosen && H.disk_corner_spreads[k] <= H.disk_corner_spreads[chosen] * (1 + tolerance))
+      close.push_back(k);
+  return close;
 }
 
 } // namespace CGAL_QD
