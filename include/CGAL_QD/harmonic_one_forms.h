@@ -314,7 +314,8 @@ inline double lane_spread(const Mesh_arrays& A, const std::vector<double>& u) {
     const std::array<double, 3> uf = {u[A.corner[f][0]], u[A.corner[f][1]], u[A.corner[f][2]]};
     grad[f] = A.gradient(f, uf).norm();
     band_of[f] = std::clamp(int(std::floor((uf[0] + uf[1] + uf[2]) / 3.0 * bands)), 0, bands - 1);
-    in_band[band_of[f]].push_back({grad[f], A.area[f]});
+    // a face with its three corners on one fixed arc has no gradient and no lane
+    if (grad[f] > 0) in_band[band_of[f]].push_back({grad[f], A.area[f]});
   }
   std::vector<double> low(bands, 0.0);
   for (int k = 0; k < bands; ++k) {
@@ -330,11 +331,10 @@ inline double lane_spread(const Mesh_arrays& A, const std::vector<double>& u) {
   double excess = 0, area = 0;
   for (int f = 0; f < A.num_faces(); ++f) {
     const double lo = low[band_of[f]];
-    if (!(lo > 0)) return std::numeric_limits<double>::infinity();
-    excess += A.area[f] * std::max(1.0, grad[f] / lo);
+    excess += A.area[f] * (lo > 0 ? std::max(1.0, grad[f] / lo) : 1.0);
     area += A.area[f];
   }
-  return excess / area;
+  return area > 0 ? excess / area : std::numeric_limits<double>::infinity();
 }
 
 /// Tree-cotree (Eppstein): a BFS spanning tree of the vertices, a BFS spanning tree
@@ -503,9 +503,12 @@ Harmonic_one_forms compute_harmonic_one_forms(const internal::Mesh_arrays& A, lo
       if (!std::is_sorted(c.begin(), c.end()) || c[0] < 0 || c[3] >= int(L.vertices.size()))
         throw invalid_argument("disk corners must be four increasing indices into the boundary loop");
     } else {
-      // the candidate whose lanes are most evenly spaced (one more solve each)
+      // the candidate whose lanes are most evenly spaced (one more solve each); the
+      // first if none has a finite excess
+      const std::vector<std::array<int, 4>> candidates = disk_corner_candidates(A, L);
+      c = candidates.front();
       double best = std::numeric_limits<double>::infinity();
-      for (const std::array<int, 4>& cand : disk_corner_candidates(A, L)) {
+      for (const std::array<int, 4>& cand : candidates) {
         std::vector<char> fx(nv, 0);
         std::vector<double> val;
         rectangle_map_boundary(L, cand, nv, fx, val);
