@@ -188,15 +188,22 @@ int main(int argc, char** argv) {
                                                  "round, instead of shaping the lanes; auto: planned with a tenth of "
                                                  "the outer ring's diameter and with every hole an island, the "
                                                  "better path kept by --objective; all: every hole; 0: none");
+  std::string foliation = "auto";
+  plan->add_option("--foliation", foliation, "qd, polygon domains: harmonic (the harmonic forms' foliation: lanes that "
+                                             "follow the outline and the holes), flat (the flat differential: "
+                                             "straight lanes across --sweep-angle, the holes as islands) or auto "
+                                             "(both planned, the better path kept by --objective)")
+      ->check(CLI::IsMember({"auto", "harmonic", "flat"}));
   bool no_remesh = false;
   plan->add_flag("--no-remesh", no_remesh, "polygon domains: mesh uniformly (--max-edge, --target-faces) instead of "
                                           "from the tool (edges of R/2 near the boundary, graded coarser inside); "
                                           "meshes: keep the input mesh (by default a mesh whose mean edge exceeds "
                                           "R/2 is remeshed to edges of 0.45 R, its border kept)");
   std::string sweep_angle_text = "auto", objective = "length";
-  plan->add_option("--sweep-angle", sweep_angle_text, "boustrophedon: direction of the sweep in degrees (lanes "
-                                                      "perpendicular to it), or auto: the best of the outer ring's "
-                                                      "edge directions and every 15 degrees");
+  plan->add_option("--sweep-angle", sweep_angle_text, "boustrophedon, and qd's flat foliation: direction of the "
+                                                      "sweep in degrees (lanes perpendicular to it), or auto: the "
+                                                      "best of the outer ring's edge directions and every 15 degrees "
+                                                      "(qd: the two best estimates are planned)");
   plan->add_option("--objective", objective, "what the automatic choices keep: the shortest path (length) or the "
                                              "fewest turns (turns); qd: the lane direction (--lanes auto), "
                                              "boustrophedon: the sweep direction (--sweep-angle auto)")
@@ -250,12 +257,17 @@ int main(int argc, char** argv) {
       Boustrophedon_cli_options bcd;
       if (sweep_angle_text != "auto") bcd.sweep_angle_deg = parse_number(sweep_angle_text, "--sweep-angle");
       bcd.fewest_turns = objective == "turns";
+      in_opt.foliation = foliation;
+      if (bcd.sweep_angle_deg && method != "boustrophedon") {
+        if (foliation == "harmonic" && method == "qd")
+          throw CGAL_QD::invalid_argument("--sweep-angle goes with --method boustrophedon or auto, or with qd's "
+                                          "flat foliation (--foliation flat or auto)");
+        in_opt.flat_sweep_deg = bcd.sweep_angle_deg;
+      }
       if (method == "boustrophedon")
         return run_plan_boustrophedon(input, in_opt, copt.radius, copt.clearance, bcd, output, svg, report, check);
       copt.objective = bcd.fewest_turns ? CGAL_QD::Path_objective::turns : CGAL_QD::Path_objective::length;
       if (method == "auto") return run_plan_auto(input, in_opt, copt, bcd, output, svg, report, check, quiet);
-      if (bcd.sweep_angle_deg)
-        throw CGAL_QD::invalid_argument("--sweep-angle goes with --method boustrophedon or auto");
       return run_plan_qd(input, in_opt, copt, output, svg, report, check, quiet);
     }
   } catch (const CGAL_QD::Error& e) {

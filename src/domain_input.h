@@ -31,6 +31,12 @@ struct Input_options {
   /// the boundary, graded coarser inside (Polygon_meshing_options::tool_radius);
   /// meshes (plan): remeshed if coarser than radius / 2, border kept (remesh_for_tool)
   double tool_radius = 0;
+  /// plan, polygon domains: the foliations planned, the better path kept: harmonic
+  /// (the rectangle map or the harmonic forms), flat (straight lanes:
+  /// CGAL_QD/flat_differential.h) or auto (both)
+  std::string foliation = "auto";
+  std::size_t flat_directions = 2;       ///< flat foliation: directions planned (flat_sweep_angles)
+  std::optional<double> flat_sweep_deg;  ///< flat foliation: this direction only
 };
 
 /// A domain ready for the pipeline: the triangle mesh and, for planar inputs,

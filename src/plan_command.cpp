@@ -7,6 +7,7 @@
 #include <CGAL_QD/coverage_measures.h>
 #include <CGAL_QD/coverage_path.h>
 #include <CGAL_QD/decompose_surface.h>
+#include <CGAL_QD/flat_differential.h>
 #include <CGAL_QD/islands.h>
 #include <CGAL_QD/mesh_islands.h>
 #include <CGAL_QD/internal/parallel_for.h>
@@ -20,6 +21,7 @@
 #include <vector>
 #include <optional>
 #include <cmath>
+#include <limits>
 #include <iostream>
 
 namespace cgal_qd_cli {
@@ -48,19 +50,27 @@ struct Island_run {
   std::vector<int> disk_corners; ///< a disk's rectangle corners (empty: chosen by the decomposition)
   std::vector<double> disk_corner_excess; ///< a disk's candidate corner sets: their lane excess
   int disk_corner_set = -1;               ///< which of them this run used
+  /// The flat candidate (polygon domains): the decomposition runs on a rectangle round
+  /// the domain whose sides follow this sweep direction (degrees), the domain's
+  /// outside and its holes being islands; NaN for the other runs.
+  double flat_sweep_deg = std::numeric_limits<double>::quiet_NaN();
   CGAL_QD::Surface_mesh filled; ///< the domain with the islands meshed through or filled (unused without islands)
   std::optional<CGAL_QD::Surface_decomposition<CGAL_QD::Surface_mesh>> S;
   CGAL_QD::Coverage_options options; ///< in the computation's units, with the islands
   CGAL_QD::Coverage_plan plan;
   CGAL_QD::Coverage_measures measures;
+  /// Points of the domain's mesh a disk inside the domain reaches but the path misses
+  /// (check_point_coverage), when there are several runs to choose from.
+  std::size_t missed_points = 0;
   double decompose_seconds = 0, plan_seconds = 0, measure_seconds = 0;
 
   Island_run() = default;
   Island_run(const Island_run&) = delete;
   Island_run& operator=(const Island_run&) = delete;
   bool has_islands() const { return !island_hole.empty(); }
+  bool flat() const { return !std::isnan(flat_sweep_deg); }
   const CGAL_QD::Surface_mesh& decomposed(const CGAL_QD::Surface_mesh& domain) const {
-    return has_islands() ? filled : domain;
+    return has_islands() || flat() ? filled : domain;
   }
 };
 
@@ -76,9 +86,10 @@ std::vector<double> island_sizes(double outer_diameter, const std::vector<double
   return {in_opt.island_size};
 }
 
-// Whether run a is the better plan: coverage first (more than half a point apart),
-// then the objective (CGAL_QD::better_plan).
+// Whether run a is the better plan: fewer missed points first, then coverage (more
+// than half a point apart), then the objective (CGAL_QD::better_plan).
 bool better_run(const Island_run& a, const Island_run& b) {
+  if (a.missed_points != b.missed_points) return a.missed_points < b.missed_points;
   if (std::abs(a.measures.coverage_rate - b.measures.coverage_rate) > 0.005)
     return a.measures.coverage_rate > b.measures.coverage_rate;
   return CGAL_QD::better_plan(a.plan, b.plan, a.options);
@@ -117,7 +128,26 @@ double add_mesh_island_runs(const CGAL_QD::Surface_mesh& mesh, const Normalizati
 }
 
 std::string run_label(const Island_run& r, std::size_t holes) {
+  if (r.flat()) return "flat, sweep " + std::to_string(r.flat_sweep_deg) + " deg";
   return islands_label(r, holes) + (r.disk_corners.empty() ? std::string() : ", other disk corners");
+}
+
+// The flat candidate at sweep direction `sweep_deg` (CGAL_QD/flat_differential.h):
+// the domain meshed inside a rectangle whose sides follow that direction, 2 radii
+// beyond the outer ring; the faces outside the domain are islands. In input units.
+std::unique_ptr<Island_run> flat_run(const CGAL_QD::Polygon_domain& poly, double sweep_deg, double radius,
+                                     const Input_options& in_opt, const std::string& input) {
+  const CGAL_QD::Flat_enclosure E = CGAL_QD::flat_enclosure(poly, sweep_deg, 2 * radius);
+  auto r = std::make_unique<Island_run>();
+  r->flat_sweep_deg = sweep_deg;
+  if (!poly.holes.empty()) r->island_size = CGAL_QD::every_hole_island_size(poly);
+  r->filled = mesh_polygon_input(E.rectangle, in_opt, input, E.rings);
+  r->island_faces = CGAL_QD::faces_outside_domain(r->filled, poly);
+  for (std::size_t k = 0; k < poly.holes.size(); ++k) {
+    r->island_hole.push_back(k);
+    r->island_diameter.push_back(CGAL_QD::ring_diameter(poly.holes[k]));
+  }
+  return r;
 }
 
 // The same islands with the disk corners of the decomposition's candidate `set`.
@@ -146,7 +176,7 @@ void decompose_and_plan(const CGAL_QD::Surface_mesh& domain, const CGAL_QD::Cove
   const bool side_by_side = count > 1 && CGAL_QD::internal::thread_count(opt.threads) > 1;
   if (side_by_side)
     progress.stage("planning " + std::to_string(count) +
-                   (first == 0 ? " choices of islands" : " other rectangle corner sets of the disk") + ", side by side");
+                   (first == 0 ? " candidates (choices of islands, flat directions)" : " other rectangle corner sets of the disk") + ", side by side");
   auto which = [&](const Island_run& r) { return runs.size() > 1 ? " (" + run_label(r, holes) + ")" : std::string(); };
   CGAL_QD::internal::parallel_for(count, side_by_side ? opt.threads : 1, [&](std::size_t k) {
     Island_run& r = *runs[first + k];
@@ -184,13 +214,23 @@ void plan_island_runs(const CGAL_QD::Surface_mesh& domain, bool polygon, const N
                       std::size_t holes, Progress_line& progress, std::vector<std::unique_ptr<Island_run>>& runs) {
   for (auto& run : runs) {
     Island_run& r = *run;
-    if (r.has_islands() && polygon) apply_normalization(n, r.filled);
+    if ((r.has_islands() || r.flat()) && polygon) apply_normalization(n, r.filled);
     r.options = opt;
     for (auto ring : r.polygon_islands.islands) {
       for (auto& p : ring) p = CGAL_QD::Point_2(n.to_internal(p.x()), n.to_internal(p.y()));
       r.options.islands.push_back(std::move(ring));
     }
     r.options.island_faces = r.island_faces;
+    if (r.has_islands() || r.flat()) { // the measures' mesh is not the decomposed one
+      for (auto v : domain.vertices()) r.options.check_points.push_back(domain.point(v));
+      for (auto f : domain.faces()) {
+        double x = 0, y = 0, z = 0;
+        for (auto v : CGAL::vertices_around_face(domain.halfedge(f), domain)) {
+          x += domain.point(v).x() / 3; y += domain.point(v).y() / 3; z += domain.point(v).z() / 3;
+        }
+        r.options.check_points.emplace_back(x, y, z);
+      }
+    }
     r.options.radius = n.to_internal(opt.radius);
     if (opt.clearance >= 0) r.options.clearance = n.to_internal(opt.clearance);
     r.options.step = n.to_internal(opt.step);
@@ -198,7 +238,8 @@ void plan_island_runs(const CGAL_QD::Surface_mesh& domain, bool polygon, const N
   decompose_and_plan(domain, opt, holes, progress, runs, 0);
   const std::size_t splits = runs.size();
   for (std::size_t k = 0; k < splits; ++k)
-    for (std::size_t set : CGAL_QD::close_disk_corner_sets(runs[k]->S->harmonic, 0.1))
+    if (!runs[k]->flat())
+      for (std::size_t set : CGAL_QD::close_disk_corner_sets(runs[k]->S->harmonic, 0.1))
       runs.push_back(with_disk_corners(*runs[k], set));
   if (runs.size() > splits) decompose_and_plan(domain, opt, holes, progress, runs, splits);
   for (auto& run : runs) {
@@ -206,6 +247,10 @@ void plan_island_runs(const CGAL_QD::Surface_mesh& domain, bool polygon, const N
     progress.stage("measuring the path" + (runs.size() > 1 ? " (" + run_label(r, holes) + ")" : std::string()));
     auto c2 = std::chrono::steady_clock::now();
     r.measures = CGAL_QD::measure_coverage(domain, r.plan.path, r.options.radius, measure_options);
+    // (the sampled coverage can hide a few missed points near the boundary, which
+    // decide between two plans whose coverage differs by less than its error)
+    if (runs.size() > 1)
+      r.missed_points = CGAL_QD::check_point_coverage(domain, r.plan.path, r.options.radius).uncovered_reachable;
     r.measure_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - c2).count();
   }
 }
@@ -241,9 +286,23 @@ int run_plan_qd(const std::string& input, const Input_options& in_opt, const CGA
       r.island_hole = r.polygon_islands.island_hole;
       r.island_diameter = r.polygon_islands.island_diameter;
     }
+    // the flat differential's runs (meshed here too, one per core with the others)
+    std::vector<double> flat_angles;
+    if (in_opt.foliation != "harmonic")
+      flat_angles = in_opt.flat_sweep_deg ? std::vector<double>{*in_opt.flat_sweep_deg}
+                                          : CGAL_QD::flat_sweep_angles(*d.polygon, opt.radius,
+                                                                       opt.clearance < 0 ? opt.radius : opt.clearance,
+                                                                       in_opt.flat_directions);
+    if (in_opt.foliation == "flat") runs.clear();
+    for (double a : flat_angles) {
+      runs.push_back(std::make_unique<Island_run>());
+      runs.back()->flat_sweep_deg = a;
+    }
     // the meshes are independent: one per core
     CGAL_QD::internal::parallel_for(runs.size() + 1, opt.threads, [&](std::size_t k) {
       if (k == 0) d.mesh = mesh_polygon_input(*d.polygon, in_opt, input);
+      else if (runs[k - 1]->flat())
+        runs[k - 1] = flat_run(*d.polygon, runs[k - 1]->flat_sweep_deg, opt.radius, in_opt, input);
       else if (runs[k - 1]->has_islands())
         runs[k - 1]->filled = mesh_polygon_input(runs[k - 1]->polygon_islands.domain, in_opt, input,
                                                  runs[k - 1]->polygon_islands.islands);
@@ -282,10 +341,11 @@ int run_plan_qd(const std::string& input, const Input_options& in_opt, const CGA
   auto run_summary = [&n](const Island_run& r) {
     return nlohmann::json{{"length", n.to_input(r.measures.length)},
                           {"turns", r.measures.turns},
-                          {"coverage_rate", r.measures.coverage_rate}};
+                          {"coverage_rate", r.measures.coverage_rate},
+                          {"missed_points", r.missed_points}};
   };
   for (const auto& r : runs)
-    if (r->disk_corners.empty()) {
+    if (r->disk_corners.empty() && !r->flat()) {
       island_candidates.push_back({{"size", r->island_size}, {"islands", r->island_hole.size()}});
       island_candidates.back().update(run_summary(*r));
     }
@@ -339,6 +399,21 @@ int run_plan_qd(const std::string& input, const Input_options& in_opt, const CGA
   j["lane_density"] = opt.lane_density == CGAL_QD::Lane_density::need      ? "need"
                       : opt.lane_density == CGAL_QD::Lane_density::partial ? "partial"
                                                                            : "full";
+  j["foliation"] = run.flat() ? "flat" : "harmonic";
+  if (in_opt.foliation != "harmonic" && d.polygon) {
+    nlohmann::json planned = nlohmann::json::array();
+    for (const auto& r : runs)
+      if (r->flat()) {
+        planned.push_back({{"sweep_angle_deg", r->flat_sweep_deg}});
+        planned.back().update(run_summary(*r));
+      }
+    j["flat"] = {{"planned", planned},
+                 {"why", "the flat differential e^{2i theta} dz^2: straight lanes across the sweep direction, the "
+                         "domain meshed inside a rectangle along it whose faces outside the domain (and inside "
+                         "every hole) are islands; directions ranked by the boustrophedon planner's estimate, "
+                         "planned beside the harmonic foliation (--foliation auto) and the better path kept"}};
+    if (run.flat()) j["flat"]["used"] = run.flat_sweep_deg;
+  }
   if (holes > 0) {
     nlohmann::json isl = nlohmann::json::array();
     for (std::size_t k = 0; k < run.island_hole.size(); ++k)
@@ -352,10 +427,10 @@ int run_plan_qd(const std::string& input, const Input_options& in_opt, const CGA
                                 "diameter, every hole) is planned and the one with the higher coverage (by more "
                                 "than 0.5 %), else the better objective, kept"}};
   }
-  if (!run.disk_corner_excess.empty()) {
+  if (!run.disk_corner_excess.empty() && !run.flat()) {
     nlohmann::json planned = nlohmann::json::array();
     for (const auto& r : runs)
-      if (r->island_size == run.island_size) {
+      if (!r->flat() && r->island_size == run.island_size) {
         planned.push_back({{"set", r->disk_corner_set}});
         planned.back().update(run_summary(*r));
       }
@@ -416,7 +491,9 @@ int run_plan_qd(const std::string& input, const Input_options& in_opt, const CGA
   if (remeshing && remeshing->done)
     std::cout << "remeshed for the tool: " << remeshing->faces_before << " -> " << remeshing->faces_after
               << " triangles, edges of " << n.to_input(remeshing->target_edge) << " (--no-remesh keeps the input mesh)\n";
-  if (run.has_islands())
+  if (run.flat())
+    std::cout << "flat foliation, sweep " << run.flat_sweep_deg << " deg (holes and outside as islands); ";
+  else if (run.has_islands())
     std::cout << run.island_hole.size() << " of " << holes << " holes are islands (at most " << run.island_size
               << " across); ";
   std::cout << S.zeros.zeros.size() << " zeros, " << S.cells.cells.size() << " cells, " << plan.lanes << " lanes; path "

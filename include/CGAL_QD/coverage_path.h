@@ -141,6 +141,12 @@ struct Coverage_options {
   /// fill islands (see `fill_mesh_islands()`: the filled lakes of a terrain). Treated
   /// like `islands`: the decomposition ran over them, the path goes round them.
   std::vector<std::size_t> island_faces;
+  /// Planar domains, guaranteed mode: points of the domain that the coverage safety
+  /// net also checks (internal/missed_point_spurs.h), besides the free space's own
+  /// vertices and face centroids; those outside the free space are ignored. Give the
+  /// vertices and centroids of the mesh the coverage is measured on when the plan
+  /// runs on another (islands meshed through, or the domain inside a larger mesh).
+  std::vector<Point_3> check_points;
   /// Called after the lanes of each cell are traced, with the cells done, the cells in
   /// all and the lanes so far: progress on big domains (the lanes are most of the
   /// plan's time). `Lane_direction::automatic` plans the strips that prefer vertical
@@ -449,6 +455,7 @@ Coverage_plan assemble_plan(const Surface_decomposition<TriangleMesh>& S, Path_s
     so.clearance = lane_options.spacing.clearance;
     so.reach = opt.radius;
     so.missed_beyond = opt.radius * (1 + 1e-2); // the point check's tolerance
+    for (const Point_3& q : opt.check_points) so.extra_points.emplace_back(q.x(), q.y(), q.z());
     const Spur_report sr = add_spurs_to_missed_points(space.mesh(), space.distance(), so, plan.path, plan.segment_pass);
     plan.spurs = sr.spurs;
     plan.spur_length = sr.length;

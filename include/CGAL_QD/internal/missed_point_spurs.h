@@ -20,7 +20,12 @@
 // get none. A point with no witness is one no disk inside the domain reaches.
 // The same curve cuts every convex corner of the exact offset (the corner lies
 // inside a face), so the points within 0.98 delta of each offset corner, towards
-// the domain's corner, are checked too.
+// the domain's corner, are checked too, with the offset corner itself (a little
+// farther in) as a witness: the rings of candidate witnesses round a point miss the
+// small region of witnesses such a point has. When the coverage is measured on
+// another mesh of the domain than the plan's (islands meshed through, the flat
+// foliation's rectangle), that mesh's points are checked as well
+// (`Spur_options::extra_points`).
 
 #include <CGAL_QD/internal/boundary_loops.h>
 #include <CGAL_QD/internal/mesh_arrays.h>
@@ -101,6 +106,10 @@ struct Spur_options {
   double reach = 0;       ///< a witness lies within this of its point: delta
   double missed_beyond = 0; ///< a point farther than this from the path is missed: delta (1 + 0.01)
   std::size_t max_spurs = 100000;
+  /// More points to check where they lie in the free space: those of another mesh of
+  /// the domain, on which the coverage is measured (its vertices and face centroids
+  /// are not this mesh's when the plan ran on a mesh with islands meshed through).
+  std::vector<Vec3> extra_points;
 };
 
 /// What `add_spurs_to_missed_points` did.
@@ -144,19 +153,53 @@ inline Spur_report add_spurs_to_missed_points(const Mesh_arrays& P, const Bounda
       if (sq_dist_point_segment(q, s) <= opt.missed_beyond * opt.missed_beyond) return true;
     return false;
   };
+  // The convex corners of the boundary: the offset's corner o (c from both edges),
+  // and a witness for the points round it, the corner of the offset a little farther
+  // in. The rings of witnesses tried below can miss the small region of witnesses
+  // that a point near o has.
+  struct Offset_corner { Vec3 o, witness; double towards_corner; };
+  std::vector<Offset_corner> corners;
+  for (const Array_loop& loop : boundary_loops(P, true)) {
+    const std::size_t n = loop.vertices.size();
+    for (std::size_t k = 0; k < n; ++k) {
+      const Vec3& u = P.position[std::size_t(loop.vertices[(k + n - 1) % n])];
+      const Vec3& v = P.position[std::size_t(loop.vertices[k])];
+      const Vec3& w = P.position[std::size_t(loop.vertices[(k + 1) % n])];
+      const Vec3 e1 = v - u, e2 = w - v;
+      const double l1 = e1.norm(), l2 = e2.norm();
+      if (!(l1 > 0) || !(l2 > 0)) continue;
+      // the surface is on the left: a left turn of more than 10 degrees is a convex corner
+      const double turn = (e1.x() * e2.y() - e1.y() * e2.x()) / (l1 * l2);
+      if (!(turn > std::sin(10 * M_PI / 180))) continue;
+      const Vec3 n1(-e1.y() / l1, e1.x() / l1, 0), n2(-e2.y() / l2, e2.x() / l2, 0);
+      const Vec3 o = v + (opt.clearance / (1 + n1.dot(n2))) * (n1 + n2);
+      const Vec3 to_v = v - o;
+      if (!(to_v.norm() > 0)) continue;
+      corners.push_back({o, v + (opt.clearance * (1 + 2e-3) / (1 + n1.dot(n2))) * (n1 + n2),
+                         std::atan2(to_v.y(), to_v.x())});
+    }
+  }
   const Face_grid faces(P);
   const double c_kept = opt.clearance * (1 - 5e-3);
   auto piece_keeps_clearance = [&](const Vec3& x, const Vec3& y) { return dist.keeps_along(x, y, c_kept); };
   std::vector<Vec3> crossings;
   // The distance from p to the path (capped), and a spur to p if it is missed; a
   // negative value for a point outside the band.
-  auto check = [&](const Vec3& p) -> double {
+  bool counted = true;
+  // (`near_corner`: p is a point the corners' witnesses are for: a probe round a
+  // corner, or another mesh's point)
+  auto check = [&](const Vec3& p, bool near_corner = false) -> double {
     if (R.spurs >= opt.max_spurs || !(dist(p) < band)) return -1;
     const double gap = to_path(p);
     if (gap <= opt.missed_beyond || near_spur(p)) return gap;
     // the witness nearest to the path among points on rings round p
     Vec3 best = p;
     double best_gap = 1e300;
+    for (const Offset_corner& k : corners) // (few, and only missed points get here)
+      if (near_corner && ((k.witness - p).norm() <= opt.reach && dist(k.witness) >= opt.clearance * (1 + 1e-3))) {
+        const double g = to_path(k.witness);
+        if (g < best_gap) { best_gap = g; best = k.witness; }
+      }
     for (int r = 0; r <= 8; ++r) {
       const double radius = opt.reach * r / 8.0;
       for (int k = 0; k < (r == 0 ? 1 : 24); ++k) {
@@ -193,7 +236,7 @@ inline Spur_report add_spurs_to_missed_points(const Mesh_arrays& P, const Bounda
         return gap;
       }
     }
-    ++R.not_reached;
+    if (counted) ++R.not_reached;
     return gap;
   };
   // the check points of check_point_coverage (vertices, centroids), and more of them
@@ -201,6 +244,13 @@ inline Spur_report add_spurs_to_missed_points(const Mesh_arrays& P, const Bounda
   // another mesh of the domain
   for (int v = 0; v < P.num_vertices(); ++v) // (the free space keeps the vertices inside islands, faceless)
     if (!P.vertex_faces[std::size_t(v)].empty()) check(P.position[std::size_t(v)]);
+  // (not counted in `not_reached`, nor the probes round the corners below: such a
+  // point near a tongue's tip or a corner in a neck can lie where no straight spur
+  // reaches, and the point check then counts it unreachable)
+  counted = false;
+  for (const Vec3& p : opt.extra_points)
+    if (faces.face_of(p) >= 0) check(p, true);
+  counted = true;
   for (int f = 0; f < P.num_faces(); ++f) {
     const Vec3 g = P.centroid(f);
     const double gap = check(g);
@@ -217,28 +267,10 @@ inline Spur_report add_spurs_to_missed_points(const Mesh_arrays& P, const Bounda
   }
   // and the reachable points nearest each convex corner: the clearance curve as the
   // mesh resolves it cuts the corner of the exact offset o, the perimeter pass with it
-  for (const Array_loop& loop : boundary_loops(P, true)) {
-    const std::size_t n = loop.vertices.size();
-    for (std::size_t k = 0; k < n; ++k) {
-      const Vec3& u = P.position[std::size_t(loop.vertices[(k + n - 1) % n])];
-      const Vec3& v = P.position[std::size_t(loop.vertices[k])];
-      const Vec3& w = P.position[std::size_t(loop.vertices[(k + 1) % n])];
-      const Vec3 e1 = v - u, e2 = w - v;
-      const double l1 = e1.norm(), l2 = e2.norm();
-      if (!(l1 > 0) || !(l2 > 0)) continue;
-      // the surface is on the left: a left turn of more than 10 degrees is a convex corner
-      const double turn = (e1.x() * e2.y() - e1.y() * e2.x()) / (l1 * l2);
-      if (!(turn > std::sin(10 * M_PI / 180))) continue;
-      const Vec3 n1(-e1.y() / l1, e1.x() / l1, 0), n2(-e2.y() / l2, e2.x() / l2, 0);
-      const Vec3 o = v + (opt.clearance / (1 + n1.dot(n2))) * (n1 + n2); // c from both edges
-      const Vec3 to_v = v - o;
-      const double lv = to_v.norm();
-      if (!(lv > 0)) continue;
-      const double a0 = std::atan2(to_v.y(), to_v.x());
-      for (double da : {0.0, -0.4, 0.4, -0.8, 0.8})
-        check(o + 0.98 * opt.reach * Vec3(std::cos(a0 + da), std::sin(a0 + da), 0));
-    }
-  }
+  counted = false;
+  for (const Offset_corner& k : corners)
+    for (double da : {0.0, -0.4, 0.4, -0.8, 0.8})
+      check(k.o + 0.98 * opt.reach * Vec3(std::cos(k.towards_corner + da), std::sin(k.towards_corner + da), 0), true);
   if (targets.empty()) return R;
 
   // the path again, with each spur after the point it leaves from (in path order)
