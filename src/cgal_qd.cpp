@@ -192,7 +192,8 @@ int main(int argc, char** argv) {
   plan->add_option("--foliation", foliation, "qd, polygon domains: harmonic (the harmonic forms' foliation: lanes that "
                                              "follow the outline and the holes), flat (the flat differential: "
                                              "straight lanes across --sweep-angle, the holes as islands) or auto "
-                                             "(both planned, the better path kept by --objective)")
+                                             "(both planned, the better path kept by --objective; harmonic when "
+                                             "--island-size is given)")
       ->check(CLI::IsMember({"auto", "harmonic", "flat"}));
   bool no_remesh = false;
   plan->add_flag("--no-remesh", no_remesh, "polygon domains: mesh uniformly (--max-edge, --target-faces) instead of "
@@ -257,7 +258,9 @@ int main(int argc, char** argv) {
       Boustrophedon_cli_options bcd;
       if (sweep_angle_text != "auto") bcd.sweep_angle_deg = parse_number(sweep_angle_text, "--sweep-angle");
       bcd.fewest_turns = objective == "turns";
-      in_opt.foliation = foliation;
+      // (an island size given asks for the holes of that size as holes: harmonic only,
+      // unless the flat foliation is asked for)
+      in_opt.foliation = foliation == "auto" && island_text != "auto" ? "harmonic" : foliation;
       if (bcd.sweep_angle_deg && method != "boustrophedon") {
         if (foliation == "harmonic" && method == "qd")
           throw CGAL_QD::invalid_argument("--sweep-angle goes with --method boustrophedon or auto, or with qd's "

@@ -35,11 +35,7 @@ CGAL_QD::Surface_mesh mesh_polygon_input(const CGAL_QD::Polygon_domain& poly, co
   mo.target_faces = opt.target_faces;
   // Meshed at the normalized scale too (power of two: the mesh scaled back is
   // exactly the one of the input coordinates).
-  CGAL::Bbox_2 box;
-  for (const auto& p : poly.outer) box += p.bbox();
-  const Normalization n = choose_normalization(
-      std::hypot(box.xmax() - box.xmin(), box.ymax() - box.ymin()),
-      std::max({std::abs(box.xmin()), std::abs(box.xmax()), std::abs(box.ymin()), std::abs(box.ymax())}), path);
+  const Normalization n = normalization_for(poly, path);
   CGAL_QD::Polygon_domain scaled;
   scaled.outer = poly.outer;
   scaled.holes = poly.holes;
@@ -123,6 +119,14 @@ Normalization normalization_for(const CGAL_QD::Surface_mesh& mesh, const std::st
   for (double c : {box.xmin(), box.xmax(), box.ymin(), box.ymax(), box.zmin(), box.zmax()})
     far = std::max(far, std::abs(c));
   return choose_normalization(diagonal, far, input);
+}
+
+Normalization normalization_for(const CGAL_QD::Polygon_domain& poly, const std::string& input) {
+  CGAL::Bbox_2 box;
+  for (const auto& p : poly.outer) box += p.bbox();
+  return choose_normalization(
+      std::hypot(box.xmax() - box.xmin(), box.ymax() - box.ymin()),
+      std::max({std::abs(box.xmin()), std::abs(box.xmax()), std::abs(box.ymin()), std::abs(box.ymax())}), input);
 }
 
 void denormalize_report(nlohmann::json& j, const Normalization& n) {

@@ -87,8 +87,9 @@ Normalization choose_normalization(double diagonal, double max_abs_coordinate, c
 void apply_normalization(const Normalization& n, CGAL_QD::Surface_mesh& mesh);
 void apply_normalization(const Normalization& n, CGAL_QD::Polygon_domain& domain);
 
-/// The normalization `choose_normalization()` picks for `mesh`.
+/// The normalization `choose_normalization()` picks for `mesh`, or for the outer ring of `poly`.
 Normalization normalization_for(const CGAL_QD::Surface_mesh& mesh, const std::string& input);
+Normalization normalization_for(const CGAL_QD::Polygon_domain& poly, const std::string& input);
 
 /// Scales a report computed on the normalized domain back to input units: the
 /// numbers under length keys ("length", "radius", "spacing", "position", "bbox", ...)

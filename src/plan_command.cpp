@@ -62,6 +62,8 @@ struct Island_run {
   /// Points of the domain's mesh a disk inside the domain reaches but the path misses
   /// (check_point_coverage), when there are several runs to choose from.
   std::size_t missed_points = 0;
+  double point_coverage = 1; ///< the fraction of the reachable points of the domain's mesh covered
+  bool measured = false;     ///< `measures` taken (the kept run only)
   double decompose_seconds = 0, plan_seconds = 0, measure_seconds = 0;
 
   Island_run() = default;
@@ -86,12 +88,12 @@ std::vector<double> island_sizes(double outer_diameter, const std::vector<double
   return {in_opt.island_size};
 }
 
-// Whether run a is the better plan: fewer missed points first, then coverage (more
-// than half a point apart), then the objective (CGAL_QD::better_plan).
+// Whether run a is the better plan: fewer missed points first, then coverage of the
+// reachable points (more than half a point apart), then the objective
+// (CGAL_QD::better_plan).
 bool better_run(const Island_run& a, const Island_run& b) {
   if (a.missed_points != b.missed_points) return a.missed_points < b.missed_points;
-  if (std::abs(a.measures.coverage_rate - b.measures.coverage_rate) > 0.005)
-    return a.measures.coverage_rate > b.measures.coverage_rate;
+  if (std::abs(a.point_coverage - b.point_coverage) > 0.005) return a.point_coverage > b.point_coverage;
   return CGAL_QD::better_plan(a.plan, b.plan, a.options);
 }
 
@@ -209,7 +211,7 @@ void decompose_and_plan(const CGAL_QD::Surface_mesh& domain, const CGAL_QD::Cove
 // lane excess is within 10 % of the chosen ones' (CGAL_QD::close_disk_corner_sets:
 // the excess only estimates the path). Only the runs without islands read the
 // domain's mesh while planning; the measures, which all read it, come after.
-void plan_island_runs(const CGAL_QD::Surface_mesh& domain, bool polygon, const Normalization& n,
+std::size_t plan_island_runs(const CGAL_QD::Surface_mesh& domain, bool polygon, const Normalization& n,
                       const CGAL_QD::Coverage_options& opt, const CGAL_QD::Measure_options& measure_options,
                       std::size_t holes, Progress_line& progress, std::vector<std::unique_ptr<Island_run>>& runs) {
   for (auto& run : runs) {
@@ -242,17 +244,31 @@ void plan_island_runs(const CGAL_QD::Surface_mesh& domain, bool polygon, const N
       for (std::size_t set : CGAL_QD::close_disk_corner_sets(runs[k]->S->harmonic, 0.1))
       runs.push_back(with_disk_corners(*runs[k], set));
   if (runs.size() > splits) decompose_and_plan(domain, opt, holes, progress, runs, splits);
-  for (auto& run : runs) {
-    Island_run& r = *run;
-    progress.stage("measuring the path" + (runs.size() > 1 ? " (" + run_label(r, holes) + ")" : std::string()));
-    auto c2 = std::chrono::steady_clock::now();
-    r.measures = CGAL_QD::measure_coverage(domain, r.plan.path, r.options.radius, measure_options);
-    // (the sampled coverage can hide a few missed points near the boundary, which
-    // decide between two plans whose coverage differs by less than its error)
-    if (runs.size() > 1)
-      r.missed_points = CGAL_QD::check_point_coverage(domain, r.plan.path, r.options.radius).uncovered_reachable;
-    r.measure_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - c2).count();
+  // The choice (when there are several): the point check of every run, a fraction
+  // of the sampled measures' cost; the sampled coverage's error would also hide the
+  // few missed points near the boundary that decide between two plans.
+  std::size_t kept = 0;
+  if (runs.size() > 1) {
+    for (auto& run : runs) {
+      Island_run& r = *run;
+      progress.stage("checking the points (" + run_label(r, holes) + ")");
+      auto c0 = std::chrono::steady_clock::now();
+      const CGAL_QD::Point_coverage pc = CGAL_QD::check_point_coverage(domain, r.plan.path, r.options.radius);
+      r.missed_points = pc.uncovered_reachable;
+      const std::size_t reachable = pc.points - pc.unreachable;
+      r.point_coverage = reachable > 0 ? double(pc.covered) / double(reachable) : 1.0;
+      r.measure_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - c0).count();
+    }
+    for (std::size_t k = 1; k < runs.size(); ++k)
+      if (better_run(*runs[k], *runs[kept])) kept = k;
   }
+  Island_run& r = *runs[kept];
+  progress.stage("measuring the path");
+  auto c2 = std::chrono::steady_clock::now();
+  r.measures = CGAL_QD::measure_coverage(domain, r.plan.path, r.options.radius, measure_options);
+  r.measured = true;
+  r.measure_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - c2).count();
+  return kept;
 }
 
 } // namespace
@@ -288,11 +304,16 @@ int run_plan_qd(const std::string& input, const Input_options& in_opt, const CGA
     }
     // the flat differential's runs (meshed here too, one per core with the others)
     std::vector<double> flat_angles;
-    if (in_opt.foliation != "harmonic")
-      flat_angles = in_opt.flat_sweep_deg ? std::vector<double>{*in_opt.flat_sweep_deg}
-                                          : CGAL_QD::flat_sweep_angles(*d.polygon, opt.radius,
-                                                                       opt.clearance < 0 ? opt.radius : opt.clearance,
-                                                                       in_opt.flat_directions);
+    if (in_opt.foliation != "harmonic" && in_opt.flat_sweep_deg) {
+      flat_angles = {*in_opt.flat_sweep_deg};
+    } else if (in_opt.foliation != "harmonic") { // (estimated at the computation's scale)
+      const Normalization pn = normalization_for(*d.polygon, input);
+      CGAL_QD::Polygon_domain scaled = *d.polygon;
+      apply_normalization(pn, scaled);
+      flat_angles = CGAL_QD::flat_sweep_angles(scaled, pn.to_internal(opt.radius),
+                                               opt.clearance < 0 ? -1.0 : pn.to_internal(opt.clearance),
+                                               in_opt.flat_directions);
+    }
     if (in_opt.foliation == "flat") runs.clear();
     for (double a : flat_angles) {
       runs.push_back(std::make_unique<Island_run>());
@@ -327,10 +348,7 @@ int run_plan_qd(const std::string& input, const Input_options& in_opt, const CGA
   if (!d.polygon) fill_seconds = add_mesh_island_runs(d.mesh, n, in_opt, progress, runs, holes);
   CGAL_QD::Measure_options measure_options = CGAL_QD::report_measure_options(n.to_internal(opt.radius));
   measure_options.threads = opt.threads;
-  plan_island_runs(d.mesh, bool(d.polygon), n, opt, measure_options, holes, progress, runs);
-  std::size_t kept = 0;
-  for (std::size_t k = 1; k < runs.size(); ++k)
-    if (better_run(*runs[k], *runs[kept])) kept = k;
+  const std::size_t kept = plan_island_runs(d.mesh, bool(d.polygon), n, opt, measure_options, holes, progress, runs);
   Island_run& run = *runs[kept];
   const auto& S = *run.S;
   CGAL_QD::Coverage_plan& plan = run.plan;
@@ -339,10 +357,13 @@ int run_plan_qd(const std::string& input, const Input_options& in_opt, const CGA
   // every island split's length and turns (with the decomposition's disk corners), in input units
   nlohmann::json island_candidates = nlohmann::json::array();
   auto run_summary = [&n](const Island_run& r) {
-    return nlohmann::json{{"length", n.to_input(r.measures.length)},
-                          {"turns", r.measures.turns},
-                          {"coverage_rate", r.measures.coverage_rate},
-                          {"missed_points", r.missed_points}};
+    // (the kept run's from its measures, the others' from their paths: the same counts)
+    nlohmann::json s{{"length", n.to_input(r.measured ? r.measures.length : r.plan.path.length())},
+                     {"turns", r.measured ? r.measures.turns : CGAL_QD::internal::path_turns(r.plan.path)},
+                     {"point_coverage", r.point_coverage},
+                     {"missed_points", r.missed_points}};
+    if (r.measured) s["coverage_rate"] = r.measures.coverage_rate;
+    return s;
   };
   for (const auto& r : runs)
     if (r->disk_corners.empty() && !r->flat()) {
@@ -424,8 +445,10 @@ int run_plan_qd(const std::string& input, const Input_options& in_opt, const CGA
                                 "), the path goes round them (hole numbers are 1-based, in file order for polygons, "
                                 "in the order of the report's boundary loops without the outer one for meshes); "
                                 "without --island-size, each of the candidates (a tenth of the outer boundary's "
-                                "diameter, every hole) is planned and the one with the higher coverage (by more "
-                                "than 0.5 %), else the better objective, kept"}};
+                                "diameter, every hole) is planned, and so is the flat foliation (key `flat`); the "
+                                "kept plan has the fewest missed points (point check), then the higher coverage "
+                                "of the reachable points (by more than 0.5 %), then the better objective; only "
+                                "the kept one is measured"}};
   }
   if (!run.disk_corner_excess.empty() && !run.flat()) {
     nlohmann::json planned = nlohmann::json::array();
@@ -477,10 +500,11 @@ int run_plan_qd(const std::string& input, const Input_options& in_opt, const CGA
     measure_seconds += r->measure_seconds;
   }
   if (fill_seconds > 0) j["timings"]["fill_islands"] = fill_seconds;
-  if (runs.size() > 1) { // per candidate of `islands.candidates`, in its order
-    j["timings"]["island_candidates"] = nlohmann::json::array();
+  if (runs.size() > 1) { // every run planned: decomposition, plan, point check (and measures)
+    j["timings"]["runs"] = nlohmann::json::array();
     for (const auto& r : runs)
-      j["timings"]["island_candidates"].push_back(r->decompose_seconds + r->plan_seconds + r->measure_seconds);
+      j["timings"]["runs"].push_back(
+          {{"run", run_label(*r, holes)}, {"seconds", r->decompose_seconds + r->plan_seconds + r->measure_seconds}});
   }
   j["timings"]["decompose"] = decompose_seconds;
   j["timings"]["plan"] = plan_seconds;

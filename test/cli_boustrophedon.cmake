@@ -75,8 +75,10 @@ if(rc EQUAL 0)
 endif()
 
 execute_process(COMMAND ${CGAL_QD} plan ${WORK}/square_hole.wkt --radius 0.25 --geographic no --sweep-angle 30
+                        --foliation harmonic
   RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err TIMEOUT 300)
-check("--sweep-angle with the qd method: exit 5 (exit '${rc}', stderr: ${err})" rc EQUAL 5 AND err MATCHES "sweep-angle")
+check("--sweep-angle with the qd method's harmonic foliation: exit 5 (exit '${rc}', stderr: ${err})"
+      rc EQUAL 5 AND err MATCHES "sweep-angle")
 execute_process(COMMAND ${CGAL_QD} plan ${WORK}/square_hole.wkt --radius 0.25 --method boustrophedon --geographic no
                         --sweep-angle abc
   RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err TIMEOUT 60)

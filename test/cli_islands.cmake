@@ -17,7 +17,9 @@ cmake_minimum_required(VERSION 3.19)  # string(JSON)
 # against some 120 as an island). The four-hole domain's convex corners, which the
 # mesh's clearance curve cuts, get spurs: no missed point. A mesh's holes are filled
 # as islands the same way (terrain_three_lakes.off). A disk whose best rectangle
-# corners are close in lane excess is planned with each (the four-hole domain).
+# corners are close in lane excess is planned with each (the four-hole domain). A
+# polygon domain is also planned with the flat foliation (straight lanes, two sweep
+# directions) and the better path kept: the four-hole domain keeps it.
 #
 # Usage: cmake -DCGAL_QD=<cgal_qd> -DFIELD=<wkt> -DSAMPLE2=<dat> -DDONUT=<wkt> -DANNULUS=<wkt>
 #        -DFOUR=<wkt> -DTERRAIN=<off> -DWORK=<scratch dir> -P cli_islands.cmake
@@ -86,13 +88,35 @@ check_islands(annulus 2 0)
 string(JSON turns GET "${j}" measures turns)
 check("annulus: rings, at most 20 turns (${turns})" turns LESS_EQUAL 20)
 
+# The four-hole domain by default: the flat foliation's straight lanes (two sweep
+# directions planned) beat the harmonic one's (1.29 against 1.42 x the lower bound);
+# the kept path is no longer than either direction's, and misses no point.
 plan_report(four ${FOUR} --radius 0.15 --check --quiet)
 string(JSON missed GET "${j}" point_check missed)
 check("four-hole: no missed point (${missed})" missed EQUAL 0)
 string(JSON ratio GET "${j}" measures length_ratio)
-check("four-hole: length ratio <= 1.45 (${ratio})" ratio LESS_EQUAL 1.45)
+check("four-hole: length ratio <= 1.35 (${ratio})" ratio LESS_EQUAL 1.35)
+string(JSON foliation GET "${j}" foliation)
+check("four-hole: the flat foliation kept (${foliation})" foliation STREQUAL "flat")
+string(JSON planned LENGTH "${j}" flat planned)
+check("four-hole: two flat directions planned (${planned})" planned EQUAL 2)
+string(JSON kept GET "${j}" measures length)
+foreach(k 0 1)
+  string(JSON len GET "${j}" flat planned ${k} length)
+  check("four-hole: the kept path (${kept}) is no longer than flat direction ${k} (${len})" kept LESS_EQUAL ${len})
+endforeach()
+string(JSON used GET "${j}" flat used)
+plan_report(four_fixed ${FOUR} --radius 0.15 --foliation flat --sweep-angle ${used} --quiet)
+string(JSON n LENGTH "${j}" flat planned)
+check("four-hole, --sweep-angle: one direction planned (${n})" n EQUAL 1)
+string(JSON ratio GET "${j}" measures length_ratio)
+check("four-hole, --sweep-angle ${used}: length ratio <= 1.35 (${ratio})" ratio LESS_EQUAL 1.35)
+
 # With its holes as islands the four-hole domain is a disk whose two best rectangle
 # corner sets are within 10 % in lane excess: both are planned, the shorter path kept.
+plan_report(four_harmonic ${FOUR} --radius 0.15 --foliation harmonic --quiet)
+string(JSON foliation GET "${j}" foliation)
+check("four-hole, --foliation harmonic (${foliation})" foliation STREQUAL "harmonic")
 string(JSON planned LENGTH "${j}" disk_corners planned)
 check("four-hole: two disk corner sets planned (${planned})" planned EQUAL 2)
 string(JSON kept GET "${j}" measures length)
@@ -114,6 +138,12 @@ string(JSON turns GET "${j}" measures turns)
 check("terrain: at most 200 turns (${turns})" turns LESS_EQUAL 200)
 string(JSON outside GET "${j}" measures length_outside_domain)
 check("terrain: nothing outside the domain (${outside})" outside EQUAL 0)
+
+foreach(bad "--foliation;straight" "--foliation;harmonic;--sweep-angle;10" "--sweep-angle;x")
+  execute_process(COMMAND ${CGAL_QD} plan ${FIELD} --radius 1.5 ${bad}
+                  RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  check("${bad} exits non-zero (${rc}) naming the option" NOT rc EQUAL 0 AND err MATCHES "foliation|sweep-angle")
+endforeach()
 
 foreach(bad -1 x nan)
   execute_process(COMMAND ${CGAL_QD} plan ${FIELD} --radius 1.5 --island-size ${bad}

@@ -4,6 +4,8 @@
 #include <CGAL_QD/decompose_surface.h>
 #include <CGAL_QD/default_types.h>
 #include <CGAL_QD/euler_tour.h>
+#include <CGAL_QD/boustrophedon.h>
+#include <CGAL_QD/flat_differential.h>
 #include <CGAL_QD/internal/run_order.h>
 #include <CGAL_QD/internal/sub_strips.h>
 #include <CGAL_QD/islands.h>
@@ -19,6 +21,8 @@
 #include <CGAL/AABB_traits.h>
 #include <CGAL/AABB_tree.h>
 #include <CGAL/Polygon_mesh_processing/locate.h>
+#include <CGAL/Polygon_mesh_processing/measure.h>
+#include <CGAL/boost/graph/copy_face_graph.h>
 #include <CGAL/Polygon_mesh_processing/remesh.h>
 #include <CGAL/box_intersection_d.h>
 
@@ -195,7 +199,8 @@ Coverage_measures plan_and_check(const Mesh& m, double radius, Expectation e, co
                                  Lane_density density = Lane_density::need, const Mesh* decomposed = nullptr,
                                  const std::vector<std::vector<Point_2>>& islands = {},
                                  Strip_sweep sweep = Strip_sweep::automatic,
-                                 const Decomposition_options& decomposition = {}) {
+                                 const Decomposition_options& decomposition = {},
+                                 const std::vector<std::size_t>& island_faces = {}, Coverage_plan* plan = nullptr) {
   auto S = decompose_surface(decomposed ? *decomposed : m, decomposition);
   Coverage_options o;
   o.radius = radius;
@@ -203,6 +208,9 @@ Coverage_measures plan_and_check(const Mesh& m, double radius, Expectation e, co
   o.lane_direction = direction;
   o.lane_density = density;
   o.islands = islands;
+  o.island_faces = island_faces;
+  if (decomposed) // the safety net checks the points the coverage is checked on
+    for (auto v : vertices(m)) o.check_points.push_back(get(CGAL::vertex_point, m, v));
   Coverage_plan P = plan_coverage_path(S, o);
   EXPECT_GT(P.path.points.size(), 10u) << name;
   EXPECT_EQ(P.path.robot_count(), 1u) << name;
@@ -244,6 +252,7 @@ Coverage_measures plan_and_check(const Mesh& m, double radius, Expectation e, co
   expect_clearance(m, P.path, radius, e.clearance_tolerance, name);
   expect_steps_on_adjacent_faces(m, P.path, name);
   if (e.flat_projection) expect_lanes_do_not_cross(P.path, name);
+  if (plan) *plan = std::move(P);
   return M;
 }
 
@@ -413,25 +422,21 @@ TEST(CoveragePath, StripsSweptOnceOrInterlaced) {
   std::cout << "donut: interlaced " << length[0] << ", once " << length[1] << "\n";
 }
 
-// The domain without the faces inside the islands: the same triangulation as the
-// decomposed mesh, so that the path's steps can be checked face by face.
-Surface_mesh without_islands(const Surface_mesh& filled, const std::vector<std::vector<Point_2>>& islands) {
+// The mesh without the faces `dropped` (indices in faces(mesh)): the same
+// triangulation as the decomposed mesh, so that the path's steps can be checked face
+// by face.
+Surface_mesh without_faces(const Surface_mesh& filled, const std::vector<std::size_t>& dropped) {
+  std::vector<char> drop(filled.number_of_faces(), 0);
+  for (std::size_t f : dropped) drop[f] = 1;
   std::vector<Point_3> points;
   std::vector<std::size_t> index(filled.number_of_vertices(), std::size_t(-1)); // only the vertices of kept faces
   std::vector<std::array<std::size_t, 3>> triangles;
+  std::size_t face_index = 0;
   for (auto f : filled.faces()) {
+    if (drop[face_index++]) continue;
     std::array<std::size_t, 3> t;
     int k = 0;
-    double x = 0, y = 0;
-    for (auto v : vertices_around_face(filled.halfedge(f), filled)) {
-      t[k++] = v.idx();
-      x += filled.point(v).x() / 3;
-      y += filled.point(v).y() / 3;
-    }
-    bool inside = false;
-    for (const auto& ring : islands)
-      inside = inside || CGAL::bounded_side_2(ring.begin(), ring.end(), Point_2(x, y), Kernel()) == CGAL::ON_BOUNDED_SIDE;
-    if (inside) continue;
+    for (auto v : vertices_around_face(filled.halfedge(f), filled)) t[k++] = v.idx();
     for (std::size_t& v : t) {
       if (index[v] == std::size_t(-1)) {
         index[v] = points.size();
@@ -444,6 +449,25 @@ Surface_mesh without_islands(const Surface_mesh& filled, const std::vector<std::
   Surface_mesh m;
   CGAL::Polygon_mesh_processing::polygon_soup_to_polygon_mesh(points, triangles, m);
   return m;
+}
+
+// The domain without the faces inside the islands.
+Surface_mesh without_islands(const Surface_mesh& filled, const std::vector<std::vector<Point_2>>& islands) {
+  std::vector<std::size_t> dropped;
+  std::size_t index = 0;
+  for (auto f : filled.faces()) {
+    double x = 0, y = 0;
+    for (auto v : vertices_around_face(filled.halfedge(f), filled)) {
+      x += filled.point(v).x() / 3;
+      y += filled.point(v).y() / 3;
+    }
+    bool inside = false;
+    for (const auto& ring : islands)
+      inside = inside || CGAL::bounded_side_2(ring.begin(), ring.end(), Point_2(x, y), Kernel()) == CGAL::ON_BOUNDED_SIDE;
+    if (inside) dropped.push_back(index);
+    ++index;
+  }
+  return without_faces(filled, dropped);
 }
 
 // Small obstacles as islands (DESIGN.md §3b, remedy 3) on the two real fields: the
@@ -483,6 +507,81 @@ Decomposition_options fan_across_the_c(const Surface_mesh& filled) {
   if (order.size() >= 2) d.forms.disk_corners.assign(H.disk_corner_sets[order[1]].begin(), H.disk_corner_sets[order[1]].end());
   EXPECT_EQ(d.forms.disk_corners.size(), 4u);
   return d;
+}
+
+// The flat foliation (flat_differential.h) on nl_field_188, the C-shaped field whose
+// harmonic lanes follow the C: the field inside a rectangle along the sweep
+// direction, its outside and its obstacles islands. The rectangle holds the field
+// with the margin, the faces kept are the field (their area is the field's, on two
+// mesh types), every lane is straight across the sweep, every guarantee of
+// plan_and_check holds, and the path is within 5 % of the boustrophedon baseline's
+// (measured: 3301 against 3258 m at 0 degrees, 1.24 x the lower bound; the harmonic
+// foliation's best is 1.39).
+TEST(FlatFoliation, StraightLanesAcrossTheSweepOnARealField) {
+  const Polygon_domain field = read_polygon_domain(data("nl_field_188_obstacles.wkt"));
+  const double delta = 1.5;
+  const std::vector<double> angles = flat_sweep_angles(field, delta, delta, 2);
+  ASSERT_EQ(angles.size(), 2u);
+  EXPECT_GE(internal::bcd_angle_gap(angles[0], angles[1]), 5.0);
+  double area = std::abs(CGAL::polygon_area_2(field.outer.begin(), field.outer.end(), Kernel()));
+  for (const auto& h : field.holes) area -= std::abs(CGAL::polygon_area_2(h.begin(), h.end(), Kernel()));
+  Polygon_meshing_options mo;
+  mo.tool_radius = delta;
+  const double bcd = boustrophedon_coverage(field.outer, field.holes, delta).path.length();
+  double best = 1e300;
+  for (double angle : angles) {
+    const std::string name = "nl flat " + std::to_string(angle);
+    const Flat_enclosure E = flat_enclosure(field, angle, 2 * delta);
+    ASSERT_EQ(E.rings.size(), 1 + field.holes.size());
+    const double pi = 3.14159265358979323846, a = angle * pi / 180;
+    const Kernel::Vector_2 along(std::cos(a), std::sin(a));
+    const auto& R = E.rectangle.outer;
+    ASSERT_EQ(R.size(), 4u);
+    EXPECT_NEAR(std::abs((R[1] - R[0]) * along) / std::sqrt(CGAL::to_double((R[1] - R[0]).squared_length())), 1, 1e-12);
+    for (const Point_2& p : field.outer) { // every point 2 delta inside every side
+      for (int k = 0; k < 4; ++k) {
+        const Kernel::Vector_2 side = R[(k + 1) % 4] - R[k], to_p = p - R[k];
+        const double inside = (side.x() * to_p.y() - side.y() * to_p.x()) / std::sqrt(side.squared_length());
+        EXPECT_GE(inside, 2 * delta - 1e-9) << name;
+      }
+    }
+    Polygon_meshing_options ro = mo;
+    ro.constraint_rings = E.rings;
+    const Surface_mesh rect = mesh_polygon_domain(E.rectangle, ro);
+    const std::vector<std::size_t> outside = faces_outside_domain(rect, field);
+    std::vector<char> is_outside(rect.number_of_faces(), 0);
+    for (std::size_t f : outside) is_outside[f] = 1;
+    double kept = 0;
+    std::size_t index = 0;
+    for (auto f : faces(rect)) {
+      if (!is_outside[index++]) kept += CGAL::Polygon_mesh_processing::face_area(f, rect);
+    }
+    EXPECT_NEAR(kept, area, 1e-6 * area) << name;
+    CGAL::Polyhedron_3<Kernel> poly; // the same faces through another FaceGraph
+    CGAL::copy_face_graph(rect, poly);
+    EXPECT_EQ(faces_outside_domain(poly, field), outside) << name;
+
+    // (checked on the free space: the same triangulation as the plan's, so that its
+    // steps can be checked face by face; the field's own mesh is another)
+    const Surface_mesh free_space = without_faces(rect, outside);
+    Coverage_plan plan;
+    const auto M = plan_and_check(free_space, delta, {0.995, true, 2e-4, 0.01, true}, name.c_str(), Lane_direction::automatic,
+                                  Lane_density::need, &rect, {}, Strip_sweep::automatic, {}, outside, &plan);
+    const Kernel::Vector_2 lane(-std::sin(a), std::cos(a));
+    std::size_t lane_segments = 0, bent = 0;
+    for (std::size_t i = 0; i + 1 < plan.path.points.size(); ++i) {
+      if (!plan.path.has_segment(i) || plan.path.tags[i] != Path_tag::lane) continue;
+      const Point_3 &p = plan.path.points[i], &q = plan.path.points[i + 1];
+      const double dx = q.x() - p.x(), dy = q.y() - p.y(), l = std::hypot(dx, dy);
+      if (l < 0.1 * delta) continue; // (a lane's last piece to its cut point)
+      ++lane_segments;
+      if (std::abs(dx * lane.y() - dy * lane.x()) / l > std::sin(pi / 180)) ++bent;
+    }
+    EXPECT_GT(lane_segments, 100u) << name;
+    EXPECT_EQ(bent, 0u) << name << ": lane segments more than a degree off the lane direction";
+    best = std::min(best, M.length);
+  }
+  EXPECT_LE(best, 1.05 * bcd) << "flat foliation " << best << " against the boustrophedon's " << bcd;
 }
 
 TEST(CoveragePath, FieldsWithIslands) {
