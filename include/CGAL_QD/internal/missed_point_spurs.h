@@ -189,9 +189,11 @@ inline Spur_report add_spurs_to_missed_points(const Mesh_arrays& P, const Bounda
   // (`near_corner`: p is a point the corners' witnesses are for: a probe round a
   // corner, or another mesh's point)
   auto check = [&](const Vec3& p, bool near_corner = false) -> double {
-    if (R.spurs >= opt.max_spurs || !(dist(p) < band)) return -1;
-    const double gap = to_path(p);
-    if (gap <= opt.missed_beyond || near_spur(p)) return gap;
+    if (R.spurs >= opt.max_spurs) return -1;
+    const double gap = to_path(p); // (first: most points are covered, and it is the cheaper query)
+    if (gap <= opt.missed_beyond) return gap;
+    if (!(dist(p) < band)) return -1;
+    if (near_spur(p)) return gap;
     // the witness nearest to the path among points on rings round p
     Vec3 best = p;
     double best_gap = 1e300;
@@ -257,7 +259,8 @@ inline Spur_report add_spurs_to_missed_points(const Mesh_arrays& P, const Bounda
     // the face's other points are within its centroid's gap plus its size of the path
     double size = 0;
     for (int k = 0; k < 3; ++k) size = std::max(size, (P.position[P.corner[f][k]] - g).norm());
-    if (gap < 0 ? !(dist(g) < band + size) : gap + size <= opt.missed_beyond) continue;
+    const bool covered = gap >= 0 && gap + size <= opt.missed_beyond;
+    if (covered || !(dist(g) < band + size)) continue;
     for (int k = 0; k < 3; ++k) {
       const Vec3& a = P.position[P.corner[f][k]];
       const Vec3& b = P.position[P.corner[f][(k + 1) % 3]];
