@@ -214,6 +214,16 @@ void decompose_and_plan(const CGAL_QD::Surface_mesh& domain, const CGAL_QD::Cove
 std::size_t plan_island_runs(const CGAL_QD::Surface_mesh& domain, bool polygon, const Normalization& n,
                       const CGAL_QD::Coverage_options& opt, const CGAL_QD::Measure_options& measure_options,
                       std::size_t holes, Progress_line& progress, std::vector<std::unique_ptr<Island_run>>& runs) {
+  // the points the point check takes on the domain's mesh: its vertices and face centroids
+  std::vector<CGAL_QD::Point_3> measured_points;
+  for (auto v : domain.vertices()) measured_points.push_back(domain.point(v));
+  for (auto f : domain.faces()) {
+    double x = 0, y = 0, z = 0;
+    for (auto v : CGAL::vertices_around_face(domain.halfedge(f), domain)) {
+      x += domain.point(v).x() / 3; y += domain.point(v).y() / 3; z += domain.point(v).z() / 3;
+    }
+    measured_points.emplace_back(x, y, z);
+  }
   for (auto& run : runs) {
     Island_run& r = *run;
     if ((r.has_islands() || r.flat()) && polygon) apply_normalization(n, r.filled);
@@ -223,16 +233,7 @@ std::size_t plan_island_runs(const CGAL_QD::Surface_mesh& domain, bool polygon, 
       r.options.islands.push_back(std::move(ring));
     }
     r.options.island_faces = r.island_faces;
-    if (r.has_islands() || r.flat()) { // the measures' mesh is not the decomposed one
-      for (auto v : domain.vertices()) r.options.check_points.push_back(domain.point(v));
-      for (auto f : domain.faces()) {
-        double x = 0, y = 0, z = 0;
-        for (auto v : CGAL::vertices_around_face(domain.halfedge(f), domain)) {
-          x += domain.point(v).x() / 3; y += domain.point(v).y() / 3; z += domain.point(v).z() / 3;
-        }
-        r.options.check_points.emplace_back(x, y, z);
-      }
-    }
+    if (r.has_islands() || r.flat()) r.options.check_points = measured_points; // the measures' mesh is not the decomposed one
     r.options.radius = n.to_internal(opt.radius);
     if (opt.clearance >= 0) r.options.clearance = n.to_internal(opt.clearance);
     r.options.step = n.to_internal(opt.step);
