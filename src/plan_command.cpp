@@ -504,8 +504,11 @@ int run_plan_qd(const std::string& input, const Input_options& in_opt, const CGA
   if (runs.size() > 1) { // every run planned: decomposition, plan, point check (and measures)
     j["timings"]["runs"] = nlohmann::json::array();
     for (const auto& r : runs)
-      j["timings"]["runs"].push_back(
-          {{"run", run_label(*r, holes)}, {"seconds", r->decompose_seconds + r->plan_seconds + r->measure_seconds}});
+      j["timings"]["runs"].push_back({{"run", run_label(*r, holes)},
+                                      {"seconds", r->decompose_seconds + r->plan_seconds + r->measure_seconds},
+                                      {"decompose", r->decompose_seconds},
+                                      {"plan", r->plan_seconds},
+                                      {"check_and_measure", r->measure_seconds}});
   }
   j["timings"]["decompose"] = decompose_seconds;
   j["timings"]["plan"] = plan_seconds;

@@ -77,6 +77,20 @@ string(JSON spurs GET "${j}" path spurs)
 check("sample_2: spurs into the tongues (${spurs})" spurs GREATER 0)
 string(JSON outside GET "${j}" measures length_outside_domain)
 check("sample_2: nothing outside the domain (${outside})" outside EQUAL 0)
+# Its tongues and rounded corners, where the witnesses of a missed point are a
+# sliver that rings of candidates miss: the safety net climbs the distance to one.
+# So every flat direction misses no point either, and the flat foliation (2.32 x
+# the lower bound) is kept over the harmonic one (2.97, session 18).
+string(JSON foliation GET "${j}" foliation)
+check("sample_2: the flat foliation kept (${foliation})" foliation STREQUAL "flat")
+string(JSON ratio GET "${j}" measures length_ratio)
+check("sample_2: length ratio <= 2.5 (${ratio})" ratio LESS_EQUAL 2.5)
+string(JSON planned LENGTH "${j}" flat planned)
+math(EXPR last "${planned} - 1")
+foreach(k RANGE ${last})
+  string(JSON m GET "${j}" flat planned ${k} missed_points)
+  check("sample_2: flat direction ${k} misses no point (${m})" m EQUAL 0)
+endforeach()
 
 plan_report(donut ${DONUT} --radius 0.15 --quiet)
 check_islands(donut 2 3)

@@ -1250,3 +1250,56 @@ TEST(PathPieces, SplitAmongRobotsGivesContiguousPartsOfNearlyEqualLength) {
   EXPECT_NEAR(sum, total, 1e-9);
   EXPECT_THROW(split_among_robots(path, 0), Error);
 }
+
+// The way along a clearance curve between two of its points (Clearance_curves::arc,
+// what the turns, transfers and the return after a perimeter pass follow) is as long
+// as the shorter arc between them. Two points at one curve vertex carry different
+// segments (the end of one, the start of the next): walking the segment indices from
+// one to the other went the whole way round, a second perimeter pass of 517 m on
+// nl_field_188 at sweep 8 degrees (3841 m where 3324 m is enough).
+TEST(PathPieces, AnArcAlongAClearanceCurveIsTheShorterWay) {
+  Polygon_domain d;
+  d.outer = {Point_2(0, 0), Point_2(10, 0), Point_2(10, 6), Point_2(4, 6), Point_2(0, 9)};
+  const Surface_mesh m = mesh_polygon_domain(d, [] { Polygon_meshing_options o; o.max_edge = 0.4; return o; }());
+  const internal::Indexed_mesh<Surface_mesh> I = internal::index_mesh_np(m, CGAL::parameters::default_values());
+  const internal::Mesh_arrays& A = I.A();
+  const double c = 1.0;
+  const internal::Boundary_distance dist(A, 2 * c + A.mean_edge_length);
+  const internal::Clearance_curves curves(A, dist, c);
+  ASSERT_EQ(curves.size(), 1u);
+  const internal::Clearance_curve& C = curves.curves()[0];
+  const double L = C.length();
+  ASSERT_GT(C.points.size(), 20u);
+  auto way_length = [&](const internal::Curve_location& a, const internal::Curve_location& b) {
+    std::vector<internal::Vec3> out;
+    curves.arc(a, b, out);
+    double len = 0;
+    internal::Vec3 x = a.point;
+    for (const internal::Vec3& y : out) { len += (y - x).norm(); x = y; }
+    return len + (b.point - x).norm();
+  };
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(-1, 11);
+  for (int k = 0; k < 200; ++k) {
+    const internal::Curve_location a = curves.nearest_on(0, internal::Vec3(u(rng), u(rng), 0));
+    const internal::Curve_location b = curves.nearest_on(0, internal::Vec3(u(rng), u(rng), 0));
+    EXPECT_NEAR(way_length(a, b), curves.arc_length(a, b), 1e-9 * L) << k;
+    EXPECT_LE(curves.arc_length(a, b), 0.5 * L + 1e-12);
+  }
+  // the two locations of every curve vertex: the end of the segment before it and
+  // the start of its own; between them the way is empty (or the vertex itself)
+  for (std::size_t i = 1; i < C.points.size(); ++i) {
+    internal::Curve_location end_of_before, start_of_own;
+    end_of_before.curve = start_of_own.curve = 0;
+    end_of_before.segment = int(i) - 1;
+    start_of_own.segment = int(i);
+    end_of_before.t = start_of_own.t = C.s[i];
+    end_of_before.point = start_of_own.point = C.points[i];
+    for (const auto& [a, b] : {std::pair(start_of_own, end_of_before), std::pair(end_of_before, start_of_own)}) {
+      std::vector<internal::Vec3> out;
+      curves.arc(a, b, out);
+      EXPECT_LE(out.size(), 1u) << "vertex " << i;
+      EXPECT_LT(way_length(a, b), 1e-9 * L) << "vertex " << i;
+    }
+  }
+}

@@ -121,22 +121,29 @@ public:
   }
 
   /// The curve points strictly between a and b along the shorter way (same curve).
+  /// Walked by arc length, not by segment index: a and b at one point where two
+  /// segments meet carry different segments, and an index walk from one to the
+  /// other went the whole way round (a second perimeter pass on nl_field_188).
   void arc(const Curve_location& a, const Curve_location& b, std::vector<Vec3>& out) const {
     out.clear();
     const Clearance_curve& C = curves_[a.curve];
     const int n = int(C.points.size());
     const double L = C.length(), fwd = std::fmod(b.t - a.t + 2 * L, L);
     if (fwd <= L - fwd) {
-      if (a.segment == b.segment && b.t >= a.t) return;
-      for (int i = (a.segment + 1) % n, guard = 0; guard < n; i = (i + 1) % n, ++guard) {
+      double along = C.s[a.segment + 1] - a.t; // to the next curve point
+      for (int k = 1; k <= n && along < fwd; ++k) {
+        const int i = (a.segment + k) % n;
         out.push_back(C.points[i]);
-        if (i == b.segment) break;
+        along += C.s[i + 1] - C.s[i];
       }
     } else {
-      if (a.segment == b.segment && b.t <= a.t) return;
-      for (int i = a.segment, guard = 0; guard < n; i = (i + n - 1) % n, ++guard) {
+      const double back = L - fwd;
+      double along = a.t - C.s[a.segment]; // back to the segment's start
+      for (int k = 0; k < n && along < back; ++k) {
+        const int i = (a.segment - k + n) % n;
         out.push_back(C.points[i]);
-        if (i == (b.segment + 1) % n) break;
+        const int before = (i + n - 1) % n;
+        along += C.s[before + 1] - C.s[before];
       }
     }
   }

@@ -16,8 +16,14 @@
 // boundary that lies farther than delta from the path gets a witness: a point q
 // within delta of it whose exact distance to the boundary is at least c. The
 // path goes from its point nearest to q straight to q, keeping the clearance, and
-// back (a spur, tagged as a turn). Points that a spur of this round already covers
-// get none. A point with no witness is one no disk inside the domain reaches.
+// back (a spur, tagged as a turn); where no straight move keeps it (a curved
+// tongue), bent at points of the free space between them. Points that a spur of
+// this round already covers get none. A point with no witness is one no disk inside
+// the domain reaches. Where the witnesses are a sliver (a tongue's tip, a rounded
+// corner: sample_2.dat's flat plan missed 5 points so), rings of candidates round
+// the point miss them; the witness search also climbs the distance to the boundary
+// from the point, within the disk round it, and for the points the point check
+// takes it searches as far as that check's tolerance.
 // The same curve cuts every convex corner of the exact offset (the corner lies
 // inside a face), so the points within 0.98 delta of each offset corner, towards
 // the domain's corner, are checked too, with the offset corner itself (a little
@@ -37,6 +43,7 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <functional>
 #include <utility>
 #include <vector>
 
@@ -144,7 +151,9 @@ inline Spur_report add_spurs_to_missed_points(const Mesh_arrays& P, const Bounda
   const double band = opt.clearance + 2 * opt.delta;
 
   // the missed points with their witnesses, each with the path point it is reached from
-  struct Target { std::size_t at; Vec3 witness; };
+  // (`way`: from the path point to the witness, every edge crossing and bend, the
+  // witness last; `bends`: the bends and the witness)
+  struct Target { std::size_t at; std::vector<Vec3> way, bends; };
   std::vector<Target> targets;
   std::vector<Seg3d> spur_segs; // the spurs so far (few): a point they cover needs none
   auto near_spur = [&](const Vec3& p) {
@@ -182,7 +191,72 @@ inline Spur_report add_spurs_to_missed_points(const Mesh_arrays& P, const Bounda
   const Face_grid faces(P);
   const double c_kept = opt.clearance * (1 - 5e-3);
   auto piece_keeps_clearance = [&](const Vec3& x, const Vec3& y) { return dist.keeps_along(x, y, c_kept); };
+  const double want = opt.clearance * (1 + 1e-3); // a witness's clearance
+  // A point of the free space within reach of p, if there is one: p pushed away from
+  // its nearest boundary point onto the level set just beyond c (a few steps round a
+  // convex corner, where the nearest boundary point changes), then, if that is not
+  // free or too far (a tongue narrower than 2c there), the distance climbed within
+  // the disk of radius reach round p (its largest value lies along the tongue's axis)
+  // from the better of that point and `start` (the best point of the rings round p).
+  // Every step stays on the mesh: the distance grows outside the domain too. A point
+  // on the boundary has no direction away from it: it starts from `start`.
+  auto on_mesh = [&](const Vec3& q) { return faces.face_of(q) >= 0; };
+  auto free_point_near = [&](const Vec3& p, double reach, const Vec3& start) {
+    Vec3 q = dist(p) > 1e-3 * opt.clearance ? p : start, foot = Vec3::Zero();
+    for (int step = 0; step < 12; ++step) {
+      const double d = dist.nearest(q, foot);
+      if (d >= want || !(d > 0)) break;
+      const Vec3 t = foot + (opt.clearance * (1 + 2e-3) / d) * (q - foot);
+      if (!on_mesh(t)) break;
+      q = t;
+    }
+    if ((q - p).norm() > reach) q = p + (reach / (q - p).norm()) * (q - p);
+    double d = dist(q);
+    if (!on_mesh(q) || dist(start) > d) { q = start; d = dist(q); }
+    // (a pattern search, not the gradient: on the tongue's axis the gradient flips
+    // from side to side, and the distance grows along the axis; from within a ring
+    // spacing of the rings' best, so a few steps)
+    double h = 0.1 * reach;
+    for (int it = 0; it < 24 && d < want && h > 2e-3 * reach; ++it) {
+      Vec3 next = q;
+      double next_d = d;
+      for (int k = 0; k < 8; ++k) {
+        const double th = 2 * M_PI * k / 8.0;
+        Vec3 t = q + h * Vec3(std::cos(th), std::sin(th), 0);
+        if ((t - p).norm() > reach) t = p + (reach / (t - p).norm()) * (t - p);
+        const double dt = dist(t);
+        if (dt > next_d && on_mesh(t)) { next = t; next_d = dt; }
+      }
+      if (next_d > d) { q = next; d = next_d; }
+      else h *= 0.5;
+    }
+    return on_mesh(q) ? q : p;
+  };
   std::vector<Vec3> crossings;
+  // The way from a (in face f) to w that keeps the clearance, appended to t's:
+  // straight, or else bent at the free space's point nearest the middle, up to
+  // `depth` halvings (a spur into a curved tongue). False, and t as it was, if there
+  // is none.
+  std::function<bool(int, const Vec3&, const Vec3&, int, Target&)> spur_way =
+      [&](int f, const Vec3& a, const Vec3& w, int depth, Target& t) {
+        crossings.clear();
+        if (walk_segment(P, f, a, w, crossings, piece_keeps_clearance)) {
+          t.way.insert(t.way.end(), crossings.begin(), crossings.end());
+          t.way.push_back(w);
+          t.bends.push_back(w);
+          return true;
+        }
+        if (depth == 0) return false;
+        const Vec3 mid = 0.5 * (a + w);
+        const Vec3 m = free_point_near(mid, 0.5 * (w - a).norm(), mid);
+        const int fm = faces.face_of(m);
+        if (fm < 0 || !(dist(m) >= want)) return false;
+        const std::size_t mark = t.way.size(), bends = t.bends.size();
+        if (spur_way(f, a, m, depth - 1, t) && spur_way(fm, m, w, depth - 1, t)) return true;
+        t.way.resize(mark);
+        t.bends.resize(bends);
+        return false;
+      };
   // The distance from p to the path (capped), and a spur to p if it is missed; a
   // negative value for a point outside the band.
   bool counted = true;
@@ -194,20 +268,40 @@ inline Spur_report add_spurs_to_missed_points(const Mesh_arrays& P, const Bounda
     if (gap <= opt.missed_beyond) return gap;
     if (!(dist(p) < band)) return -1;
     if (near_spur(p)) return gap;
-    // the witness nearest to the path among points on rings round p
+    // the witness nearest to the path among: points on rings round p, the offset
+    // corners, p's nearest point of the free space (where the witnesses are a
+    // sliver, at a tongue's tip or a rounded corner, the rings miss it)
     Vec3 best = p;
-    double best_gap = 1e300;
-    for (const Offset_corner& k : corners) // (few, and only missed points get here)
-      if (near_corner && ((k.witness - p).norm() <= opt.reach && dist(k.witness) >= opt.clearance * (1 + 1e-3))) {
-        const double g = to_path(k.witness);
-        if (g < best_gap) { best_gap = g; best = k.witness; }
-      }
+    double best_gap = 1e300, ring_most = -1; // (the largest distance to the boundary on the rings)
+    Vec3 ring_best = p;                         // (where, on the mesh)
     for (int r = 0; r <= 8; ++r) {
       const double radius = opt.reach * r / 8.0;
       for (int k = 0; k < (r == 0 ? 1 : 24); ++k) {
         const double th = 2 * M_PI * k / 24.0;
         const Vec3 q = p + radius * Vec3(std::cos(th), std::sin(th), 0);
-        if (!(dist(q) >= opt.clearance * (1 + 1e-3))) continue;
+        const double dq = dist(q);
+        if (dq > ring_most && on_mesh(q)) { ring_most = dq; ring_best = q; }
+        if (!(dq >= want) || !on_mesh(q)) continue;
+        const double g = to_path(q);
+        if (g < best_gap) { best_gap = g; best = q; }
+      }
+    }
+    for (const Offset_corner& k : corners) // (few, and only missed points get here)
+      if (near_corner && ((k.witness - p).norm() <= opt.reach && dist(k.witness) >= opt.clearance * (1 + 1e-3))) {
+        const double g = to_path(k.witness);
+        if (g < best_gap) { best_gap = g; best = k.witness; }
+      }
+    // Every point of the disk (of radius 1.008 reach at most) is within 0.15 reach of
+    // a ring point, and the distance is 1-Lipschitz: below this bound on the rings
+    // there is no witness to climb to (most points that get here are in tongues no
+    // disk enters).
+    // Only for the points the point check takes (the measures' mesh's, or this one's
+    // when the measures take it), and as far as its tolerance: the others are a
+    // denser sample of the same places, and the climb costs up to 200 queries.
+    const bool measured = near_corner || opt.extra_points.empty();
+    if (measured && ring_most >= 0 && ring_most + 0.16 * opt.reach >= want) {
+      const Vec3 q = free_point_near(p, std::min(opt.reach * (1 + 8e-3), 0.999 * opt.missed_beyond), ring_best);
+      if (dist(q) >= want) {
         const double g = to_path(q);
         if (g < best_gap) { best_gap = g; best = q; }
       }
@@ -224,20 +318,25 @@ inline Spur_report add_spurs_to_missed_points(const Mesh_arrays& P, const Bounda
     std::sort(from.begin(), from.end());
     from.erase(std::unique(from.begin(), from.end()), from.end());
     if (from.size() > 16) from.resize(16);
-    for (const auto& [d2, s] : from) {
-      for (const std::size_t i : {seg_start[s], seg_start[s] + 1}) {
-        const Vec3 a(path.points[i].x(), path.points[i].y(), path.points[i].z());
-        const int f = faces.face_of(a);
-        if (f < 0 || !(dist(a) >= c_kept)) continue;
-        crossings.clear();
-        if (!walk_segment(P, f, a, best, crossings, piece_keeps_clearance)) continue;
-        targets.push_back({i, best});
-        spur_segs.push_back({{a.x(), a.y(), a.z()}, {best.x(), best.y(), best.z()}});
-        ++R.spurs;
-        R.length += 2 * (best - a).norm();
-        return gap;
-      }
-    }
+    // straight from the nearest, else bent from the 4 nearest
+    for (const int depth : {0, 3})
+      for (std::size_t k = 0; k < from.size() && (depth == 0 || k < 4); ++k)
+        for (const std::size_t i : {seg_start[from[k].second], seg_start[from[k].second] + 1}) {
+          const Vec3 a(path.points[i].x(), path.points[i].y(), path.points[i].z());
+          const int f = faces.face_of(a);
+          if (f < 0 || !(dist(a) >= c_kept)) continue;
+          Target t{i, {}, {}};
+          if (!spur_way(f, a, best, depth, t)) continue;
+          Vec3 x = a;
+          for (const Vec3& y : t.bends) {
+            spur_segs.push_back({{x.x(), x.y(), x.z()}, {y.x(), y.y(), y.z()}});
+            R.length += 2 * (y - x).norm();
+            x = y;
+          }
+          targets.push_back(std::move(t));
+          ++R.spurs;
+          return gap;
+        }
     if (counted) ++R.not_reached;
     return gap;
   };
@@ -289,12 +388,8 @@ inline Spur_report add_spurs_to_missed_points(const Mesh_arrays& P, const Bounda
   for (std::size_t i = 0; i < path.points.size(); ++i) {
     push(path.points[i], path.tags[i], segment_pass[i]);
     for (; t < targets.size() && targets[t].at == i; ++t) {
-      const Vec3 a(path.points[i].x(), path.points[i].y(), path.points[i].z());
-      crossings.clear();
-      walk_segment(P, faces.face_of(a), a, targets[t].witness, crossings, piece_keeps_clearance);
       std::vector<Point_3> way;
-      for (const Vec3& x : crossings) way.push_back(Point_3(x.x(), x.y(), x.z()));
-      way.push_back(Point_3(targets[t].witness.x(), targets[t].witness.y(), targets[t].witness.z()));
+      for (const Vec3& x : targets[t].way) way.push_back(Point_3(x.x(), x.y(), x.z()));
       // out and back: the point it left from ends the spur, and the path goes on as it was
       out.tags.back() = Path_tag::turn;
       pass.back() = -1;
