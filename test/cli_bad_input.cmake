@@ -169,7 +169,8 @@ endforeach()
 file(CHMOD ${ro} DIRECTORY_PERMISSIONS OWNER_READ OWNER_WRITE OWNER_EXECUTE)
 
 # ---- inputs that used to hang (issue 13) are planned, within the time bound
-file(WRITE ${WORK}/sq_1e-30.wkt "POLYGON((0 0, 1e-29 0, 1e-29 1e-29, 0 1e-29, 0 0))\n")
+# (10 x 2^-100 across: the square 10 across scaled by a power of two, see below)
+file(WRITE ${WORK}/sq_1e-30.wkt "POLYGON((0 0, 7.888609052210118e-30 0, 7.888609052210118e-30 7.888609052210118e-30, 0 7.888609052210118e-30, 0 0))\n")
 # The quad mesh of the ASan finding: a 10 x 10 square of unit quads (OBJ) less the
 # 2 x 2 quads in its middle, planned with radius 0.2.
 set(obj "")
@@ -202,14 +203,14 @@ foreach(k RANGE 39)
 endforeach()
 file(WRITE ${WORK}/forty_holes.wkt "${wkt})\n")
 set(good_runs
-  "sq|plan|${sq}|--radius|1|--target-faces|2000"
-  "tiny|plan|${WORK}/sq_1e-30.wkt|--radius|1e-30|--target-faces|2000"
+  "sq|plan|${sq}|--radius|1|--target-faces|2000|--foliation|harmonic"
+  "tiny|plan|${WORK}/sq_1e-30.wkt|--radius|7.888609052210118e-31|--target-faces|2000|--foliation|harmonic"
   "gc|plan|${DATA}/geometry_collection.geojson|--radius|5|--target-faces|2000"
   "bom|plan|${DATA}/bom_field.geojson|--radius|5|--target-faces|2000"
   "antimeridian|plan|${DATA}/antimeridian.geojson|--radius|5|--target-faces|2000"
   "rational|plan|${DATA}/rational_pwh.dat|--radius|0.05|--target-faces|2000"
   "tiny_mesh|mesh|${WORK}/sq_1e-30.wkt|--target-faces|2000|-o|${WORK}/sq_1e-30.off"
-  "tiny_off|plan|${WORK}/sq_1e-30.off|--radius|1e-30"
+  "tiny_off|plan|${WORK}/sq_1e-30.off|--radius|7.888609052210118e-31"
   "sample_2|plan|${DATA}/sample_2.dat|--radius|4"
   "quad_hole|plan|${WORK}/quad_hole.obj|--radius|0.2"
   "forty_holes|plan|${WORK}/forty_holes.wkt|--radius|1|--target-faces|5000")
@@ -231,9 +232,13 @@ foreach(g ${good_runs})
     math(EXPR failures "${failures}+1")
   endif()
 endforeach()
-# The square 1e-30 across gives the path of the square 10 across, scaled: same
-# lanes, coverage and length within 1 % (not bit for bit: the scale factor is not a
-# power of two, and the mesh differs), length 1e-30 times (from the report, in input units).
+# The square 10 x 2^-100 across gives the path of the square 10 across, scaled: same
+# lanes, coverage and length within 1 % (the computation runs on the domain divided
+# by a power of two: from the polygon the plans agree to 1e-11; the mesh written by
+# `cgal_qd mesh` is another mesh, within 6 %), length 2^-100 = 7.8886e-31 times (from the report,
+# in input units). The harmonic foliation on both: a mesh input has no flat one, and
+# on the square the two are within 0.2 %, so which one the 10 x 10 plan keeps is
+# not what this checks.
 function(report_number file key out)
   if(NOT EXISTS ${file})
     set(${out} "" PARENT_SCOPE)
@@ -251,6 +256,10 @@ foreach(tiny tiny tiny_off)
   report_number(${WORK}/good_sq.json "path;length" len_big)
   report_number(${WORK}/good_${tiny}.json "path;length" len_tiny)
   set(ok FALSE)
+  set(len_tol 7) # (1 % of the mantissa; the plan on the mesh `cgal_qd mesh` wrote: 6 %)
+  if(tiny STREQUAL "tiny_off")
+    set(len_tol 32)
+  endif()
   if(lanes_big AND lanes_tiny AND cov_big AND cov_tiny AND len_big AND len_tiny)
     # CMake has no floating point: compare through the digits of the mantissas
     string(REGEX REPLACE "^([0-9]+)\\.([0-9][0-9][0-9]).*" "\\1\\2" cb "${cov_big}")
@@ -259,9 +268,9 @@ foreach(tiny tiny tiny_off)
     string(REGEX REPLACE "^([0-9])\\.?([0-9][0-9]).*" "\\1\\2" mt "${len_tiny}")
     string(REGEX REPLACE "^([0-9])([0-9])\\.?([0-9]).*" "\\1\\2\\3" mb "${len_big}")
     math(EXPR dcov "${cb} - ${ct}")
-    math(EXPR dlen "${mb} - ${mt}")
+    math(EXPR dlen "${mb} * 78886 / 100000 - ${mt}") # (the big one's mantissa times 2^-100 / 1e-31)
     if(lanes_big EQUAL lanes_tiny AND dcov GREATER_EQUAL -10 AND dcov LESS_EQUAL 10 AND exp_tiny STREQUAL "e-29"
-       AND dlen GREATER_EQUAL -7 AND dlen LESS_EQUAL 7)
+       AND dlen GREATER_EQUAL -${len_tol} AND dlen LESS_EQUAL ${len_tol})
       set(ok TRUE)
     endif()
   endif()
