@@ -51,13 +51,17 @@ int main(int argc, char** argv) {
       const CGAL_QD::Flat_enclosure enclosure = CGAL_QD::flat_enclosure(field, angle, 2 * radius);
       CGAL_QD::Polygon_meshing_options m = meshing;
       m.constraint_rings = enclosure.rings;
+      m.tool_domain = field; // (the fine band inside the field only: outside, the lanes are cut away)
       auto candidate = std::make_unique<Candidate>();
       Candidate& c = *candidate;
       c.angle = angle;
       c.mesh = CGAL_QD::mesh_polygon_domain(enclosure.rectangle, m);
 
-      // 2. the decomposition of the rectangle: one cell, straight leaves
-      c.decomposition.emplace(CGAL_QD::decompose_surface(c.mesh));
+      // 2. the decomposition of the rectangle: one cell, straight leaves across the
+      // sweep (its corners are the disk's: u = 0 on the first side, 1 on the third)
+      CGAL_QD::Decomposition_options d;
+      for (const CGAL_QD::Point_2& p : enclosure.rectangle.outer) d.forms.disk_corner_points.push_back({p.x(), p.y(), 0});
+      c.decomposition.emplace(CGAL_QD::decompose_surface(c.mesh, d));
 
       // 3. the path: what lies outside the field is an island
       CGAL_QD::Coverage_options options;

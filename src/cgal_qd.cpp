@@ -195,6 +195,11 @@ int main(int argc, char** argv) {
                                              "(both planned, the better path kept by --objective; harmonic when "
                                              "--island-size is given)")
       ->check(CLI::IsMember({"auto", "harmonic", "flat"}));
+  plan->add_option("--flat-directions", in_opt.flat_directions,
+                   "qd's flat foliation with --sweep-angle auto: how many of the best-estimated directions are "
+                   "planned (each is a run of its own: 1 is the fastest); 0 (the default): the two best and the "
+                   "best one's perpendicular")
+      ->check(CLI::Range(0, 12));
   bool no_remesh = false;
   plan->add_flag("--no-remesh", no_remesh, "polygon domains: mesh uniformly (--max-edge, --target-faces) instead of "
                                           "from the tool (edges of R/2 near the boundary, graded coarser inside); "

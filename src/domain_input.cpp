@@ -30,7 +30,8 @@ CGAL_QD::Polygon_read_options polygon_read_options(const Input_options& opt) {
 
 CGAL_QD::Surface_mesh mesh_polygon_input(const CGAL_QD::Polygon_domain& poly, const Input_options& opt,
                                          const std::string& path,
-                                         const std::vector<std::vector<CGAL_QD::Point_2>>& constraint_rings) {
+                                         const std::vector<std::vector<CGAL_QD::Point_2>>& constraint_rings,
+                                         const CGAL_QD::Polygon_domain* tool_domain) {
   CGAL_QD::Polygon_meshing_options mo;
   mo.target_faces = opt.target_faces;
   // Meshed at the normalized scale too (power of two: the mesh scaled back is
@@ -43,6 +44,11 @@ CGAL_QD::Surface_mesh mesh_polygon_input(const CGAL_QD::Polygon_domain& poly, co
   for (auto ring : constraint_rings) {
     for (auto& p : ring) p = CGAL_QD::Point_2(n.to_internal(p.x()), n.to_internal(p.y()));
     mo.constraint_rings.push_back(std::move(ring));
+  }
+  if (tool_domain) {
+    mo.tool_domain.outer = tool_domain->outer;
+    mo.tool_domain.holes = tool_domain->holes;
+    apply_normalization(n, mo.tool_domain);
   }
   mo.max_edge = n.to_internal(opt.max_edge);
   mo.tool_radius = n.to_internal(opt.tool_radius);
@@ -219,14 +225,21 @@ void check_tool_fits(const CGAL_QD::Surface_mesh& mesh, double radius, double cl
   using Primitive = CGAL::AABB_segment_primitive<K, std::vector<K::Segment_3>::const_iterator>;
   CGAL::AABB_tree<CGAL::AABB_traits<K, Primitive>> tree(border.cbegin(), border.cend());
   tree.accelerate_distance_queries();
-  double farthest = 0; // the largest distance from a sample of the domain to its boundary
-  auto sample = [&](const K::Point_3& p) { farthest = std::max(farthest, std::sqrt(tree.squared_distance(p))); };
-  for (auto v : mesh.vertices()) sample(mesh.point(v));
+  // the largest distance from a sample of the domain to its boundary, as far as the
+  // first sample beyond c (the domain then holds the tool; it is all the message needs)
+  double farthest = 0;
+  auto sample = [&](const K::Point_3& p) {
+    farthest = std::max(farthest, std::sqrt(tree.squared_distance(p)));
+    return farthest > c;
+  };
   for (auto f : mesh.faces()) {
     auto h = mesh.halfedge(f);
-    sample(CGAL::centroid(mesh.point(mesh.source(h)), mesh.point(mesh.target(h)),
-                          mesh.point(mesh.target(mesh.next(h)))));
+    if (sample(CGAL::centroid(mesh.point(mesh.source(h)), mesh.point(mesh.target(h)),
+                              mesh.point(mesh.target(mesh.next(h))))))
+      return;
   }
+  for (auto v : mesh.vertices())
+    if (sample(mesh.point(v))) return;
   if (c >= farthest) {
     s << (clearance < 0 ? "--radius " : "--clearance ") << c
       << " is too large for this domain: no point of it is farther than " << farthest

@@ -35,7 +35,9 @@ struct Input_options {
   /// (the rectangle map or the harmonic forms), flat (straight lanes:
   /// CGAL_QD/flat_differential.h) or auto (both)
   std::string foliation = "auto";
-  std::size_t flat_directions = 2;       ///< flat foliation: directions planned (flat_sweep_angles)
+  /// flat foliation: the best estimated directions planned (flat_sweep_angles); 0: the
+  /// two best and the best one's perpendicular
+  std::size_t flat_directions = 0;
   std::optional<double> flat_sweep_deg;  ///< flat foliation: this direction only
 };
 
@@ -56,9 +58,12 @@ Loaded_domain load_domain(const std::string& path, const Input_options& opt, boo
 
 /// The mesh of a polygon domain read from `path`, meshed with `opt` at the
 /// normalized scale and scaled back; `constraint_rings` (islands) are meshed through.
+/// `tool_domain`: where the tool works, when `poly` is more than that (see
+/// `Polygon_meshing_options::tool_domain`).
 CGAL_QD::Surface_mesh mesh_polygon_input(const CGAL_QD::Polygon_domain& poly, const Input_options& opt,
                                          const std::string& path,
-                                         const std::vector<std::vector<CGAL_QD::Point_2>>& constraint_rings = {});
+                                         const std::vector<std::vector<CGAL_QD::Point_2>>& constraint_rings = {},
+                                         const CGAL_QD::Polygon_domain* tool_domain = nullptr);
 
 /// A rescaling of the domain by a power of two (exact in floating point, so it
 /// changes no digit of the geometry) for the computation, and back for every

@@ -16,6 +16,7 @@
 #include <CGAL_QD/remesh_for_tool.h>
 #include <CGAL_QD/report_json.h>
 
+#include <array>
 #include <chrono>
 #include <memory>
 #include <vector>
@@ -48,12 +49,15 @@ struct Island_run {
   std::vector<std::size_t> island_hole;   ///< per island: its index among the holes
   std::vector<double> island_diameter;    ///< per island, in input units
   std::vector<int> disk_corners; ///< a disk's rectangle corners (empty: chosen by the decomposition)
+  /// the flat candidate's rectangle corners (input units, then the computation's): the disk's corners
+  std::vector<std::array<double, 3>> disk_corner_points;
   std::vector<double> disk_corner_excess; ///< a disk's candidate corner sets: their lane excess
   int disk_corner_set = -1;               ///< which of them this run used
   /// The flat candidate (polygon domains): the decomposition runs on a rectangle round
   /// the domain whose sides follow this sweep direction (degrees), the domain's
   /// outside and its holes being islands; NaN for the other runs.
   double flat_sweep_deg = std::numeric_limits<double>::quiet_NaN();
+  std::string flat_from; ///< why that direction: "estimate", "perpendicular" (of the best) or "given"
   CGAL_QD::Surface_mesh filled; ///< the domain with the islands meshed through or filled (unused without islands)
   std::optional<CGAL_QD::Surface_decomposition<CGAL_QD::Surface_mesh>> S;
   CGAL_QD::Coverage_options options; ///< in the computation's units, with the islands
@@ -63,6 +67,7 @@ struct Island_run {
   /// (check_point_coverage), when there are several runs to choose from.
   std::size_t missed_points = 0;
   double point_coverage = 1; ///< the fraction of the reachable points of the domain's mesh covered
+  std::optional<CGAL_QD::Point_coverage> point_check; ///< the check behind both (kept for --check)
   bool measured = false;     ///< `measures` taken (the kept run only)
   double decompose_seconds = 0, plan_seconds = 0, measure_seconds = 0;
 
@@ -143,8 +148,9 @@ std::unique_ptr<Island_run> flat_run(const CGAL_QD::Polygon_domain& poly, double
   auto r = std::make_unique<Island_run>();
   r->flat_sweep_deg = sweep_deg;
   if (!poly.holes.empty()) r->island_size = CGAL_QD::every_hole_island_size(poly);
-  r->filled = mesh_polygon_input(E.rectangle, in_opt, input, E.rings);
+  r->filled = mesh_polygon_input(E.rectangle, in_opt, input, E.rings, &poly);
   r->island_faces = CGAL_QD::faces_outside_domain(r->filled, poly);
+  for (const CGAL_QD::Point_2& p : E.rectangle.outer) r->disk_corner_points.push_back({p.x(), p.y(), 0});
   for (std::size_t k = 0; k < poly.holes.size(); ++k) {
     r->island_hole.push_back(k);
     r->island_diameter.push_back(CGAL_QD::ring_diameter(poly.holes[k]));
@@ -169,7 +175,20 @@ std::unique_ptr<Island_run> with_disk_corners(const Island_run& r, std::size_t s
   return alt;
 }
 
-// Decomposes and plans runs[first ...], side by side (a core each) when there are
+// The point check behind the choice between runs: how many reachable points of the
+// domain's mesh the run's path misses, and the covered fraction of them.
+void check_points_of_run(const CGAL_QD::Surface_mesh& domain, Island_run& r) {
+  auto c0 = std::chrono::steady_clock::now();
+  const CGAL_QD::Point_coverage& pc =
+      r.point_check.emplace(CGAL_QD::check_point_coverage(domain, r.plan.path, r.options.radius));
+  r.missed_points = pc.uncovered_reachable;
+  const std::size_t reachable = pc.points - pc.unreachable;
+  r.point_coverage = reachable > 0 ? double(pc.covered) / double(reachable) : 1.0;
+  r.measure_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - c0).count();
+}
+
+// Decomposes and plans runs[first ...] (and checks their points when there are
+// several to choose from), side by side (a core each) when there are
 // several: the plans do not depend on the threads.
 void decompose_and_plan(const CGAL_QD::Surface_mesh& domain, const CGAL_QD::Coverage_options& opt,
                         std::size_t holes, Progress_line& progress, std::vector<std::unique_ptr<Island_run>>& runs,
@@ -185,6 +204,7 @@ void decompose_and_plan(const CGAL_QD::Surface_mesh& domain, const CGAL_QD::Cove
     r.options.threads = side_by_side ? 1 : opt.threads;
     CGAL_QD::Decomposition_options dopt;
     dopt.forms.disk_corners = r.disk_corners;
+    dopt.forms.disk_corner_points = r.disk_corner_points;
     if (!side_by_side) {
       dopt.progress = [&progress, w = which(r)](const std::string& stage) { progress.stage(stage + w); };
       r.options.progress = [&progress](std::size_t done, std::size_t cells, std::size_t lanes) {
@@ -203,6 +223,7 @@ void decompose_and_plan(const CGAL_QD::Surface_mesh& domain, const CGAL_QD::Cove
     auto c2 = std::chrono::steady_clock::now();
     r.decompose_seconds = std::chrono::duration<double>(c1 - c0).count();
     r.plan_seconds = std::chrono::duration<double>(c2 - c1).count();
+    if (count > 1 || first > 0) check_points_of_run(domain, r); // (on the same core: the runs are to be compared)
   });
 }
 
@@ -227,6 +248,7 @@ std::size_t plan_island_runs(const CGAL_QD::Surface_mesh& domain, bool polygon, 
   for (auto& run : runs) {
     Island_run& r = *run;
     if ((r.has_islands() || r.flat()) && polygon) apply_normalization(n, r.filled);
+    for (auto& p : r.disk_corner_points) p = {n.to_internal(p[0]), n.to_internal(p[1]), n.to_internal(p[2])};
     r.options = opt;
     for (auto ring : r.polygon_islands.islands) {
       for (auto& p : ring) p = CGAL_QD::Point_2(n.to_internal(p.x()), n.to_internal(p.y()));
@@ -250,16 +272,11 @@ std::size_t plan_island_runs(const CGAL_QD::Surface_mesh& domain, bool polygon, 
   // few missed points near the boundary that decide between two plans.
   std::size_t kept = 0;
   if (runs.size() > 1) {
-    for (auto& run : runs) {
-      Island_run& r = *run;
-      progress.stage("checking the points (" + run_label(r, holes) + ")");
-      auto c0 = std::chrono::steady_clock::now();
-      const CGAL_QD::Point_coverage pc = CGAL_QD::check_point_coverage(domain, r.plan.path, r.options.radius);
-      r.missed_points = pc.uncovered_reachable;
-      const std::size_t reachable = pc.points - pc.unreachable;
-      r.point_coverage = reachable > 0 ? double(pc.covered) / double(reachable) : 1.0;
-      r.measure_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - c0).count();
-    }
+    for (auto& run : runs)
+      if (!run->point_check) { // (a lone first run, before its other disk corners)
+        progress.stage("checking the points (" + run_label(*run, holes) + ")");
+        check_points_of_run(domain, *run);
+      }
     for (std::size_t k = 1; k < runs.size(); ++k)
       if (better_run(*runs[k], *runs[kept])) kept = k;
   }
@@ -305,6 +322,7 @@ int run_plan_qd(const std::string& input, const Input_options& in_opt, const CGA
     }
     // the flat differential's runs (meshed here too, one per core with the others)
     std::vector<double> flat_angles;
+    std::size_t estimated = 0;
     if (in_opt.foliation != "harmonic" && in_opt.flat_sweep_deg) {
       flat_angles = {*in_opt.flat_sweep_deg};
     } else if (in_opt.foliation != "harmonic") { // (estimated at the computation's scale)
@@ -313,21 +331,36 @@ int run_plan_qd(const std::string& input, const Input_options& in_opt, const CGA
       apply_normalization(pn, scaled);
       flat_angles = CGAL_QD::flat_sweep_angles(scaled, pn.to_internal(opt.radius),
                                                opt.clearance < 0 ? -1.0 : pn.to_internal(opt.clearance),
-                                               in_opt.flat_directions);
+                                               in_opt.flat_directions > 0 ? in_opt.flat_directions : 2);
+      // By default also the best one's perpendicular, lanes along instead of across:
+      // the estimate (the boustrophedon's lanes and turns) ranks them within a few
+      // per cent of each other, while the plans differ by more (four-hole domain: the
+      // two best 336.5 and 343.4, the perpendicular of the best 327.8). On two cores
+      // the fourth run takes the core the third leaves idle.
+      estimated = flat_angles.size();
+      if (in_opt.flat_directions == 0 && !flat_angles.empty()) {
+        const double across = std::fmod(flat_angles.front() + 90.0, 180.0);
+        bool apart = true;
+        for (double a : flat_angles) apart = apart && CGAL_QD::internal::bcd_angle_gap(a, across) >= 5.0;
+        if (apart) flat_angles.push_back(across);
+      }
     }
     if (in_opt.foliation == "flat") runs.clear();
-    for (double a : flat_angles) {
+    for (std::size_t k = 0; k < flat_angles.size(); ++k) {
       runs.push_back(std::make_unique<Island_run>());
-      runs.back()->flat_sweep_deg = a;
+      runs.back()->flat_sweep_deg = flat_angles[k];
+      runs.back()->flat_from = in_opt.flat_sweep_deg ? "given" : k < estimated ? "estimate" : "perpendicular";
     }
     // the meshes are independent: one per core
     CGAL_QD::internal::parallel_for(runs.size() + 1, opt.threads, [&](std::size_t k) {
       if (k == 0) d.mesh = mesh_polygon_input(*d.polygon, in_opt, input);
-      else if (runs[k - 1]->flat())
+      else if (runs[k - 1]->flat()) {
+        std::string from = std::move(runs[k - 1]->flat_from);
         runs[k - 1] = flat_run(*d.polygon, runs[k - 1]->flat_sweep_deg, opt.radius, in_opt, input);
-      else if (runs[k - 1]->has_islands())
+        runs[k - 1]->flat_from = std::move(from);
+      } else if (runs[k - 1]->has_islands())
         runs[k - 1]->filled = mesh_polygon_input(runs[k - 1]->polygon_islands.domain, in_opt, input,
-                                                 runs[k - 1]->polygon_islands.islands);
+                                                 runs[k - 1]->polygon_islands.islands, &*d.polygon);
     });
   }
   check_tool_fits(d.mesh, opt.radius, opt.clearance);
@@ -366,15 +399,25 @@ int run_plan_qd(const std::string& input, const Input_options& in_opt, const CGA
     if (r.measured) s["coverage_rate"] = r.measures.coverage_rate;
     return s;
   };
-  for (const auto& r : runs)
-    if (r->disk_corners.empty() && !r->flat()) {
-      island_candidates.push_back({{"size", r->island_size}, {"islands", r->island_hole.size()}});
-      island_candidates.back().update(run_summary(*r));
-    }
+  // (all three lists before the kept run's measures are scaled to input units)
+  nlohmann::json flat_planned = nlohmann::json::array(), disk_corners_planned = nlohmann::json::array();
+  auto add_summary = [&run_summary](nlohmann::json& list, nlohmann::json entry, const Island_run& r) {
+    entry.update(run_summary(r));
+    list.push_back(std::move(entry));
+  };
+  for (const auto& r : runs) {
+    if (r->flat())
+      add_summary(flat_planned, {{"sweep_angle_deg", r->flat_sweep_deg}, {"from", r->flat_from}}, *r);
+    else if (r->island_size == run.island_size) add_summary(disk_corners_planned, {{"set", r->disk_corner_set}}, *r);
+    if (r->disk_corners.empty() && !r->flat())
+      add_summary(island_candidates, {{"size", r->island_size}, {"islands", r->island_hole.size()}}, *r);
+  }
   CGAL_QD::Coverage_measures& M = run.measures;
   auto t3 = std::chrono::steady_clock::now();
-  std::optional<CGAL_QD::Point_coverage> point_check;
-  if (check) {
+  std::optional<CGAL_QD::Point_coverage> point_check; // (the choice's, when there was one)
+  if (check && run.point_check) {
+    point_check = std::move(run.point_check);
+  } else if (check) {
     progress.stage("checking every vertex and face centroid");
     point_check = CGAL_QD::check_point_coverage(d.mesh, plan.path, iopt.radius);
   }
@@ -423,16 +466,11 @@ int run_plan_qd(const std::string& input, const Input_options& in_opt, const CGA
                                                                            : "full";
   j["foliation"] = run.flat() ? "flat" : "harmonic";
   if (in_opt.foliation != "harmonic" && d.polygon) {
-    nlohmann::json planned = nlohmann::json::array();
-    for (const auto& r : runs)
-      if (r->flat()) {
-        planned.push_back({{"sweep_angle_deg", r->flat_sweep_deg}});
-        planned.back().update(run_summary(*r));
-      }
-    j["flat"] = {{"planned", planned},
+    j["flat"] = {{"planned", flat_planned},
                  {"why", "the flat differential e^{2i theta} dz^2: straight lanes across the sweep direction, the "
                          "domain meshed inside a rectangle along it whose faces outside the domain (and inside "
-                         "every hole) are islands; directions ranked by the boustrophedon planner's estimate, "
+                         "every hole) are islands; directions ranked by the boustrophedon planner's estimate "
+                         "(the two best, and the best one's perpendicular: `from`), "
                          "planned beside the harmonic foliation (--foliation auto) and the better path kept"}};
     if (run.flat()) j["flat"]["used"] = run.flat_sweep_deg;
   }
@@ -452,13 +490,7 @@ int run_plan_qd(const std::string& input, const Input_options& in_opt, const CGA
                                 "the kept one is measured"}};
   }
   if (!run.disk_corner_excess.empty() && !run.flat()) {
-    nlohmann::json planned = nlohmann::json::array();
-    for (const auto& r : runs)
-      if (!r->flat() && r->island_size == run.island_size) {
-        planned.push_back({{"set", r->disk_corner_set}});
-        planned.back().update(run_summary(*r));
-      }
-    j["disk_corners"] = {{"lane_excess", run.disk_corner_excess}, {"used", run.disk_corner_set}, {"planned", planned},
+    j["disk_corners"] = {{"lane_excess", run.disk_corner_excess}, {"used", run.disk_corner_set}, {"planned", disk_corners_planned},
                          {"why", "a disk's rectangle map: candidate corner sets (the enclosing rectangle's, the "
                                  "domain's two ends, the four sharpest turns, the quarter arcs) ranked by the "
                                  "lanes' excess over the area's need; those within 10 % of the least are all "

@@ -17,12 +17,12 @@ cmake_minimum_required(VERSION 3.19)  # string(JSON)
 # against some 120 as an island). The four-hole domain's convex corners, which the
 # mesh's clearance curve cuts, get spurs: no missed point. A mesh's holes are filled
 # as islands the same way (terrain_three_lakes.off). A disk whose best rectangle
-# corners are close in lane excess is planned with each (the four-hole domain). A
+# corners are close in lane excess is planned with each (pgn_holes.dat). A
 # polygon domain is also planned with the flat foliation (straight lanes, two sweep
 # directions) and the better path kept: the four-hole domain keeps it.
 #
 # Usage: cmake -DCGAL_QD=<cgal_qd> -DFIELD=<wkt> -DSAMPLE2=<dat> -DDONUT=<wkt> -DANNULUS=<wkt>
-#        -DFOUR=<wkt> -DTERRAIN=<off> -DWORK=<scratch dir> -P cli_islands.cmake
+#        -DFOUR=<wkt> -DPGN=<dat> -DTERRAIN=<off> -DWORK=<scratch dir> -P cli_islands.cmake
 file(MAKE_DIRECTORY ${WORK})
 include(${CMAKE_CURRENT_LIST_DIR}/cli_check.cmake)
 
@@ -102,8 +102,8 @@ check_islands(annulus 2 0)
 string(JSON turns GET "${j}" measures turns)
 check("annulus: rings, at most 20 turns (${turns})" turns LESS_EQUAL 20)
 
-# The four-hole domain by default: the flat foliation's straight lanes (two sweep
-# directions planned) beat the harmonic one's (1.29 against 1.42 x the lower bound);
+# The four-hole domain by default: the flat foliation's straight lanes (the two
+# best-estimated sweep directions and the best one's perpendicular planned) beat the harmonic one's (1.29 against 1.42 x the lower bound);
 # the kept path is no longer than either direction's, and misses no point.
 plan_report(four ${FOUR} --radius 0.15 --check --quiet)
 string(JSON missed GET "${j}" point_check missed)
@@ -113,9 +113,11 @@ check("four-hole: length ratio <= 1.35 (${ratio})" ratio LESS_EQUAL 1.35)
 string(JSON foliation GET "${j}" foliation)
 check("four-hole: the flat foliation kept (${foliation})" foliation STREQUAL "flat")
 string(JSON planned LENGTH "${j}" flat planned)
-check("four-hole: two flat directions planned (${planned})" planned EQUAL 2)
+check("four-hole: three flat directions planned (${planned})" planned EQUAL 3)
+string(JSON from GET "${j}" flat planned 2 from)
+check("four-hole: the third direction is the best one's perpendicular (${from})" from STREQUAL "perpendicular")
 string(JSON kept GET "${j}" measures length)
-foreach(k 0 1)
+foreach(k 0 1 2)
   string(JSON len GET "${j}" flat planned ${k} length)
   check("four-hole: the kept path (${kept}) is no longer than flat direction ${k} (${len})" kept LESS_EQUAL ${len})
 endforeach()
@@ -126,18 +128,34 @@ check("four-hole, --sweep-angle: one direction planned (${n})" n EQUAL 1)
 string(JSON ratio GET "${j}" measures length_ratio)
 check("four-hole, --sweep-angle ${used}: length ratio <= 1.35 (${ratio})" ratio LESS_EQUAL 1.35)
 
-# With its holes as islands the four-hole domain is a disk whose two best rectangle
-# corner sets are within 10 % in lane excess: both are planned, the shorter path kept.
-plan_report(four_harmonic ${FOUR} --radius 0.15 --foliation harmonic --quiet)
+# With its holes as islands pgn_holes.dat is a disk whose two best rectangle corner
+# sets are within 10 % in lane excess (1.30 and 1.40): both are planned, the shorter
+# path kept; no set planned has more lane excess than one left out.
+plan_report(pgn_harmonic ${PGN} --radius 0.15 --foliation harmonic --quiet)
 string(JSON foliation GET "${j}" foliation)
-check("four-hole, --foliation harmonic (${foliation})" foliation STREQUAL "harmonic")
+check("pgn_holes, --foliation harmonic (${foliation})" foliation STREQUAL "harmonic")
 string(JSON planned LENGTH "${j}" disk_corners planned)
-check("four-hole: two disk corner sets planned (${planned})" planned EQUAL 2)
+check("pgn_holes: two disk corner sets planned (${planned})" planned EQUAL 2)
 string(JSON kept GET "${j}" measures length)
+string(JSON sets LENGTH "${j}" disk_corners lane_excess)
+math(EXPR last_set "${sets} - 1")
+set(planned_sets "")
 math(EXPR last "${planned} - 1")
 foreach(k RANGE ${last})
   string(JSON len GET "${j}" disk_corners planned ${k} length)
-  check("four-hole: the kept path (${kept}) is no longer than planned set ${k} (${len})" kept LESS_EQUAL ${len})
+  string(JSON set GET "${j}" disk_corners planned ${k} set)
+  list(APPEND planned_sets ${set})
+  check("pgn_holes: the kept path (${kept}) is no longer than planned set ${k} (${len})" kept LESS_EQUAL ${len})
+endforeach()
+foreach(a ${planned_sets})
+  string(JSON ea GET "${j}" disk_corners lane_excess ${a})
+  foreach(b RANGE ${last_set})
+    list(FIND planned_sets ${b} found)
+    if(found EQUAL -1)
+      string(JSON eb GET "${j}" disk_corners lane_excess ${b})
+      check("pgn_holes: planned set ${a} (excess ${ea}) is not worse than set ${b} left out (${eb})" ea LESS_EQUAL ${eb})
+    endif()
+  endforeach()
 endforeach()
 
 # the terrain's lakes filled as islands: rows across the terrain instead of fans

@@ -195,6 +195,42 @@ TEST(HarmonicForms, DiskGetsRectangleMapWithFourCorners) {
   EXPECT_LT(gmax / gmin, 1.0 + 1e-6);
 }
 
+// The flat foliation's rectangle: its corners given as points, in the boundary's
+// order, fix the rectangle map's sides (u = 0 from the first to the second, 1 from
+// the third to the fourth), and u is then linear, to the solver's precision; the
+// next rotation of the same corners exchanges the sides.
+TEST(HarmonicForms, DiskCornerPointsFixTheRectangleSides) {
+  const Point_2 P[4] = {Point_2(0, 0), Point_2(3, 0), Point_2(3, 2), Point_2(0, 2)};
+  Polygon_domain rectangle;
+  rectangle.outer.assign(P, P + 4);
+  Polygon_meshing_options mo;
+  mo.target_faces = 3000;
+  const Surface_mesh m = mesh_polygon_domain(rectangle, mo);
+  auto M = indexed(m);
+  const internal::Mesh_arrays& A = M.A();
+  for (int rotation : {0, 1}) {
+    Harmonic_one_form_options opt;
+    for (int k = 0; k < 4; ++k) {
+      const Point_2& p = P[(k + rotation) % 4];
+      opt.disk_corner_points.push_back({p.x(), p.y(), 0});
+    }
+    const Harmonic_one_forms H = compute_harmonic_one_forms(A, 0, opt);
+    ASSERT_EQ(H.kind, One_form_kind::disk_rectangle);
+    EXPECT_TRUE(H.disk_corner_spreads.empty()); // no candidate tried
+    double worst = 0;
+    for (int v = 0; v < A.num_vertices(); ++v) {
+      const double expected = rotation == 0 ? A.position[v].y() / 2 : 1 - A.position[v].x() / 3;
+      worst = std::max(worst, std::abs(H.potential[0][v] - expected));
+    }
+    EXPECT_LT(worst, 1e-8) << "rotation " << rotation;
+  }
+  Harmonic_one_form_options three, crossed;
+  for (int k = 0; k < 3; ++k) three.disk_corner_points.push_back({P[k].x(), P[k].y(), 0});
+  for (int k : {0, 2, 1, 3}) crossed.disk_corner_points.push_back({P[k].x(), P[k].y(), 0});
+  EXPECT_THROW(compute_harmonic_one_forms(A, 0, three), Error);
+  EXPECT_THROW(compute_harmonic_one_forms(A, 0, crossed), Error);
+}
+
 namespace {
 Surface_mesh mesh_of_about(const Polygon_domain& d, std::size_t faces) {
   Polygon_meshing_options mo;

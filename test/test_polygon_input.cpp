@@ -8,6 +8,7 @@
 
 #include <CGAL_QD/exceptions.h>
 #include <CGAL_QD/geographic_projection.h>
+#include <CGAL_QD/internal/ring_locator.h>
 #include <CGAL_QD/islands.h>
 #include <CGAL_QD/mesh_polygon_domain.h>
 #include <CGAL_QD/polygon_domain.h>
@@ -23,6 +24,7 @@
 #include <cmath>
 #include <fstream>
 #include <iterator>
+#include <random>
 #include <set>
 #include <sstream>
 #include <string>
@@ -253,6 +255,21 @@ TEST(PolygonMeshing, MaxEdgeRespected)
 // island (constraint ring) has edges of at most delta / 2; the interior is coarser,
 // so the mesh has far fewer faces than a uniform delta / 2 mesh. The island's
 // outline is made of mesh edges and its inside is meshed.
+namespace {
+// A face of a planar mesh against a set of ring segments: its centroid, the
+// centroid's distance to the nearest segment, its longest edge.
+struct Face_near_rings { Point_2 centroid; double distance, longest; };
+Face_near_rings face_near_rings(const Surface_mesh& m, Surface_mesh::Face_index f,
+                                const std::vector<Kernel::Segment_2>& rings) {
+  std::vector<Point_2> p;
+  for (auto v : vertices_around_face(m.halfedge(f), m)) p.push_back(Point_2(m.point(v).x(), m.point(v).y()));
+  Face_near_rings r{CGAL::centroid(p[0], p[1], p[2]), 1e300, 0};
+  for (const auto& s : rings) r.distance = std::min(r.distance, std::sqrt(CGAL::squared_distance(r.centroid, s)));
+  for (int k = 0; k < 3; ++k) r.longest = std::max(r.longest, std::sqrt(CGAL::squared_distance(p[k], p[(k + 1) % 3])));
+  return r;
+}
+} // namespace
+
 TEST(PolygonMeshing, ToolRadiusGradesTheMesh)
 {
   const double delta = 0.15;
@@ -274,12 +291,7 @@ TEST(PolygonMeshing, ToolRadiusGradesTheMesh)
   std::size_t near = 0;
   double longest_inside = 0;
   for (auto f : m.faces()) {
-    std::vector<Point_2> p;
-    for (auto v : vertices_around_face(m.halfedge(f), m)) p.push_back(Point_2(m.point(v).x(), m.point(v).y()));
-    const Point_2 c = CGAL::centroid(p[0], p[1], p[2]);
-    double d = 1e300, longest = 0;
-    for (const auto& s : rings) d = std::min(d, std::sqrt(CGAL::squared_distance(c, s)));
-    for (int k = 0; k < 3; ++k) longest = std::max(longest, std::sqrt(CGAL::squared_distance(p[k], p[(k + 1) % 3])));
+    const auto [c, d, longest] = face_near_rings(m, f, rings);
     if (d <= 2 * delta) {
       ++near;
       EXPECT_LE(longest, 0.5 * delta * (1 + 1e-9)) << "face at " << c;
@@ -299,6 +311,101 @@ TEST(PolygonMeshing, ToolRadiusGradesTheMesh)
   Polygon_meshing_options bad;
   bad.tool_radius = -1;
   EXPECT_THROW(mesh_polygon_domain(donut, bad), Error);
+}
+
+// Where the tool does not work (an island meshed through, the flat foliation's
+// rectangle round a field) the delta/2 band is not needed: with a tool domain, the
+// band is on its side of its rings only, and the mesh beyond them grades at once.
+TEST(PolygonMeshing, ToolDomainPutsTheBandOnItsSideOnly)
+{
+  const double delta = 0.15;
+  const Polygon_domain donut = three_hole_donut();
+  // the donut inside a rectangle 2 delta beyond it, its outline and holes meshed through
+  double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300;
+  for (const Point_2& p : donut.outer) {
+    x0 = std::min(x0, p.x()); y0 = std::min(y0, p.y()); x1 = std::max(x1, p.x()); y1 = std::max(y1, p.y());
+  }
+  Polygon_domain rectangle;
+  rectangle.outer = {Point_2(x0 - 2 * delta, y0 - 2 * delta), Point_2(x1 + 2 * delta, y0 - 2 * delta),
+                     Point_2(x1 + 2 * delta, y1 + 2 * delta), Point_2(x0 - 2 * delta, y1 + 2 * delta)};
+  Polygon_meshing_options both;
+  both.tool_radius = delta;
+  both.target_faces = 2000;
+  both.constraint_rings = {donut.outer};
+  both.constraint_rings.insert(both.constraint_rings.end(), donut.holes.begin(), donut.holes.end());
+  Polygon_meshing_options inside = both;
+  inside.tool_domain = donut;
+  const Surface_mesh two_sided = mesh_polygon_domain(rectangle, both), one_sided = mesh_polygon_domain(rectangle, inside);
+  std::vector<Kernel::Segment_2> rings;
+  for (const auto& r : both.constraint_rings)
+    for (std::size_t i = 0; i < r.size(); ++i) rings.push_back({r[i], r[(i + 1) % r.size()]});
+  auto in_donut = [&](const Point_2& c) {
+    if (CGAL::bounded_side_2(donut.outer.begin(), donut.outer.end(), c, Kernel()) != CGAL::ON_BOUNDED_SIDE) return false;
+    for (const auto& h : donut.holes)
+      if (CGAL::bounded_side_2(h.begin(), h.end(), c, Kernel()) != CGAL::ON_UNBOUNDED_SIDE) return false;
+    return true;
+  };
+  struct Count { std::size_t in_band = 0, outside = 0; double longest_outside_band = 0; };
+  auto count = [&](const Surface_mesh& m) {
+    Count n;
+    for (auto f : m.faces()) {
+      const auto [c, d, longest] = face_near_rings(m, f, rings);
+      if (!in_donut(c)) {
+        ++n.outside;
+        if (d > delta) n.longest_outside_band = std::max(n.longest_outside_band, longest);
+      } else if (d <= 2 * delta) {
+        ++n.in_band;
+        EXPECT_LE(longest, 0.5 * delta * (1 + 1e-9)) << "face at " << c;
+      }
+    }
+    return n;
+  };
+  const Count a = count(two_sided), b = count(one_sided);
+  // the tool's side keeps its band, and about its face count
+  EXPECT_GT(b.in_band, 1000u);
+  EXPECT_NEAR(double(b.in_band), double(a.in_band), 0.1 * double(a.in_band));
+  // the other side: far fewer faces, coarser beyond delta from the rings
+  EXPECT_LT(2 * b.outside, a.outside);
+  EXPECT_GT(b.longest_outside_band, 0.6 * delta);
+  EXPECT_LT(one_sided.number_of_faces(), two_sided.number_of_faces());
+  // the same islands and outline: every ring vertex is a mesh vertex
+  std::set<std::pair<double, double>> vertices;
+  for (auto v : one_sided.vertices()) vertices.insert({one_sided.point(v).x(), one_sided.point(v).y()});
+  for (const auto& r : both.constraint_rings)
+    for (const Point_2& q : r) EXPECT_TRUE(vertices.count({q.x(), q.y()})) << q;
+}
+
+// The strip-bucketed winding number gives bounded_side_2's answer off the ring: on a
+// real field's outline (863 vertices, lon/lat projected), on its holes, on a
+// non-convex synthetic ring, at random points of the bounding box and at points a
+// hair off the ring's vertices.
+TEST(RingLocator, AgreesWithBoundedSide)
+{
+  const Polygon_domain field = read_polygon_domain(test_data + "/ee_field_103_obstacles.wkt");
+  const Polygon_domain four = four_hole_domain();
+  std::vector<std::vector<Point_2>> rings = {field.outer, four.outer};
+  rings.insert(rings.end(), field.holes.begin(), field.holes.end());
+  rings.insert(rings.end(), four.holes.begin(), four.holes.end());
+  std::mt19937 rng(7);
+  for (const auto& ring : rings) {
+    const internal::Ring_locator L(ring);
+    const CGAL::Bbox_2 b = CGAL::bbox_2(ring.begin(), ring.end());
+    std::uniform_real_distribution<double> x(b.xmin() - 1, b.xmax() + 1), y(b.ymin() - 1, b.ymax() + 1);
+    std::vector<Point_2> points;
+    for (int k = 0; k < 4000; ++k) points.emplace_back(x(rng), y(rng));
+    for (const Point_2& p : ring)
+      for (double dx : {-1e-7, 1e-7}) points.emplace_back(p.x() + dx, p.y() + 0.5 * dx);
+    std::size_t inside = 0;
+    for (const Point_2& q : points) {
+      const CGAL::Bounded_side s = CGAL::bounded_side_2(ring.begin(), ring.end(), q, Kernel());
+      if (s == CGAL::ON_BOUNDARY) continue;
+      EXPECT_EQ(L.inside(q), s == CGAL::ON_BOUNDED_SIDE) << q;
+      inside += s == CGAL::ON_BOUNDED_SIDE;
+    }
+    EXPECT_GT(inside, 0u);
+    EXPECT_LT(inside, points.size());
+  }
+  EXPECT_FALSE(internal::Ring_locator({}).inside(Point_2(0, 0)));
 }
 
 TEST(PolygonMeshing, TargetFaceCount)

@@ -19,7 +19,9 @@
 ///
 /// The pipeline computes it as it computes everything else: the domain is meshed
 /// inside a rectangle whose sides follow the direction (`flat_enclosure()`), the
-/// rectangle's own rectangle map, which is linear, gives the straight leaves, and the
+/// rectangle's own rectangle map (its corners given: `Harmonic_one_form_options::
+/// disk_corner_points`), which is linear on any mesh of it, gives the straight leaves
+/// across the sweep direction, and the
 /// faces outside the domain's outer ring and inside its holes are islands
 /// (`faces_outside_domain()`, `Coverage_options::island_faces`): the lanes are cut at
 /// their clearance curves, the tangencies split the strip, and the path goes round
@@ -34,8 +36,11 @@
 ///   Polygon_meshing_options mo;
 ///   mo.constraint_rings = E.rings;
 ///   mo.tool_radius = delta;
+///   mo.tool_domain = field; // the fine band inside the field only
 ///   Surface_mesh mesh = mesh_polygon_domain(E.rectangle, mo);
-///   auto S = decompose_surface(mesh);
+///   Decomposition_options dopt; // the rectangle's corners are the disk's (one solve)
+///   for (const Point_2& p : E.rectangle.outer) dopt.forms.disk_corner_points.push_back({p.x(), p.y(), 0});
+///   auto S = decompose_surface(mesh, dopt);
 ///   Coverage_options opt;
 ///   opt.radius = delta;
 ///   opt.island_faces = faces_outside_domain(mesh, field);
@@ -46,6 +51,7 @@
 #include <CGAL_QD/boustrophedon.h>
 #include <CGAL_QD/default_types.h>
 #include <CGAL_QD/exceptions.h>
+#include <CGAL_QD/internal/ring_locator.h>
 #include <CGAL_QD/polygon_domain.h>
 
 #include <CGAL/Polygon_2_algorithms.h>
@@ -109,9 +115,9 @@ inline Flat_enclosure flat_enclosure(const Polygon_domain& domain, double sweep_
 template <class TriangleMesh, class VertexPointMap>
 std::vector<std::size_t> faces_outside_domain(const TriangleMesh& tm, const Polygon_domain& domain,
                                               VertexPointMap vpm) {
-  auto inside = [](const std::vector<Point_2>& ring, const Point_2& q) {
-    return CGAL::bounded_side_2(ring.begin(), ring.end(), q, Kernel()) == CGAL::ON_BOUNDED_SIDE;
-  };
+  const internal::Ring_locator outer(domain.outer);
+  std::vector<internal::Ring_locator> holes;
+  for (const auto& h : domain.holes) holes.emplace_back(h);
   std::vector<std::size_t> out;
   std::size_t index = 0;
   for (auto f : faces(tm)) {
@@ -124,8 +130,8 @@ std::vector<std::size_t> faces_outside_domain(const TriangleMesh& tm, const Poly
       ++n;
     }
     const Point_2 q(x / n, y / n);
-    bool outside = !inside(domain.outer, q);
-    for (std::size_t k = 0; k < domain.holes.size() && !outside; ++k) outside = inside(domain.holes[k], q);
+    bool outside = !outer.inside(q);
+    for (std::size_t k = 0; k < holes.size() && !outside; ++k) outside = holes[k].inside(q);
     if (outside) out.push_back(index);
     ++index;
   }

@@ -30,6 +30,7 @@
 #include <Eigen/Dense>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <numeric>
@@ -271,12 +272,21 @@ inline bool domain_end_corners(const Mesh_arrays& A, const Array_loop& L, std::a
 }
 
 /// The rectangle map's boundary data: u = 0 on the arc [c0, c1], 1 on [c2, c3]
-/// (fixed), zero Neumann data on the two other arcs.
+/// (fixed), zero Neumann data on the two other arcs. The corners are in the loop's
+/// cyclic order; an arc may pass the loop's first vertex.
 inline void rectangle_map_boundary(const Array_loop& L, const std::array<int, 4>& c, int nv, std::vector<char>& fixed,
                                    std::vector<double>& val) {
   val.assign(nv, 0.0);
-  for (int i = c[0]; i <= c[1]; ++i) fixed[L.vertices[i]] = 1;
-  for (int i = c[2]; i <= c[3]; ++i) { fixed[L.vertices[i]] = 1; val[L.vertices[i]] = 1.0; }
+  const int n = int(L.vertices.size());
+  auto arc = [&](int from, int to, double value) {
+    for (int i = from;; i = (i + 1) % n) {
+      fixed[L.vertices[i]] = 1;
+      val[L.vertices[i]] = value;
+      if (i == to) break;
+    }
+  };
+  arc(c[0], c[1], 0.0);
+  arc(c[2], c[3], 1.0);
 }
 
 /// Candidate corner sets of a disk, each four increasing indices into L.vertices:
@@ -445,6 +455,13 @@ struct Harmonic_one_form_options {
   /// Disk only: indices (into the boundary loop's vertices, increasing) of the four
   /// rectangle corners; empty = chosen automatically.
   std::vector<int> disk_corners;
+  /// Disk only, when `disk_corners` is empty: four points (x, y, z) whose nearest
+  /// boundary-loop vertices are the corners, in the boundary's order (counterclockwise
+  /// on a planar mesh); u = 0 from the first to the second, 1 from the third to the
+  /// fourth, so the leaves Im xi = const run from the first side to the third. For a
+  /// rectangle's own corners (the flat foliation's enclosure): no candidate is tried,
+  /// one solve instead of one per candidate and one more.
+  std::vector<std::array<double, 3>> disk_corner_points;
 };
 
 /// \brief Computes the harmonic one-forms of an indexed mesh whose topology is
@@ -502,6 +519,22 @@ Harmonic_one_forms compute_harmonic_one_forms(const internal::Mesh_arrays& A, lo
       for (int q = 0; q < 4; ++q) c[q] = opt.disk_corners[q];
       if (!std::is_sorted(c.begin(), c.end()) || c[0] < 0 || c[3] >= int(L.vertices.size()))
         throw invalid_argument("disk corners must be four increasing indices into the boundary loop");
+    } else if (!opt.disk_corner_points.empty()) {
+      if (opt.disk_corner_points.size() != 4) throw invalid_argument("a disk needs four corner points");
+      for (int q = 0; q < 4; ++q) {
+        const Vec3 p(opt.disk_corner_points[q][0], opt.disk_corner_points[q][1], opt.disk_corner_points[q][2]);
+        double best = std::numeric_limits<double>::infinity();
+        for (std::size_t i = 0; i < L.vertices.size(); ++i) {
+          const double d2 = (A.position[std::size_t(L.vertices[i])] - p).squaredNorm();
+          if (d2 < best) { best = d2; c[q] = int(i); }
+        }
+      }
+      // (the loop's cyclic order: u = 0 from the first to the second, 1 from the third to the fourth)
+      std::array<int, 4> sorted = c;
+      std::rotate(sorted.begin(), std::min_element(sorted.begin(), sorted.end()), sorted.end());
+      if (!std::is_sorted(sorted.begin(), sorted.end()) || std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end())
+        throw invalid_argument("the four disk corner points must be nearest to four boundary vertices, in the "
+                               "boundary's order");
     } else {
       // the candidate whose lanes are most evenly spaced (one more solve each); the
       // first if none has a finite excess

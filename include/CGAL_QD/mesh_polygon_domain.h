@@ -76,6 +76,13 @@ struct Polygon_meshing_options {
   /// and grow from there at half the distance, up to the interior bound (`max_edge`,
   /// or the uniform edge of `target_faces`, without its count correction).
   double tool_radius = 0;
+  /// With `tool_radius`: the part of the meshed region the tool works in, when it is
+  /// not all of it (the flat foliation's rectangle round a field, a field with its
+  /// islands meshed through). The δ/2 band then runs along this domain's rings, on
+  /// its inside only; beyond them the edges grow from δ/2 at half the distance (the
+  /// lanes there are cut away, and the rectangle maps are linear on any mesh).
+  /// Empty (no outer ring): the band is along every ring, on both sides.
+  Polygon_domain tool_domain;
   /// Refine where two rings (the outer ring and a hole, or two holes) come closer
   /// than four edges: at least `gap_edges` edges across every such gap, graded at
   /// half the distance. A gap narrower than a triangle joins the two rings in the
@@ -217,34 +224,70 @@ private:
 };
 
 /// The edge bound of a mesh for a tool of radius `delta`: delta/2 within 2 delta of
-/// the rings, then growing at half the distance, up to `interior`. The distance is
-/// asked of a grid as wide as the distance beyond which the bound is `interior`:
-/// the refinement asks it of every triangle it makes, and a closest-point query in
-/// an AABB tree made the meshing of a field a third slower.
+/// the rings, then growing at half the distance, up to `interior`. With a `work`
+/// domain (an outer ring), the rings are its own and the band is on its side only:
+/// outside it the bound grows from delta/2 at once. The distance is asked of a grid
+/// as wide as the distance beyond which the bound is `interior`: the refinement asks
+/// it of every triangle it makes, and a closest-point query in an AABB tree made the
+/// meshing of a field a third slower.
 inline std::function<double(double, double)> tool_size_field(const Polygon_domain& d,
                                                               const std::vector<std::vector<Point_2>>& more_rings,
-                                                              double delta, double interior) {
+                                                              double delta, double interior,
+                                                              const Polygon_domain& work = {}) {
   auto segments = std::make_shared<std::vector<Seg3d>>();
+  // (one-sided: whether each segment's ends are reflex corners of `work`; the outer
+  // ring is counterclockwise and the holes clockwise, the domain on their left)
+  auto reflex_ends = std::make_shared<std::vector<std::array<bool, 2>>>();
+  const bool one_sided = !work.outer.empty();
   std::array<double, 6> box = {1e300, 1e300, 0, -1e300, -1e300, 0};
   auto add = [&](const std::vector<Point_2>& r) {
-    for (std::size_t i = 0; i < r.size(); ++i) {
+    const std::size_t n = r.size();
+    auto reflex = [&](std::size_t k) {
+      const Point_2 &u = r[(k + n - 1) % n], &v = r[k], &w = r[(k + 1) % n];
+      return (v.x() - u.x()) * (w.y() - v.y()) - (v.y() - u.y()) * (w.x() - v.x()) <= 0;
+    };
+    for (std::size_t i = 0; i < n; ++i) {
       const Point_2& a = r[i];
-      const Point_2& b = r[(i + 1) % r.size()];
+      const Point_2& b = r[(i + 1) % n];
       segments->push_back({{a.x(), a.y(), 0}, {b.x(), b.y(), 0}});
+      if (one_sided) reflex_ends->push_back({reflex(i), reflex((i + 1) % n)});
       box = {std::min(box[0], a.x()), std::min(box[1], a.y()), 0, std::max(box[3], a.x()), std::max(box[4], a.y()), 0};
     }
   };
-  add(d.outer);
-  for (const auto& h : d.holes) add(h);
-  for (const auto& r : more_rings) add(r);
+  if (one_sided) {
+    add(work.outer);
+    for (const auto& h : work.holes) add(h);
+    for (const Point_2& p : d.outer) // (the grid spans the whole meshed region)
+      box = {std::min(box[0], p.x()), std::min(box[1], p.y()), 0, std::max(box[3], p.x()), std::max(box[4], p.y()), 0};
+  } else {
+    add(d.outer);
+    for (const auto& h : d.holes) add(h);
+    for (const auto& r : more_rings) add(r);
+  }
   const double near = std::min(0.5 * delta, interior), band = 2 * delta;
   const double reach = band + 2 * (interior - near); // near + (reach - band) / 2 = interior
   auto grid = std::make_shared<Segment_grid>(*segments, reach, reach, box);
-  return [segments, grid, near, band, reach, interior](double x, double y) {
+  return [segments, reflex_ends, grid, near, band, reach, interior, one_sided](double x, double y) {
     const Vec3d q = {x, y, 0};
     double best = reach * reach;
-    grid->for_each_candidate(q, [&](std::uint32_t id) { best = std::min(best, sq_dist_point_segment(q, (*segments)[id])); });
-    return std::min(interior, near + 0.5 * std::max(0.0, std::sqrt(best) - band));
+    std::int64_t nearest = -1;
+    grid->for_each_candidate(q, [&](std::uint32_t id) {
+      const double d2 = sq_dist_point_segment(q, (*segments)[id]);
+      if (d2 < best) { best = d2; nearest = id; }
+    });
+    const double s = std::sqrt(best);
+    if (one_sided && nearest >= 0) {
+      // outside: the nearest point is inside a segment with q on its right, or a
+      // convex corner (whose nearest points outside form a wedge)
+      const Seg3d& g = (*segments)[std::size_t(nearest)];
+      const Vec3d e = sub3(g.b, g.a), w = sub3(q, g.a);
+      const double t = dot3(w, e) / std::max(dot3(e, e), 1e-300);
+      const bool inside = t <= 0   ? (*reflex_ends)[std::size_t(nearest)][0]
+                          : t >= 1 ? (*reflex_ends)[std::size_t(nearest)][1]
+                                   : e[0] * w[1] - e[1] * w[0] >= 0;
+      if (!inside) return std::min(interior, near + 0.5 * s);
+    }
+    return std::min(interior, near + 0.5 * std::max(0.0, s - band));
   };
 }
 
@@ -342,7 +385,7 @@ inline void refine_domain_cdt(const Polygon_domain& d, double max_edge, const Po
   // seeds_are_in_domain = false: the seeds mark the holes as outside.
   const auto gaps = std::make_shared<Gap_size_field>(d, max_edge, opt.gap_edges);
   std::function<double(double, double)> tool;
-  if (opt.tool_radius > 0) tool = tool_size_field(d, opt.constraint_rings, opt.tool_radius, max_edge);
+  if (opt.tool_radius > 0) tool = tool_size_field(d, opt.constraint_rings, opt.tool_radius, max_edge, opt.tool_domain);
   auto refine = [&]() {
     if (opt.tool_radius > 0 || !gaps->empty()) {
       std::function<double(double, double)> size = [gaps](double x, double y) { return (*gaps)(x, y); };

@@ -82,7 +82,7 @@ Point_coverage check_point_coverage(const TriangleMesh& mesh, const Coverage_pat
   for (const Vec3& p : A.position)
     for (int k = 0; k < 3; ++k) { box[k] = std::min(box[k], p[k]); box[k + 3] = std::max(box[k + 3], p[k]); }
   const double cap = 4 * radius;
-  const Segment_distance to_path(path_segments(path), cap, box);
+  const Segment_distance to_path(path_segments(path), cap, box, radius * (1 + tolerance));
   const Boundary_distance to_boundary(A, 2 * radius + A.mean_edge_length);
   const Clearance_curves curves(A, to_boundary, radius);
   std::vector<Seg3d> curve_segs;

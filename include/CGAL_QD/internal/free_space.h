@@ -17,6 +17,7 @@
 #include <CGAL_QD/default_types.h>
 #include <CGAL_QD/exceptions.h>
 #include <CGAL_QD/internal/mesh_arrays.h>
+#include <CGAL_QD/internal/ring_locator.h>
 
 #include <CGAL/Polygon_2_algorithms.h>
 
@@ -57,8 +58,8 @@ inline Free_space make_free_space(const std::shared_ptr<const Mesh_arrays>& A,
                              " faces)");
     listed[f] = 1;
   }
-  std::vector<CGAL::Bbox_2> boxes;
-  for (const auto& ring : islands) boxes.push_back(CGAL::bbox_2(ring.begin(), ring.end()));
+  std::vector<Ring_locator> island_rings;
+  for (const auto& ring : islands) island_rings.emplace_back(ring);
   Surface_mesh sub;
   std::vector<Surface_mesh::Vertex_index> vertex(A->num_vertices());
   for (int v = 0; v < A->num_vertices(); ++v)
@@ -68,10 +69,7 @@ inline Free_space make_free_space(const std::shared_ptr<const Mesh_arrays>& A,
     const Vec3 c = A->centroid(f);
     const Point_2 q(c.x(), c.y());
     bool inside = listed[std::size_t(f)] != 0;
-    for (std::size_t k = 0; k < islands.size() && !inside; ++k)
-      inside = q.x() >= boxes[k].xmin() && q.x() <= boxes[k].xmax() && q.y() >= boxes[k].ymin() &&
-               q.y() <= boxes[k].ymax() &&
-               CGAL::bounded_side_2(islands[k].begin(), islands[k].end(), q, Kernel()) == CGAL::ON_BOUNDED_SIDE;
+    for (std::size_t k = 0; k < island_rings.size() && !inside; ++k) inside = island_rings[k].inside(q);
     if (inside) { F.free_face[f] = -1; ++F.island_faces; continue; }
     sub.add_face(vertex[A->corner[f][0]], vertex[A->corner[f][1]], vertex[A->corner[f][2]]);
     F.free_face[f] = kept++;

@@ -146,7 +146,7 @@ inline Spur_report add_spurs_to_missed_points(const Mesh_arrays& P, const Bounda
   }
   // (gaps beyond twice the radius are not needed: a witness is within the radius)
   const double cap = 2 * opt.delta;
-  const Segment_distance to_path(segs, cap, box);
+  const Segment_distance to_path(segs, cap, box, opt.missed_beyond);
   const Segment_grid near_path(segs, cap, cap, box);
   const double band = opt.clearance + 2 * opt.delta;
 
@@ -230,7 +230,7 @@ inline Spur_report add_spurs_to_missed_points(const Mesh_arrays& P, const Bounda
       if (next_d > d) { q = next; d = next_d; }
       else h *= 0.5;
     }
-    return on_mesh(q) ? q : p;
+    return q;
   };
   std::vector<Vec3> crossings;
   // The way from a (in face f) to w that keeps the clearance, appended to t's:
@@ -280,8 +280,9 @@ inline Spur_report add_spurs_to_missed_points(const Mesh_arrays& P, const Bounda
         const double th = 2 * M_PI * k / 24.0;
         const Vec3 q = p + radius * Vec3(std::cos(th), std::sin(th), 0);
         const double dq = dist(q);
-        if (dq > ring_most && on_mesh(q)) { ring_most = dq; ring_best = q; }
-        if (!(dq >= want) || !on_mesh(q)) continue;
+        if (!(dq > ring_most || dq >= want) || !on_mesh(q)) continue;
+        if (dq > ring_most) { ring_most = dq; ring_best = q; }
+        if (!(dq >= want)) continue;
         const double g = to_path(q);
         if (g < best_gap) { best_gap = g; best = q; }
       }

@@ -278,8 +278,14 @@ void append_polyline_segments(std::vector<Seg3d>& segs, const Points& pts) {
 /// `P` is any point type with x(), y(), z().
 class Segment_distance {
 public:
-  Segment_distance(std::vector<Seg3d> segs, double cap, const std::array<double, 6>& box)
-      : segs_(std::move(segs)), cap_(cap), grid_(segs_, cap, cap, box) {}
+  /// `near` > 0 (below `cap`) adds a finer grid for the queries whose answer is at
+  /// most `near`: a grid cell lists every segment within its margin, so a query
+  /// scans about (3 margin)^2 worth of segments, and most queries (is this point
+  /// covered?) have their answer far below the cap.
+  Segment_distance(std::vector<Seg3d> segs, double cap, const std::array<double, 6>& box, double near = 0)
+      : segs_(std::move(segs)), cap_(cap), near_(near > 0 && near < cap ? near : 0), grid_(segs_, cap, cap, box) {
+    if (near_ > 0) near_grid_ = Segment_grid(segs_, near_, near_, box);
+  }
   template <class P>
   double operator()(const P& p) const {
     return std::sqrt(squared_distance_and_nearest(p).first);
@@ -288,19 +294,28 @@ public:
   /// nearer than the cap).
   template <class P>
   std::pair<double, std::int64_t> squared_distance_and_nearest(const P& p) const {
-    std::pair<double, std::int64_t> best{cap_ * cap_, -1};
     const Vec3d q = {p.x(), p.y(), p.z()};
-    grid_.for_each_candidate(q, [&](std::uint32_t id) {
+    if (near_ > 0) {
+      // (exact when it is within near: every segment that near lies in q's cell)
+      const auto best = nearest_in(near_grid_, q, near_ * near_);
+      if (best.second >= 0) return best;
+    }
+    return nearest_in(grid_, q, cap_ * cap_);
+  }
+
+private:
+  std::pair<double, std::int64_t> nearest_in(const Segment_grid& grid, const Vec3d& q, double bound) const {
+    std::pair<double, std::int64_t> best{bound, -1};
+    grid.for_each_candidate(q, [&](std::uint32_t id) {
       const double d2 = sq_dist_point_segment(q, segs_[id]);
       if (d2 < best.first) best = {d2, std::int64_t(id)};
     });
     return best;
   }
 
-private:
   std::vector<Seg3d> segs_;
-  double cap_;
-  Segment_grid grid_;
+  double cap_, near_;
+  Segment_grid grid_, near_grid_;
 };
 
 } // namespace internal
