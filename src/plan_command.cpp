@@ -139,23 +139,21 @@ std::string run_label(const Island_run& r, std::size_t holes) {
   return islands_label(r, holes) + (r.disk_corners.empty() ? std::string() : ", other disk corners");
 }
 
-// The flat candidate at sweep direction `sweep_deg` (CGAL_QD/flat_differential.h):
-// the domain meshed inside a rectangle whose sides follow that direction, 2 radii
-// beyond the outer ring; the faces outside the domain are islands. In input units.
-std::unique_ptr<Island_run> flat_run(const CGAL_QD::Polygon_domain& poly, double sweep_deg, double radius,
-                                     const Input_options& in_opt, const std::string& input) {
-  const CGAL_QD::Flat_enclosure E = CGAL_QD::flat_enclosure(poly, sweep_deg, 2 * radius);
-  auto r = std::make_unique<Island_run>();
-  r->flat_sweep_deg = sweep_deg;
-  if (!poly.holes.empty()) r->island_size = CGAL_QD::every_hole_island_size(poly);
-  r->filled = mesh_polygon_input(E.rectangle, in_opt, input, E.rings, &poly);
-  r->island_faces = CGAL_QD::faces_outside_domain(r->filled, poly);
-  for (const CGAL_QD::Point_2& p : E.rectangle.outer) r->disk_corner_points.push_back({p.x(), p.y(), 0});
+// Makes `r`, a flat candidate with its sweep direction set (CGAL_QD/flat_differential.h),
+// ready to plan: the domain meshed inside a rectangle whose sides follow that
+// direction, 2 radii beyond the outer ring, whose corners are the disk's; the faces
+// outside the domain are islands. In input units.
+void mesh_flat_run(const CGAL_QD::Polygon_domain& poly, double radius, const Input_options& in_opt,
+                   const std::string& input, Island_run& r) {
+  const CGAL_QD::Flat_enclosure E = CGAL_QD::flat_enclosure(poly, r.flat_sweep_deg, 2 * radius);
+  if (!poly.holes.empty()) r.island_size = CGAL_QD::every_hole_island_size(poly);
+  r.filled = mesh_polygon_input(E.rectangle, in_opt, input, E.rings, &poly);
+  r.island_faces = CGAL_QD::faces_outside_domain(r.filled, poly);
+  for (const CGAL_QD::Point_2& p : E.rectangle.outer) r.disk_corner_points.push_back({p.x(), p.y(), 0});
   for (std::size_t k = 0; k < poly.holes.size(); ++k) {
-    r->island_hole.push_back(k);
-    r->island_diameter.push_back(CGAL_QD::ring_diameter(poly.holes[k]));
+    r.island_hole.push_back(k);
+    r.island_diameter.push_back(CGAL_QD::ring_diameter(poly.holes[k]));
   }
-  return r;
 }
 
 // The same islands with the disk corners of the decomposition's candidate `set`.
@@ -354,11 +352,8 @@ int run_plan_qd(const std::string& input, const Input_options& in_opt, const CGA
     // the meshes are independent: one per core
     CGAL_QD::internal::parallel_for(runs.size() + 1, opt.threads, [&](std::size_t k) {
       if (k == 0) d.mesh = mesh_polygon_input(*d.polygon, in_opt, input);
-      else if (runs[k - 1]->flat()) {
-        std::string from = std::move(runs[k - 1]->flat_from);
-        runs[k - 1] = flat_run(*d.polygon, runs[k - 1]->flat_sweep_deg, opt.radius, in_opt, input);
-        runs[k - 1]->flat_from = std::move(from);
-      } else if (runs[k - 1]->has_islands())
+      else if (runs[k - 1]->flat()) mesh_flat_run(*d.polygon, opt.radius, in_opt, input, *runs[k - 1]);
+      else if (runs[k - 1]->has_islands())
         runs[k - 1]->filled = mesh_polygon_input(runs[k - 1]->polygon_islands.domain, in_opt, input,
                                                  runs[k - 1]->polygon_islands.islands, &*d.polygon);
     });
