@@ -200,6 +200,13 @@ int main(int argc, char** argv) {
                    "planned (each is a run of its own: 1 is the fastest); 0 (the default): the two best and the "
                    "best one's perpendicular")
       ->check(CLI::Range(0, 12));
+  plan->add_option("--candidate-budget", in_opt.candidate_budget,
+                   "qd: the work of the candidate plans (island splits, flat directions, other rectangle corners "
+                   "of a disk), planned while it stays within this budget, the split with the most islands and "
+                   "the best flat direction first; a candidate's work is "
+                   "A/(2R^2), its path's lower bound in tool radii (a field of a square kilometre at R = 1.5 m: "
+                   "222 000); the first candidate is always planned")
+      ->check(CLI::PositiveNumber);
   bool no_remesh = false;
   plan->add_flag("--no-remesh", no_remesh, "polygon domains: mesh uniformly (--max-edge, --target-faces) instead of "
                                           "from the tool (edges of R/2 near the boundary, graded coarser inside); "

@@ -39,6 +39,11 @@ struct Input_options {
   /// two best and the best one's perpendicular
   std::size_t flat_directions = 0;
   std::optional<double> flat_sweep_deg;  ///< flat foliation: this direction only
+  /// plan: the candidate runs (island splits, flat directions, other disk corners) are
+  /// planned while their total work stays within this budget, the split with the most
+  /// islands and the best flat direction first; a run's work is A / (2 R^2), the lower
+  /// bound of its path length in tool radii (at least one run is planned)
+  double candidate_budget = 500000;
 };
 
 /// A domain ready for the pipeline: the triangle mesh and, for planar inputs,

@@ -16,6 +16,9 @@
 #include <CGAL_QD/remesh_for_tool.h>
 #include <CGAL_QD/report_json.h>
 
+#include <CGAL/Polygon_mesh_processing/measure.h>
+
+#include <algorithm>
 #include <array>
 #include <chrono>
 #include <memory>
@@ -139,6 +142,39 @@ std::string run_label(const Island_run& r, std::size_t holes) {
   return islands_label(r, holes) + (r.disk_corners.empty() ? std::string() : ", other disk corners");
 }
 
+// How many candidate runs `budget` affords (Input_options::candidate_budget): each
+// costs about A / (2 R^2), its path's lower bound in tool radii, as the lanes, the
+// tour and the measures grow with the path. At least one.
+double candidate_work(double area, double radius) { return area / (2 * radius * radius); }
+std::size_t affordable_runs(double work, double budget) {
+  if (!(work > 0) || !(budget / work < 1e6)) return 1000000;
+  return std::max<std::size_t>(1, std::size_t(budget / work));
+}
+
+// Keeps `affordable` of the runs, noting what the others were: first the island split
+// with the most islands and the best-estimated flat direction (on a field each of
+// them wins somewhere: the harmonic foliation where the outline curves, the flat one
+// where it is straight), then the others in their order; the kept ones keep theirs.
+void keep_affordable_runs(std::vector<std::unique_ptr<Island_run>>& runs, std::size_t affordable, std::size_t holes,
+                          std::vector<std::string>& skipped) {
+  if (runs.size() <= affordable) return;
+  std::vector<std::size_t> priority;
+  std::size_t splits = 0;
+  while (splits < runs.size() && !runs[splits]->flat()) ++splits;
+  if (splits > 0) priority.push_back(splits - 1);
+  if (splits < runs.size()) priority.push_back(splits);
+  for (std::size_t k = 0; k < runs.size(); ++k)
+    if (std::find(priority.begin(), priority.end(), k) == priority.end()) priority.push_back(k);
+  std::vector<char> keep(runs.size(), 0);
+  for (std::size_t k = 0; k < affordable; ++k) keep[priority[k]] = 1;
+  std::vector<std::unique_ptr<Island_run>> kept;
+  for (std::size_t k = 0; k < runs.size(); ++k) {
+    if (keep[k]) kept.push_back(std::move(runs[k]));
+    else skipped.push_back(run_label(*runs[k], holes));
+  }
+  runs = std::move(kept);
+}
+
 // Makes `r`, a flat candidate with its sweep direction set (CGAL_QD/flat_differential.h),
 // ready to plan: the domain meshed inside a rectangle whose sides follow that
 // direction, 2 radii beyond the outer ring, whose corners are the disk's; the faces
@@ -228,11 +264,13 @@ void decompose_and_plan(const CGAL_QD::Surface_mesh& domain, const CGAL_QD::Cove
 // Decomposes, plans and measures every run, in the computation's units: first the
 // island splits; then, for a split that is a disk, its other rectangle corners whose
 // lane excess is within 10 % of the chosen ones' (CGAL_QD::close_disk_corner_sets:
-// the excess only estimates the path). Only the runs without islands read the
+// the excess only estimates the path), while there are fewer than `affordable` runs
+// (the others are noted in `skipped`). Only the runs without islands read the
 // domain's mesh while planning; the measures, which all read it, come after.
 std::size_t plan_island_runs(const CGAL_QD::Surface_mesh& domain, bool polygon, const Normalization& n,
                       const CGAL_QD::Coverage_options& opt, const CGAL_QD::Measure_options& measure_options,
-                      std::size_t holes, Progress_line& progress, std::vector<std::unique_ptr<Island_run>>& runs) {
+                      std::size_t holes, std::size_t affordable, Progress_line& progress,
+                      std::vector<std::unique_ptr<Island_run>>& runs, std::vector<std::string>& skipped) {
   // the points the point check takes on the domain's mesh: its vertices and face centroids
   std::vector<CGAL_QD::Point_3> measured_points;
   for (auto v : domain.vertices()) measured_points.push_back(domain.point(v));
@@ -262,8 +300,10 @@ std::size_t plan_island_runs(const CGAL_QD::Surface_mesh& domain, bool polygon, 
   const std::size_t splits = runs.size();
   for (std::size_t k = 0; k < splits; ++k)
     if (!runs[k]->flat())
-      for (std::size_t set : CGAL_QD::close_disk_corner_sets(runs[k]->S->harmonic, 0.1))
-      runs.push_back(with_disk_corners(*runs[k], set));
+      for (std::size_t set : CGAL_QD::close_disk_corner_sets(runs[k]->S->harmonic, 0.1)) {
+        if (runs.size() < affordable) runs.push_back(with_disk_corners(*runs[k], set));
+        else skipped.push_back(islands_label(*runs[k], holes) + ", other disk corners (set " + std::to_string(set) + ")");
+      }
   if (runs.size() > splits) decompose_and_plan(domain, opt, holes, progress, runs, splits);
   // The choice (when there are several): the point check of every run, a fraction
   // of the sampled measures' cost; the sampled coverage's error would also hide the
@@ -308,6 +348,9 @@ int run_plan_qd(const std::string& input, const Input_options& in_opt, const CGA
   // planned and the better kept.
   std::vector<std::unique_ptr<Island_run>> runs;
   std::size_t holes = 0;
+  double work_each = 0;       // a candidate run's work (candidate_work)
+  std::size_t affordable = 1; // the candidate runs the budget affords
+  std::vector<std::string> skipped_runs;
   if (d.polygon) {
     holes = d.polygon->holes.size();
     for (double size : island_sizes(CGAL_QD::outer_diameter(*d.polygon), CGAL_QD::hole_diameters(*d.polygon), in_opt)) {
@@ -349,6 +392,9 @@ int run_plan_qd(const std::string& input, const Input_options& in_opt, const CGA
       runs.back()->flat_sweep_deg = flat_angles[k];
       runs.back()->flat_from = in_opt.flat_sweep_deg ? "given" : k < estimated ? "estimate" : "perpendicular";
     }
+    work_each = candidate_work(d.polygon->area(), opt.radius);
+    affordable = affordable_runs(work_each, in_opt.candidate_budget);
+    keep_affordable_runs(runs, affordable, holes, skipped_runs);
     // the meshes are independent: one per core
     CGAL_QD::internal::parallel_for(runs.size() + 1, opt.threads, [&](std::size_t k) {
       if (k == 0) d.mesh = mesh_polygon_input(*d.polygon, in_opt, input);
@@ -374,10 +420,16 @@ int run_plan_qd(const std::string& input, const Input_options& in_opt, const CGA
   }
   const auto t_decompose = std::chrono::steady_clock::now();
   double fill_seconds = 0;
-  if (!d.polygon) fill_seconds = add_mesh_island_runs(d.mesh, n, in_opt, progress, runs, holes);
+  if (!d.polygon) {
+    fill_seconds = add_mesh_island_runs(d.mesh, n, in_opt, progress, runs, holes);
+    work_each = candidate_work(CGAL::Polygon_mesh_processing::area(d.mesh), n.to_internal(opt.radius));
+    affordable = affordable_runs(work_each, in_opt.candidate_budget);
+    keep_affordable_runs(runs, affordable, holes, skipped_runs);
+  }
   CGAL_QD::Measure_options measure_options = CGAL_QD::report_measure_options(n.to_internal(opt.radius));
   measure_options.threads = opt.threads;
-  const std::size_t kept = plan_island_runs(d.mesh, bool(d.polygon), n, opt, measure_options, holes, progress, runs);
+  const std::size_t kept =
+      plan_island_runs(d.mesh, bool(d.polygon), n, opt, measure_options, holes, affordable, progress, runs, skipped_runs);
   Island_run& run = *runs[kept];
   const auto& S = *run.S;
   CGAL_QD::Coverage_plan& plan = run.plan;
@@ -490,6 +542,16 @@ int run_plan_qd(const std::string& input, const Input_options& in_opt, const CGA
                                  "domain's two ends, the four sharpest turns, the quarter arcs) ranked by the "
                                  "lanes' excess over the area's need; those within 10 % of the least are all "
                                  "planned and the better path kept"}};
+  }
+  {
+    nlohmann::json planned = nlohmann::json::array();
+    for (const auto& r : runs) planned.push_back(run_label(*r, holes));
+    j["candidates"] = {{"budget", in_opt.candidate_budget}, {"work_each", work_each},
+                       {"affordable", affordable}, {"planned", planned}, {"skipped", skipped_runs},
+                       {"why", "the candidate plans (island splits, flat directions, other rectangle corners of a "
+                               "disk) are planned while their work, A/(2R^2) each (the path's lower bound in tool "
+                               "radii), stays within the budget (--candidate-budget): the split with the most "
+                               "islands and the best flat direction first, then the others in that order"}};
   }
   nlohmann::json cells = nlohmann::json::array();
   for (std::size_t i = 0; i < plan.cells.size(); ++i)

@@ -57,6 +57,11 @@ string(JSON outside GET "${j}" measures length_outside_domain)
 check("nothing outside the domain (${outside})" outside EQUAL 0)
 check("no mesh warning" NOT err MATCHES "remesh")
 check("nothing joined straight" NOT j MATCHES "joined straight")
+# a field of 6 800 m2 at R = 1.5 m: every candidate within the default budget
+string(JSON n LENGTH "${j}" candidates planned)
+check("ee field: four candidates planned (${n})" n EQUAL 4)
+string(JSON n LENGTH "${j}" candidates skipped)
+check("ee field: no candidate skipped (${n})" n EQUAL 0)
 
 execute_process(COMMAND ${CGAL_QD} plan ${FIELD} --radius 1.5 --island-size 0 --report ${WORK}/holes.json
                 RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
@@ -96,6 +101,24 @@ plan_report(donut ${DONUT} --radius 0.15 --quiet)
 check_islands(donut 2 3)
 string(JSON ratio GET "${j}" measures length_ratio)
 check("donut: length ratio <= 1.30 (${ratio})" ratio LESS_EQUAL 1.30)
+# with room for two of its candidates: the split with every hole an island and the
+# best flat direction; the holes-as-holes split and the other directions skipped
+string(JSON work GET "${j}" candidates work_each)
+string(JSON best_flat GET "${j}" flat planned 0 sweep_angle_deg)
+string(JSON all LENGTH "${j}" candidates planned)
+math(EXPR others "${all} - 2")
+string(REGEX REPLACE "\\..*" "" whole "${work}")
+math(EXPR two_runs "(${whole} + 1) * 2") # (a little over two runs' work)
+plan_report(donut_budget ${DONUT} --radius 0.15 --candidate-budget ${two_runs} --quiet)
+string(JSON n LENGTH "${j}" candidates planned)
+string(JSON s LENGTH "${j}" candidates skipped)
+check("donut, budget of two runs: two planned, the other ${others} skipped (${n}, ${s})" n EQUAL 2 AND s EQUAL others)
+string(JSON first GET "${j}" candidates planned 0)
+string(JSON second GET "${j}" candidates planned 1)
+check("donut, budget of two runs: every hole an island first (${first})" first MATCHES "^3 of 3 holes as islands")
+string(JSON flat_angle GET "${j}" flat planned 0 sweep_angle_deg)
+check("donut, budget of two runs: then the best flat direction (${second}: ${flat_angle}, ${best_flat})"
+      second MATCHES "^flat" AND flat_angle STREQUAL "${best_flat}")
 
 plan_report(annulus ${ANNULUS} --radius 0.3 --quiet)
 check_islands(annulus 2 0)
@@ -156,6 +179,24 @@ foreach(a ${planned_sets})
       check("pgn_holes: planned set ${a} (excess ${ea}) is not worse than set ${b} left out (${eb})" ea LESS_EQUAL ${eb})
     endif()
   endforeach()
+endforeach()
+
+# The candidate budget (--candidate-budget): room for one run's work only, and the
+# disk's other corner set is left out, listed as skipped; the decomposition's own
+# corners are kept.
+string(JSON work GET "${j}" candidates work_each)
+string(JSON first_set GET "${j}" disk_corners planned 0 set)
+plan_report(pgn_budget ${PGN} --radius 0.15 --foliation harmonic --island-size all --candidate-budget ${work} --quiet)
+string(JSON n LENGTH "${j}" candidates planned)
+check("pgn_holes, budget of one run: one run planned (${n})" n EQUAL 1)
+string(JSON skipped GET "${j}" candidates skipped 0)
+check("pgn_holes, budget of one run: the other corner set skipped (${skipped})" skipped MATCHES "other disk corners")
+string(JSON used GET "${j}" disk_corners used)
+check("pgn_holes, budget of one run: the decomposition's corners (${used}, ${first_set})" used EQUAL ${first_set})
+foreach(bad 0 -5 x)
+  execute_process(COMMAND ${CGAL_QD} plan ${PGN} --radius 0.15 --candidate-budget ${bad}
+                  RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  check("--candidate-budget ${bad} exits non-zero (${rc}) naming the option" NOT rc EQUAL 0 AND err MATCHES "candidate-budget")
 endforeach()
 
 # the terrain's lakes filled as islands: rows across the terrain instead of fans

@@ -1086,6 +1086,109 @@ TEST(PathPieces, LeavesAcrossCutsHaveAnAbscissa) {
   EXPECT_LE(50 * without, leaves);
 }
 
+// The safety net's pieces (internal/coverage_safety_net.h) on a quadrilateral:
+// a part of a guide keeps the guide's points and arc length; a guide window holds
+// every lane that comes within its pad of a missed point (a leaf just outside the
+// window is farther than that from it); the missed points kept up lane by lane are
+// those measured against all the lanes at once.
+TEST(PathPieces, SafetyNetGuideWindowsAndMissedPoints) {
+  using internal::Vec3;
+  // a convex quadrilateral: a disk, one strip, no cut (across a cut the levels of
+  // the two sheets differ)
+  Polygon_domain quad;
+  quad.outer = {{0, 0}, {4, 0}, {3, 2}, {0, 1.5}};
+  Polygon_meshing_options mo;
+  mo.target_faces = 6000;
+  Surface_mesh m = mesh_polygon_domain(quad, mo);
+  const auto S = decompose_surface(m);
+  internal::Lane_builder B(S);
+  // the gradient line through the piece nearest the middle, as the net's guides
+  int cell = -1, face = -1;
+  Vec3 middle(2, 0.9, 0), start = middle;
+  double nearest = 1e300;
+  for (std::size_t c = 0; c < S.cells.cells.size(); ++c)
+    for (int pi : S.cells.cells[c].pieces) {
+      const Face_piece& piece = S.cells.pieces[pi];
+      if ((piece.centroid() - middle).norm() < nearest) {
+        nearest = (piece.centroid() - middle).norm();
+        cell = int(c); face = piece.face; start = piece.centroid();
+      }
+    }
+  ASSERT_GE(cell, 0);
+  const internal::Transversal T = B.transversal_through(cell, face, start);
+  ASSERT_GT(T.points.size(), 10u);
+  const double L = T.length();
+
+  const internal::Transversal part = internal::sub_transversal(T, 0.25 * L, 0.75 * L);
+  ASSERT_EQ(part.faces.size() + 1, part.points.size());
+  EXPECT_NEAR(part.length(), 0.5 * L, 1e-12 * L);
+  EXPECT_LT((part.points.front() - T.at(0.25 * L).p).norm(), 1e-12 * L);
+  EXPECT_LT((part.points.back() - T.at(0.75 * L).p).norm(), 1e-12 * L);
+  EXPECT_EQ(part.zero_at_start, 0); // (inside the cell: a side, not the boundary)
+  const internal::Transversal head = internal::sub_transversal(T, 0, 0.5 * L);
+  EXPECT_EQ(head.zero_at_start, T.zero_at_start);
+
+  // the cell's piece centroids, and the middle of the guide: missed
+  std::vector<std::pair<int, Vec3>> points;
+  double gradient_bound = 0;
+  for (int pi : S.cells.cells[cell].pieces) {
+    const Face_piece& piece = S.cells.pieces[pi];
+    points.push_back({piece.face, piece.centroid()});
+    gradient_bound = std::max(gradient_bound, B.level_gradient(piece.face).norm());
+  }
+  const std::size_t q = points.size();
+  points.push_back({T.at(0.5 * L).face, T.at(0.5 * L).p});
+  // (a pad of a twentieth of the level range over the steepest gradient)
+  double lowest = 1e300, highest = -1e300;
+  for (std::size_t k = 0; k + 1 < T.points.size(); ++k) {
+    lowest = std::min(lowest, B.level_at(T.faces[k], T.points[k]));
+    highest = std::max(highest, B.level_at(T.faces[k], T.points[k]));
+  }
+  const double range = highest - lowest;
+  const double pad = 0.05 * range / gradient_bound;
+  std::cout << "guide " << L << " long, levels " << range << " apart, gradient bound " << gradient_bound << ", pad " << pad << "\n";
+  const auto windows = internal::guide_windows(B, T, points, {{1.0, q}}, pad, gradient_bound);
+  ASSERT_EQ(windows.size(), 1u);
+  const auto [a, b] = windows.front();
+  EXPECT_LT(b - a, 0.5 * L);
+  const Vec3& p = points[q].second;
+  auto leaf_distance = [&](double s) {
+    const internal::Lane leaf = B.leaf_through(T.at(s));
+    double d = 1e300;
+    for (std::size_t k = 0; k + 1 < leaf.points.size(); ++k) {
+      const Vec3 u = leaf.points[k + 1] - leaf.points[k];
+      const double t = std::clamp((p - leaf.points[k]).dot(u) / std::max(u.squaredNorm(), 1e-300), 0.0, 1.0);
+      d = std::min(d, (leaf.points[k] + t * u - p).norm());
+    }
+    return d;
+  };
+  EXPECT_LE(a, 0.5 * L); // the leaf through the point is in the window
+  EXPECT_GE(b, 0.5 * L);
+  EXPECT_LT(leaf_distance(0.5 * L), 1e-6 * L);
+  for (const double s : {a - 0.01 * L, b + 0.01 * L})
+    if (s > 0 && s < L) EXPECT_GT(leaf_distance(s), pad) << "s = " << s;
+
+  // lanes: the leaves through every 7th point of the guide
+  std::vector<internal::Lane> lanes;
+  for (std::size_t k = 0; k < T.points.size(); k += 7) lanes.push_back(B.leaf_through(T.at(T.s[k])));
+  internal::Miss_rule rule;
+  rule.miss_distance = 0.02;
+  rule.reach_distance = 0.02;
+  rule.grid_cell = 0.2;
+  const auto box = internal::bounding_box(S.arrays());
+  internal::Missed_points at_once(points, rule, box), lane_by_lane(points, rule, box);
+  at_once.add_lanes(lanes);
+  for (std::size_t k = 0; k < lanes.size(); k += 3) {
+    const std::vector<internal::Lane> some(lanes.begin(), lanes.begin() + std::min(lanes.size(), k + 3));
+    lane_by_lane.add_lanes(some, k);
+  }
+  ASSERT_FALSE(at_once.empty());
+  EXPECT_LT(at_once.farthest_first().size(), points.size());
+  EXPECT_EQ(at_once.farthest_first(), lane_by_lane.farthest_first());
+  for (std::size_t k = 0; k + 1 < at_once.farthest_first().size(); ++k)
+    EXPECT_GE(at_once.farthest_first()[k].first, at_once.farthest_first()[k + 1].first);
+}
+
 TEST(PathPieces, StraightWalkPassesThroughVertices) {
   const Surface_mesh m = diagonal_grid(8);
   const auto M = internal::index_mesh(m, get(CGAL::vertex_point, m));

@@ -51,32 +51,121 @@ inline std::vector<std::pair<int, Vec3>> points_lanes_must_cover(const Cell_deco
   return out;
 }
 
-/// The points of `must_cover` that `lanes` miss, farthest first, with their distance to
-/// the lanes (capped at the rule's grid cell, about a lane gap).
-inline std::vector<std::pair<double, std::size_t>> uncovered_points(const std::vector<std::pair<int, Vec3>>& must_cover,
-                                                                    const std::vector<Lane>& lanes, const Miss_rule& rule,
-                                                                    const std::array<double, 6>& box) {
-  std::vector<Seg3d> segs;
-  for (const Lane& l : lanes) append_polyline_segments(segs, l.points);
-  // Most points are covered: a grid as fine as the miss distance answers "is a lane
-  // that near" from a few candidates, and stops at the first; the distances of the
-  // missed points come from a coarser grid that reaches farther.
-  const Segment_grid near(segs, rule.miss_distance, rule.miss_distance, box);
-  const double miss2 = rule.miss_distance * rule.miss_distance;
-  std::vector<std::size_t> missed;
-  for (std::size_t i = 0; i < must_cover.size(); ++i) {
-    const Vec3& p = must_cover[i].second;
-    const Vec3d q = {p.x(), p.y(), p.z()};
-    bool covered = false;
-    near.for_each_candidate(q, [&](std::uint32_t id) { covered = covered || sq_dist_point_segment(q, segs[id]) <= miss2; });
-    if (!covered) missed.push_back(i);
+/// The points of `must_cover` that a cell's lanes miss, farthest first, with their
+/// distance to the lanes (capped at the rule's grid cell, about a lane gap), kept up
+/// to date as lanes are added: the missed points only shrink, so each round of the
+/// safety net measures them against its new lanes alone (rebuilding the grid of every
+/// lane and rescanning every point each round made the net most of the plan on a
+/// square-kilometre field).
+class Missed_points {
+public:
+  Missed_points(const std::vector<std::pair<int, Vec3>>& must_cover, const Miss_rule& rule,
+                const std::array<double, 6>& box)
+      : must_cover_(must_cover), rule_(rule), box_(box) {
+    all_.resize(must_cover.size());
+    for (std::size_t i = 0; i < all_.size(); ++i) all_[i] = {rule.grid_cell, i};
+    std::sort(all_.rbegin(), all_.rend());
   }
-  std::vector<std::pair<double, std::size_t>> far;
-  if (missed.empty()) return far;
-  const Segment_distance to_lanes(std::move(segs), rule.grid_cell, box);
-  for (std::size_t i : missed) far.push_back({to_lanes(must_cover[i].second), i});
-  std::sort(far.rbegin(), far.rend());
-  return far;
+
+  /// Takes the lanes `lanes[from ...]` into account.
+  void add_lanes(const std::vector<Lane>& lanes, std::size_t from = 0) {
+    std::vector<Seg3d> segs;
+    for (std::size_t k = from; k < lanes.size(); ++k) append_polyline_segments(segs, lanes[k].points);
+    if (segs.empty()) return;
+    // Most points are covered: a grid as fine as the miss distance answers "is a lane
+    // that near" from a few candidates, and stops at the first; the distances of the
+    // missed points come from a coarser grid that reaches farther.
+    const Segment_grid near(segs, rule_.miss_distance, rule_.miss_distance, box_);
+    const double miss2 = rule_.miss_distance * rule_.miss_distance;
+    std::vector<std::pair<double, std::size_t>> missed;
+    for (const auto& [d, i] : all_) {
+      const Vec3& p = must_cover_[i].second;
+      const Vec3d q = {p.x(), p.y(), p.z()};
+      bool covered = false;
+      near.for_each_candidate(q, [&](std::uint32_t id) { covered = covered || sq_dist_point_segment(q, segs[id]) <= miss2; });
+      if (!covered) missed.push_back({d, i});
+    }
+    if (!missed.empty()) {
+      const Segment_distance to_lanes(std::move(segs), rule_.grid_cell, box_);
+      for (auto& [d, i] : missed) d = std::min(d, to_lanes(must_cover_[i].second));
+    }
+    std::sort(missed.rbegin(), missed.rend());
+    all_ = std::move(missed);
+  }
+
+  /// (distance to the lanes, index into `must_cover`), farthest first
+  const std::vector<std::pair<double, std::size_t>>& farthest_first() const { return all_; }
+  bool empty() const { return all_.empty(); }
+
+private:
+  const std::vector<std::pair<int, Vec3>>& must_cover_;
+  Miss_rule rule_;
+  std::array<double, 6> box_;
+  std::vector<std::pair<double, std::size_t>> all_;
+};
+
+/// The part of the guide `T` from arc length s0 to s1, as a guide of its own; its ends
+/// are the guide's where they are the guide's, else critical sides (lanes start and
+/// end within a side target of them: the window's ends are inside the cell).
+inline Transversal sub_transversal(const Transversal& T, double s0, double s1) {
+  Transversal out;
+  const std::size_t n = T.points.size();
+  if (n < 2 || T.faces.size() + 1 != n || !(s1 > s0)) return out;
+  auto segment_of = [&](double t) {
+    const std::size_t i = std::size_t(std::upper_bound(T.s.begin(), T.s.end(), t) - T.s.begin());
+    return std::min(std::max<std::size_t>(i, 1), n - 1) - 1;
+  };
+  auto point_at = [&](std::size_t i, double t) {
+    const double w = T.s[i + 1] > T.s[i] ? std::clamp((t - T.s[i]) / (T.s[i + 1] - T.s[i]), 0.0, 1.0) : 0.0;
+    return Vec3((1 - w) * T.points[i] + w * T.points[i + 1]);
+  };
+  const std::size_t i0 = segment_of(s0), i1 = segment_of(s1);
+  out.points.push_back(point_at(i0, s0));
+  out.s.push_back(0);
+  for (std::size_t k = i0 + 1; k <= i1; ++k) {
+    out.faces.push_back(T.faces[k - 1]);
+    out.points.push_back(T.points[k]);
+    out.s.push_back(std::max(out.s.back(), T.s[k] - s0));
+  }
+  out.faces.push_back(T.faces[i1]);
+  out.points.push_back(point_at(i1, s1));
+  out.s.push_back(std::max(out.s.back(), s1 - s0));
+  out.zero_at_start = s0 <= 0 ? T.zero_at_start : 0;
+  out.zero_at_end = s1 >= T.length() ? T.zero_at_end : 0;
+  return out;
+}
+
+/// Where along the guide `T` (a transversal) the lanes can reach the missed points:
+/// the runs of its segments whose levels (Im xi, in the segment's face) come within
+/// `pad` x `gradient_bound` of a missed point's level, as arc-length intervals (a
+/// leaf that differs from a point in level by more is farther than `pad` from it).
+/// Across a cut of the coordinates the levels of the two sheets differ, so a point
+/// may be reached from a part of the guide the windows leave out; it is then the
+/// farthest missed point of a later round, whose guide passes through it. Empty when
+/// the windows would not spare much of the guide: then it is spaced whole.
+inline std::vector<std::pair<double, double>> guide_windows(const Lane_builder& builder, const Transversal& T,
+                                                            const std::vector<std::pair<int, Vec3>>& must_cover,
+                                                            const std::vector<std::pair<double, std::size_t>>& missed,
+                                                            double pad, double gradient_bound) {
+  const std::size_t n = T.points.size();
+  if (T.closed || n < 2 || T.faces.size() + 1 != n || T.s.size() != n || !(gradient_bound > 0)) return {};
+  std::vector<double> levels;
+  for (const auto& [d, i] : missed) levels.push_back(builder.level_at(must_cover[i].first, must_cover[i].second));
+  std::sort(levels.begin(), levels.end());
+  const double w = pad * gradient_bound;
+  std::vector<std::pair<double, double>> windows;
+  double covered = 0;
+  for (std::size_t k = 0; k + 1 < n; ++k) {
+    const int f = T.faces[k];
+    const double a = builder.level_at(f, T.points[k]), b = builder.level_at(f, T.points[k + 1]);
+    const auto it = std::lower_bound(levels.begin(), levels.end(), std::min(a, b) - w);
+    if (it == levels.end() || *it > std::max(a, b) + w) continue;
+    if (!windows.empty() && windows.back().second >= T.s[k]) windows.back().second = T.s[k + 1];
+    else windows.push_back({T.s[k], T.s[k + 1]});
+    covered += T.s[k + 1] - T.s[k];
+  }
+  if (covered > 0.5 * T.length()) return {};
+  return windows;
 }
 
 /// Adds to `raw` lanes for the points of `must_cover` that its lanes miss, a guide at a
@@ -90,15 +179,31 @@ inline int add_lanes_for_missed_parts(int cell, const std::vector<std::pair<int,
   // (64: sample_2.dat, one disk cell among eleven islands, needed 22 guides)
   std::vector<std::string> guide_warnings; // (spacing jumps along a guide: the net checks its lanes itself)
   const Lane_spacer guide_spacer = spacer.reporting_to(guide_warnings);
+  // (the guide windows: a lane within the reach of a missed point, and two lane gaps
+  // more, differs from it in level by at most this distance times the steepest level
+  // gradient among the cell's points)
+  const double window_pad = rule.reach_distance + rule.grid_cell; // (grid_cell: two lane gaps)
+  double gradient_bound = 0;
+  for (const auto& [face, q] : must_cover) gradient_bound = std::max(gradient_bound, builder.level_gradient(face).norm());
+  Missed_points missed_points(must_cover, rule, box);
+  missed_points.add_lanes(raw);
   int rounds = 0;
+  std::size_t counted = raw.size(); // the lanes the missed points know of
   for (; rounds < max_rounds; ++rounds) {
-    const auto far = uncovered_points(must_cover, raw, rule, box);
+    missed_points.add_lanes(raw, counted);
+    counted = raw.size();
+    const auto& far = missed_points.farthest_first();
     if (far.empty()) break;
     const auto& [face, p] = must_cover[far.front().second];
     const Transversal T2 = vertical ? as_guide(builder.arrays(), builder.leaf_through({face, p}))
                                     : builder.transversal_through(cell, face, p);
     std::vector<Lane> extra;
-    guide_spacer.space(cell, T2, extra, vertical);
+    // Across the whole cell the guide needs as many lanes as the cell; only those near
+    // the missed points' levels are kept, so only those parts of it are spaced.
+    const auto windows = vertical ? std::vector<std::pair<double, double>>()
+                                  : guide_windows(builder, T2, must_cover, far, window_pad, gradient_bound);
+    if (windows.empty()) guide_spacer.space(cell, T2, extra, vertical);
+    for (const auto& [s0, s1] : windows) guide_spacer.space(cell, sub_transversal(T2, s0, s1), extra, vertical);
     // (the missed points as zero-length segments: which of them a lane point reaches)
     std::vector<Seg3d> missed;
     for (const auto& [d, i] : far) {
@@ -131,7 +236,8 @@ inline int add_lanes_for_missed_parts(int cell, const std::vector<std::pair<int,
       return rounds + 1;
     }
   }
-  if (rounds == max_rounds && !uncovered_points(must_cover, raw, rule, box).empty())
+  missed_points.add_lanes(raw, counted);
+  if (rounds == max_rounds && !missed_points.empty())
     warnings.push_back("cell " + std::to_string(cell) + ": part of the cell is farther than delta from its lanes (" +
                        std::to_string(max_rounds) + " rounds of extra lanes did not reach it)");
   return rounds;

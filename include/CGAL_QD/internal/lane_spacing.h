@@ -163,12 +163,13 @@ private:
     std::optional<Lane_distance> first_distance; // closed guides: the first lane's, to tell when we are round
     for (std::size_t guard = 0; guard < rule_.max_lanes; ++guard) {
       Lane lane;
-      const double next = next_lane(g, s, ds, prev, prev_distance, prev_target, lane);
+      Lane_distance lane_distance;
+      const double next = next_lane(g, s, ds, prev, prev_distance, prev_target, lane, lane_distance);
       ds = std::max(next - s, 0.05 * rule_.delta);
       s = next;
       raw.push_back(std::move(lane));
       prev = raw.back();
-      prev_distance = Lane_distance(prev, cap);
+      prev_distance = std::move(lane_distance);
       prev_target = rule_.target;
       if (s >= Lt) break;
       if (T.closed) {
@@ -188,18 +189,20 @@ private:
   // lane where bisection to 0.02 delta took eight to ten. A lane whose gap is within
   // 1.5 % of the target is taken at once.
   double next_lane(const Guide& g, double s, double ds, const Lane& prev, const Lane_distance& prev_distance,
-                   double target, Lane& out) const {
+                   double target, Lane& out, Lane_distance& out_distance) const {
     const double Lt = g.T.length(), cap = 2 * rule_.target;
     double ok = s, ok_gap = 0, bad = -1, bad_gap = 0, trial = s + ds;
     bool found = false;
     for (int it = 0; it < 40; ++it) {
       trial = std::min(trial, Lt);
       Lane cand = lane_at(g, trial);
-      const double gap = cand.points.empty() ? 1e300 : lane_gap(cand, Lane_distance(cand, cap), prev, prev_distance);
+      Lane_distance cand_distance(cand, cap);
+      const double gap = cand.points.empty() ? 1e300 : lane_gap(cand, cand_distance, prev, prev_distance);
       if (gap <= target) {
         ok = trial;
         ok_gap = gap;
         out = std::move(cand);
+        out_distance = std::move(cand_distance);
         found = true;
         if (trial >= Lt || (rule_.regula_falsi && gap >= 0.985 * target)) break;
       } else {
@@ -224,6 +227,7 @@ private:
     if (!found) { // even a tiny step fails: take a small one and move on
       ok = std::min(Lt, s + 0.25 * rule_.delta);
       out = lane_at(g, ok);
+      out_distance = Lane_distance(out, cap);
       warnings_.push_back("cell " + std::to_string(g.cell) + ": lane spacing could not be kept at s = " +
                           std::to_string(s) + " along the transversal (the leaves change abruptly there, as "
                           "where one touches the boundary); the next lane is a quarter radius on, and the "
