@@ -207,6 +207,11 @@ int main(int argc, char** argv) {
                    "A/(2R^2), its path's lower bound in tool radii (a field of a square kilometre at R = 1.5 m: "
                    "222 000); the first candidate is always planned")
       ->check(CLI::PositiveNumber);
+  std::string strebel_text = "auto";
+  plan->add_option("--strebel-form", strebel_text,
+                   "qd, closed surfaces of genus g >= 1: which harmonic basis form (0 .. 2g-1, as in `analyze`) "
+                   "makes the Strebel differential whose closed leaves are the lanes; auto: each is a candidate "
+                   "(within --candidate-budget), the better path kept");
   bool no_remesh = false;
   plan->add_flag("--no-remesh", no_remesh, "polygon domains: mesh uniformly (--max-edge, --target-faces) instead of "
                                           "from the tool (edges of R/2 near the boundary, graded coarser inside); "
@@ -266,6 +271,12 @@ int main(int argc, char** argv) {
         in_opt.island_size = parse_number(island_text, "--island-size");
         if (!(in_opt.island_size >= 0) || !std::isfinite(in_opt.island_size))
           throw CGAL_QD::invalid_argument("--island-size must be a finite number >= 0 (0: no islands), all or auto");
+      }
+      if (strebel_text != "auto") {
+        const double k = parse_number(strebel_text, "--strebel-form");
+        if (!(k >= 0 && k < 1000 && k == std::floor(k)))
+          throw CGAL_QD::invalid_argument("--strebel-form must be a form index 0, 1, ... or auto");
+        in_opt.strebel_form = int(k);
       }
       Boustrophedon_cli_options bcd;
       if (sweep_angle_text != "auto") bcd.sweep_angle_deg = parse_number(sweep_angle_text, "--sweep-angle");

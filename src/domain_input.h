@@ -44,6 +44,10 @@ struct Input_options {
   /// islands and the best flat direction first; a run's work is A / (2 R^2), the lower
   /// bound of its path length in tool radii (at least one run is planned)
   double candidate_budget = 500000;
+  /// plan, closed surfaces of genus g >= 1: the harmonic basis form (0 .. 2g - 1) whose
+  /// Strebel differential -zeta^2 gives the lanes; -1: each form is a candidate, the
+  /// better path kept (the lanes of two forms can differ by 10 % and more in length)
+  int strebel_form = -1;
 };
 
 /// A domain ready for the pipeline: the triangle mesh and, for planar inputs,

@@ -21,6 +21,7 @@
 #include <algorithm>
 #include <array>
 #include <chrono>
+#include <functional>
 #include <memory>
 #include <vector>
 #include <optional>
@@ -61,6 +62,10 @@ struct Island_run {
   /// outside and its holes being islands; NaN for the other runs.
   double flat_sweep_deg = std::numeric_limits<double>::quiet_NaN();
   std::string flat_from; ///< why that direction: "estimate", "perpendicular" (of the best) or "given"
+  /// Closed surfaces of genus >= 1: the harmonic basis form of the Strebel differential
+  /// (Quadratic_differential_options::strebel_form); -1 for the other surfaces.
+  int strebel_form = -1;
+  double lane_excess = 0; ///< the Strebel form's (CGAL_QD::cell_lane_excess)
   CGAL_QD::Surface_mesh filled; ///< the domain with the islands meshed through or filled (unused without islands)
   std::optional<CGAL_QD::Surface_decomposition<CGAL_QD::Surface_mesh>> S;
   CGAL_QD::Coverage_options options; ///< in the computation's units, with the islands
@@ -137,8 +142,42 @@ double add_mesh_island_runs(const CGAL_QD::Surface_mesh& mesh, const Normalizati
   return seconds;
 }
 
+// The harmonic basis forms of a closed surface of genus g >= 1, 2g (0 for the other
+// surfaces); checks --strebel-form against them (before any remeshing, which keeps
+// the topology).
+int strebel_forms(const CGAL_QD::Surface_mesh& mesh, const Input_options& in_opt) {
+  const auto T = CGAL_QD::compute_topology(mesh);
+  const bool strebel = T.surface_class == CGAL_QD::Surface_class::closed_genus_one ||
+                       T.surface_class == CGAL_QD::Surface_class::closed_higher_genus;
+  if (!strebel && in_opt.strebel_form >= 0)
+    throw CGAL_QD::invalid_argument(std::string("--strebel-form is for closed surfaces of genus >= 1; this one is ") +
+                                    CGAL_QD::to_string(T.surface_class));
+  const int forms = strebel ? int(2 * T.genus) : 0;
+  if (strebel && in_opt.strebel_form >= forms)
+    throw CGAL_QD::invalid_argument("--strebel-form " + std::to_string(in_opt.strebel_form) + ": a surface of genus " +
+                                    std::to_string(T.genus) + " has the harmonic basis forms 0 .. " +
+                                    std::to_string(forms - 1));
+  return forms;
+}
+
+// A closed surface of genus g >= 1 (which has no holes, so one run): that run once per
+// harmonic basis form of the Strebel differential, or with the form asked for. The
+// forms' lanes differ by much: on a torus of revolution one form's leaves are the
+// meridians, crowded on the inside, the other's the parallels, even along each
+// (torus.obj: 1.50 and 1.33 x the lower bound).
+void add_strebel_form_runs(int forms, const Input_options& in_opt, std::vector<std::unique_ptr<Island_run>>& runs) {
+  if (forms == 0) return;
+  runs.front()->strebel_form = std::max(0, in_opt.strebel_form);
+  for (int k = 1; in_opt.strebel_form < 0 && k < forms; ++k) {
+    runs.push_back(std::make_unique<Island_run>());
+    runs.back()->island_size = runs.front()->island_size;
+    runs.back()->strebel_form = k;
+  }
+}
+
 std::string run_label(const Island_run& r, std::size_t holes) {
   if (r.flat()) return "flat, sweep " + std::to_string(r.flat_sweep_deg) + " deg";
+  if (r.strebel_form >= 0) return "Strebel differential of harmonic form " + std::to_string(r.strebel_form);
   return islands_label(r, holes) + (r.disk_corners.empty() ? std::string() : ", other disk corners");
 }
 
@@ -154,15 +193,16 @@ std::size_t affordable_runs(double work, double budget) {
 // Keeps `affordable` of the runs, noting what the others were: first the island split
 // with the most islands and the best-estimated flat direction (on a field each of
 // them wins somewhere: the harmonic foliation where the outline curves, the flat one
-// where it is straight), then the others in their order; the kept ones keep theirs.
+// where it is straight), then the others in their order (a closed surface's Strebel
+// forms: in form order); the kept ones keep theirs.
 void keep_affordable_runs(std::vector<std::unique_ptr<Island_run>>& runs, std::size_t affordable, std::size_t holes,
                           std::vector<std::string>& skipped) {
   if (runs.size() <= affordable) return;
   std::vector<std::size_t> priority;
   std::size_t splits = 0;
-  while (splits < runs.size() && !runs[splits]->flat()) ++splits;
+  while (splits < runs.size() && !runs[splits]->flat() && runs[splits]->strebel_form <= 0) ++splits;
   if (splits > 0) priority.push_back(splits - 1);
-  if (splits < runs.size()) priority.push_back(splits);
+  if (splits < runs.size() && runs[splits]->flat()) priority.push_back(splits);
   for (std::size_t k = 0; k < runs.size(); ++k)
     if (std::find(priority.begin(), priority.end(), k) == priority.end()) priority.push_back(k);
   std::vector<char> keep(runs.size(), 0);
@@ -221,6 +261,46 @@ void check_points_of_run(const CGAL_QD::Surface_mesh& domain, Island_run& r) {
   r.measure_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - c0).count();
 }
 
+// Decomposes `r` (its islands, disk corners and Strebel form), reporting the stages to
+// `stages` (when set).
+void decompose_run(const CGAL_QD::Surface_mesh& domain, Island_run& r,
+                   const std::function<void(const std::string&)>& stages) {
+  CGAL_QD::Decomposition_options dopt;
+  dopt.forms.disk_corners = r.disk_corners;
+  dopt.forms.disk_corner_points = r.disk_corner_points;
+  dopt.phi.strebel_form = std::max(0, r.strebel_form);
+  dopt.progress = stages;
+  auto c0 = std::chrono::steady_clock::now();
+  r.S.emplace(CGAL_QD::decompose_surface(r.decomposed(domain), dopt));
+  if (r.disk_corners.empty()) {
+    r.disk_corner_excess = r.S->harmonic.disk_corner_spreads;
+    r.disk_corner_set = CGAL_QD::chosen_disk_corner_set(r.S->harmonic);
+  }
+  if (r.strebel_form >= 0) r.lane_excess = CGAL_QD::cell_lane_excess(r.S->arrays(), r.S->coordinates, r.S->cells);
+  r.decompose_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - c0).count();
+}
+
+// A closed surface's Strebel forms, when there are several to choose from: each is
+// decomposed (the cheap part of a run) and those whose lane excess is within 10 % of
+// the least are kept to be planned, the others noted in `skipped`. (eight.off: the
+// four forms' paths are 30.9, 60.3, 41.0 and 30.5 long.)
+void keep_promising_strebel_forms(const CGAL_QD::Surface_mesh& domain, const CGAL_QD::Coverage_options& opt,
+                                  std::size_t holes, Progress_line& progress,
+                                  std::vector<std::unique_ptr<Island_run>>& runs, std::vector<std::string>& skipped) {
+  if (runs.size() < 2 || runs.front()->strebel_form < 0) return;
+  progress.stage("decomposing with each of " + std::to_string(runs.size()) + " Strebel forms");
+  CGAL_QD::internal::parallel_for(runs.size(), opt.threads, [&](std::size_t k) { decompose_run(domain, *runs[k], {}); });
+  double least = std::numeric_limits<double>::infinity();
+  for (const auto& r : runs) least = std::min(least, r->lane_excess);
+  std::vector<std::unique_ptr<Island_run>> kept;
+  for (auto& r : runs) {
+    if (r->lane_excess <= least * 1.1) kept.push_back(std::move(r));
+    else skipped.push_back(run_label(*r, holes) + " (lane excess " + std::to_string(r->lane_excess) + ", least " +
+                           std::to_string(least) + ")");
+  }
+  runs = std::move(kept);
+}
+
 // Decomposes and plans runs[first ...] (and checks their points when there are
 // several to choose from), side by side (a core each) when there are
 // several: the plans do not depend on the threads.
@@ -231,32 +311,23 @@ void decompose_and_plan(const CGAL_QD::Surface_mesh& domain, const CGAL_QD::Cove
   const bool side_by_side = count > 1 && CGAL_QD::internal::thread_count(opt.threads) > 1;
   if (side_by_side)
     progress.stage("planning " + std::to_string(count) +
-                   (first == 0 ? " candidates (choices of islands, flat directions)" : " other rectangle corner sets of the disk") + ", side by side");
+                   (first == 0 ? " candidates (choices of islands, flat directions, Strebel forms)" : " other rectangle corner sets of the disk") + ", side by side");
   auto which = [&](const Island_run& r) { return runs.size() > 1 ? " (" + run_label(r, holes) + ")" : std::string(); };
   CGAL_QD::internal::parallel_for(count, side_by_side ? opt.threads : 1, [&](std::size_t k) {
     Island_run& r = *runs[first + k];
     r.options.threads = side_by_side ? 1 : opt.threads;
-    CGAL_QD::Decomposition_options dopt;
-    dopt.forms.disk_corners = r.disk_corners;
-    dopt.forms.disk_corner_points = r.disk_corner_points;
+    std::function<void(const std::string&)> stages;
     if (!side_by_side) {
-      dopt.progress = [&progress, w = which(r)](const std::string& stage) { progress.stage(stage + w); };
+      stages = [&progress, w = which(r)](const std::string& stage) { progress.stage(stage + w); };
       r.options.progress = [&progress](std::size_t done, std::size_t cells, std::size_t lanes) {
         progress.cells(done, cells, lanes);
       };
     }
-    auto c0 = std::chrono::steady_clock::now();
-    r.S.emplace(CGAL_QD::decompose_surface(r.decomposed(domain), dopt));
-    if (r.disk_corners.empty()) {
-      r.disk_corner_excess = r.S->harmonic.disk_corner_spreads;
-      r.disk_corner_set = CGAL_QD::chosen_disk_corner_set(r.S->harmonic);
-    }
+    if (!r.S) decompose_run(domain, r, stages);
     if (!side_by_side) progress.stage("lanes and tour" + which(r));
     auto c1 = std::chrono::steady_clock::now();
     r.plan = CGAL_QD::plan_coverage_path(*r.S, r.options);
-    auto c2 = std::chrono::steady_clock::now();
-    r.decompose_seconds = std::chrono::duration<double>(c1 - c0).count();
-    r.plan_seconds = std::chrono::duration<double>(c2 - c1).count();
+    r.plan_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - c1).count();
     if (count > 1 || first > 0) check_points_of_run(domain, r); // (on the same core: the runs are to be compared)
   });
 }
@@ -296,6 +367,7 @@ std::size_t plan_island_runs(const CGAL_QD::Surface_mesh& domain, bool polygon, 
     if (opt.clearance >= 0) r.options.clearance = n.to_internal(opt.clearance);
     r.options.step = n.to_internal(opt.step);
   }
+  keep_promising_strebel_forms(domain, opt, holes, progress, runs, skipped);
   decompose_and_plan(domain, opt, holes, progress, runs, 0);
   const std::size_t splits = runs.size();
   for (std::size_t k = 0; k < splits; ++k)
@@ -342,6 +414,9 @@ int run_plan_qd(const std::string& input, const Input_options& in_opt, const CGA
   const Plan_outputs tmp = reserve_plan_outputs(outputs, input, out_path, svg, report_file);
   auto t0 = std::chrono::steady_clock::now();
   Loaded_domain d = load_domain(input, in_opt, false);
+  if (d.polygon && in_opt.strebel_form >= 0)
+    throw CGAL_QD::invalid_argument("--strebel-form is for closed surfaces of genus >= 1, not polygon domains");
+  const int forms = d.polygon ? 0 : strebel_forms(d.mesh, in_opt);
   // Holes that are islands: the decomposition runs on the domain with them meshed
   // through (polygons) or filled (meshes), the path goes round them, the measures are
   // taken on the domain. With no size given, each split of automatic_island_sizes is
@@ -422,6 +497,7 @@ int run_plan_qd(const std::string& input, const Input_options& in_opt, const CGA
   double fill_seconds = 0;
   if (!d.polygon) {
     fill_seconds = add_mesh_island_runs(d.mesh, n, in_opt, progress, runs, holes);
+    add_strebel_form_runs(forms, in_opt, runs);
     work_each = candidate_work(CGAL::Polygon_mesh_processing::area(d.mesh), n.to_internal(opt.radius));
     affordable = affordable_runs(work_each, in_opt.candidate_budget);
     keep_affordable_runs(runs, affordable, holes, skipped_runs);
@@ -447,7 +523,8 @@ int run_plan_qd(const std::string& input, const Input_options& in_opt, const CGA
     return s;
   };
   // (all three lists before the kept run's measures are scaled to input units)
-  nlohmann::json flat_planned = nlohmann::json::array(), disk_corners_planned = nlohmann::json::array();
+  nlohmann::json flat_planned = nlohmann::json::array(), disk_corners_planned = nlohmann::json::array(),
+                 strebel_planned = nlohmann::json::array();
   auto add_summary = [&run_summary](nlohmann::json& list, nlohmann::json entry, const Island_run& r) {
     entry.update(run_summary(r));
     list.push_back(std::move(entry));
@@ -455,6 +532,8 @@ int run_plan_qd(const std::string& input, const Input_options& in_opt, const CGA
   for (const auto& r : runs) {
     if (r->flat())
       add_summary(flat_planned, {{"sweep_angle_deg", r->flat_sweep_deg}, {"from", r->flat_from}}, *r);
+    else if (r->strebel_form >= 0)
+      add_summary(strebel_planned, {{"form", r->strebel_form}, {"lane_excess", r->lane_excess}}, *r);
     else if (r->island_size == run.island_size) add_summary(disk_corners_planned, {{"set", r->disk_corner_set}}, *r);
     if (r->disk_corners.empty() && !r->flat())
       add_summary(island_candidates, {{"size", r->island_size}, {"islands", r->island_hole.size()}}, *r);
@@ -543,13 +622,22 @@ int run_plan_qd(const std::string& input, const Input_options& in_opt, const CGA
                                  "lanes' excess over the area's need; those within 10 % of the least are all "
                                  "planned and the better path kept"}};
   }
+  if (run.strebel_form >= 0)
+    j["strebel_forms"] = {{"planned", strebel_planned}, {"used", run.strebel_form},
+                          {"why", "a closed surface of genus g: the Strebel differential -zeta^2 with Re zeta = "
+                                  "harmonic basis form k (integer periods) has closed leaves, which the lanes follow; "
+                                  "the 2g forms' lanes differ by much in length (the leaves' spacing varies along "
+                                  "them by a different factor): each is decomposed, those whose lane excess (the "
+                                  "area mean of the leaves' density over the least needed, per band of leaves) is "
+                                  "within 10 % of the least are planned (within --candidate-budget; the others are "
+                                  "in candidates.skipped) and the better path kept; --strebel-form K plans one"}};
   {
     nlohmann::json planned = nlohmann::json::array();
     for (const auto& r : runs) planned.push_back(run_label(*r, holes));
     j["candidates"] = {{"budget", in_opt.candidate_budget}, {"work_each", work_each},
                        {"affordable", affordable}, {"planned", planned}, {"skipped", skipped_runs},
                        {"why", "the candidate plans (island splits, flat directions, other rectangle corners of a "
-                               "disk) are planned while their work, A/(2R^2) each (the path's lower bound in tool "
+                               "disk, a closed surface's Strebel forms) are planned while their work, A/(2R^2) each (the path's lower bound in tool "
                                "radii), stays within the budget (--candidate-budget): the split with the most "
                                "islands and the best flat direction first, then the others in that order"}};
   }
@@ -610,6 +698,8 @@ int run_plan_qd(const std::string& input, const Input_options& in_opt, const CGA
               << " triangles, edges of " << n.to_input(remeshing->target_edge) << " (--no-remesh keeps the input mesh)\n";
   if (run.flat())
     std::cout << "flat foliation, sweep " << run.flat_sweep_deg << " deg (holes and outside as islands); ";
+  else if (run.strebel_form >= 0)
+    std::cout << "Strebel differential of harmonic form " << run.strebel_form << "; ";
   else if (run.has_islands())
     std::cout << run.island_hole.size() << " of " << holes << " holes are islands (at most " << run.island_size
               << " across); ";

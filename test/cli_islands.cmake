@@ -20,9 +20,11 @@ cmake_minimum_required(VERSION 3.19)  # string(JSON)
 # corners are close in lane excess is planned with each (pgn_holes.dat). A
 # polygon domain is also planned with the flat foliation (straight lanes, two sweep
 # directions) and the better path kept: the four-hole domain keeps it.
+# A closed surface is planned with each of its Strebel forms that its lane excess ranks
+# close to the best (the torus, the genus-4 pillow), and the shorter path kept.
 #
 # Usage: cmake -DCGAL_QD=<cgal_qd> -DFIELD=<wkt> -DSAMPLE2=<dat> -DDONUT=<wkt> -DANNULUS=<wkt>
-#        -DFOUR=<wkt> -DPGN=<dat> -DTERRAIN=<off> -DWORK=<scratch dir> -P cli_islands.cmake
+#        -DFOUR=<wkt> -DPGN=<dat> -DTERRAIN=<off> -DTORUS=<obj> -DPILLOW=<off> -DWORK=<scratch dir> -P cli_islands.cmake
 file(MAKE_DIRECTORY ${WORK})
 include(${CMAKE_CURRENT_LIST_DIR}/cli_check.cmake)
 
@@ -211,6 +213,64 @@ string(JSON turns GET "${j}" measures turns)
 check("terrain: at most 200 turns (${turns})" turns LESS_EQUAL 200)
 string(JSON outside GET "${j}" measures length_outside_domain)
 check("terrain: nothing outside the domain (${outside})" outside EQUAL 0)
+
+# A closed surface's Strebel forms are candidates. On the torus of revolution
+# (torus.obj) harmonic form 0's leaves are the meridians, crowded on the inside by
+# (R + r)/(R - r) along each leaf (1.50 x the lower bound, 86 turns); form 1's are the
+# parallels, evenly spaced along each (1.33, 18 turns). The lane excess ranks them so
+# (1.20 against 1.02): form 1 is planned, form 0 skipped; --strebel-form K plans K.
+plan_report(torus ${TORUS} --radius 0.1 --quiet)
+string(JSON used GET "${j}" strebel_forms used)
+check("torus: the parallels' form kept (${used})" used EQUAL 1)
+string(JSON n LENGTH "${j}" strebel_forms planned)
+check("torus: one form planned (${n})" n EQUAL 1)
+string(JSON skipped GET "${j}" candidates skipped 0)
+check("torus: form 0 skipped by its lane excess (${skipped})" skipped MATCHES "form 0 \\(lane excess")
+string(JSON kept_length GET "${j}" measures length)
+string(JSON kept_ratio GET "${j}" measures length_ratio)
+check("torus: length ratio <= 1.4 (${kept_ratio})" kept_ratio LESS_EQUAL 1.4)
+plan_report(torus_form0 ${TORUS} --radius 0.1 --strebel-form 0 --quiet)
+string(JSON length0 GET "${j}" measures length)
+string(JSON ratio0 GET "${j}" measures length_ratio)
+check("torus, --strebel-form 0: the meridians, >= 1.45 x the lower bound (${ratio0})" ratio0 GREATER_EQUAL 1.45)
+check("torus: the kept path shorter than form 0's (${kept_length}, ${length0})" kept_length LESS length0)
+plan_report(torus_form1 ${TORUS} --radius 0.1 --strebel-form 1 --quiet)
+string(JSON length1 GET "${j}" measures length)
+check("torus, --strebel-form 1: the default's path (${length1}, ${kept_length})" length1 STREQUAL kept_length)
+string(JSON n LENGTH "${j}" candidates skipped)
+check("torus, --strebel-form 1: nothing skipped (${n})" n EQUAL 0)
+# A closed surface of genus 4 (examples/data/pillow_four_holes.off): eight forms, each
+# decomposed and ranked by its lane excess; the forms far above the least (up to 11 x
+# longer paths: lanes crowding into 120 sliver cells) are skipped, the few within
+# 10 % planned, the shortest kept.
+plan_report(pillow ${PILLOW} --radius 0.3 --check --quiet)
+string(JSON planned LENGTH "${j}" strebel_forms planned)
+string(JSON skipped LENGTH "${j}" candidates skipped)
+math(EXPR forms "${planned} + ${skipped}")
+check("pillow: 8 forms ranked (${forms})" forms EQUAL 8)
+check("pillow: 2 to 4 forms planned (${planned})" planned GREATER_EQUAL 2 AND planned LESS_EQUAL 4)
+string(JSON why GET "${j}" candidates skipped 0)
+check("pillow: the skipped ones by their lane excess (${why})" why MATCHES "lane excess")
+string(JSON kept_length GET "${j}" measures length)
+math(EXPR last "${planned} - 1")
+foreach(k RANGE ${last})
+  string(JSON length GET "${j}" strebel_forms planned ${k} length)
+  string(JSON form GET "${j}" strebel_forms planned ${k} form)
+  check("pillow: the kept path is no longer than form ${form}'s (${kept_length}, ${length})"
+        kept_length LESS_EQUAL length)
+endforeach()
+string(JSON missed GET "${j}" point_check missed)
+check("pillow: no missed point (${missed})" missed EQUAL 0)
+string(JSON ratio GET "${j}" measures length_ratio)
+check("pillow: length ratio <= 2.1 (${ratio})" ratio LESS_EQUAL 2.1)
+string(JSON warnings LENGTH "${j}" warnings)
+check("pillow: no warning (${warnings})" warnings EQUAL 0)
+foreach(bad "${TORUS};--strebel-form;2" "${TORUS};--strebel-form;x" "${TORUS};--strebel-form;-1"
+            "${TERRAIN};--strebel-form;0" "${FIELD};--strebel-form;0")
+  execute_process(COMMAND ${CGAL_QD} plan ${bad} --radius 0.1 --quiet
+                  RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  check("${bad} exits non-zero (${rc}) naming the option" NOT rc EQUAL 0 AND err MATCHES "strebel-form")
+endforeach()
 
 foreach(bad "--foliation;straight" "--foliation;harmonic;--sweep-angle;10" "--sweep-angle;x")
   execute_process(COMMAND ${CGAL_QD} plan ${FIELD} --radius 1.5 ${bad}

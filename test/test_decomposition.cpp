@@ -244,6 +244,41 @@ TEST(Decomposition, GenusTwoStrebelCylinders) {
   EXPECT_EQ(closed, total);
 }
 
+// The genus-4 pillow (holed_pillow over the four-hole domain), Strebel form 5: a leaf
+// that crosses a cut near a zero continues at the level read off the other side, and
+// some are drawn onto a cycle that misses their start. Every leaf ends within a
+// bounded length: closed, or cut on its cycle (Brent's detection in
+// Level_set_tracer). Without that, such a leaf ran to the step bound (4 x faces steps):
+// `cgal_qd plan` on this surface did not finish, and with form 4 one lane went round
+// its loop 550 times.
+TEST(Decomposition, LeavesDrawnOntoACycleEndOnIt) {
+  const Surface_mesh pillow = holed_pillow(four_hole_domain(), 0.8, 0.4, 20000);
+  Decomposition_options opt;
+  opt.phi.strebel_form = 5;
+  auto S = decompose_surface(pillow, opt);
+  EXPECT_EQ(S.topology.genus, 4);
+  EXPECT_EQ(S.zeros.total_order(), 12); // 4g - 4
+  double critical_length = 0;
+  for (const auto& T : S.critical.trajectories) critical_length += T.leaf.length;
+  const auto& A = S.arrays();
+  std::vector<char> none(A.num_vertices(), 0);
+  internal::Level_set_tracer tracer(A, S.coordinates, none);
+  tracer.snap_to_zeros = false;
+  int total = 0, closed = 0;
+  double longest = 0;
+  for (std::size_t i = 0; i < S.cells.pieces.size(); i += 3) {
+    Leaf leaf;
+    if (!leaf_through_piece(tracer, S.coordinates, S.cells.pieces[i], leaf)) continue;
+    ++total;
+    closed += leaf.end == Leaf_end::closed;
+    longest = std::max(longest, leaf.length);
+  }
+  EXPECT_GT(total, 1000);
+  EXPECT_GT(closed, total / 2);
+  // a leaf of a cylinder is about as long as the critical loops that bound it
+  EXPECT_LT(longest, critical_length) << "critical graph " << critical_length;
+}
+
 TEST(Decomposition, TorusAndAnnulusHaveOneClosedLeafCell) {
   Surface_mesh t = mesh_file("torus.obj");
   auto St = decompose_surface(t);

@@ -1165,8 +1165,9 @@ TEST(PathPieces, SafetyNetGuideWindowsAndMissedPoints) {
   EXPECT_LE(a, 0.5 * L); // the leaf through the point is in the window
   EXPECT_GE(b, 0.5 * L);
   EXPECT_LT(leaf_distance(0.5 * L), 1e-6 * L);
-  for (const double s : {a - 0.01 * L, b + 0.01 * L})
+  for (const double s : {a - 0.01 * L, b + 0.01 * L}) {
     if (s > 0 && s < L) EXPECT_GT(leaf_distance(s), pad) << "s = " << s;
+  }
 
   // lanes: the leaves through every 7th point of the guide
   std::vector<internal::Lane> lanes;

@@ -13,8 +13,10 @@
 #include <CGAL_QD/mesh_polygon_domain.h>
 #include <CGAL_QD/polygon_domain.h>
 #include <CGAL_QD/synthetic_domains.h>
+#include <CGAL_QD/topology.h>
 
 #include <CGAL/IO/OFF.h>
+#include <CGAL/Polygon_mesh_processing/measure.h>
 #include <CGAL/Polyhedron_3.h>
 
 #include <gtest/gtest.h>
@@ -794,6 +796,32 @@ TEST(SyntheticDomains, GeometryAsDocumented)
   }
   EXPECT_GT(zmax - zmin, 15.0); // tens of percent of the 100 m extent
   EXPECT_LT(zmax - zmin, 40.0);
+
+  // the pillow over the donut: closed, genus = its holes, flat sheets at +-thickness/2
+  // (most of it is farther than the rim from the boundary), two sheets and the rims
+  const Surface_mesh pillow = holed_pillow(donut, 1.0, 0.5, 4000);
+  const Topology<Surface_mesh> T = compute_topology(pillow);
+  EXPECT_EQ(T.surface_class, Surface_class::closed_higher_genus);
+  EXPECT_EQ(T.genus, 3);
+  zmin = 1e9, zmax = -1e9;
+  for (auto v : pillow.vertices()) {
+    zmin = std::min(zmin, pillow.point(v).z());
+    zmax = std::max(zmax, pillow.point(v).z());
+  }
+  EXPECT_NEAR(zmax, 0.5, 1e-12);
+  EXPECT_NEAR(zmin, -0.5, 1e-12);
+  double perimeter = 0;
+  for (const auto* ring : [&donut] {
+         std::vector<const std::vector<Point_2>*> rings{&donut.outer};
+         for (const auto& h : donut.holes) rings.push_back(&h);
+         return rings;
+       }())
+    for (std::size_t i = 0; i < ring->size(); ++i)
+      perimeter += std::sqrt(CGAL::squared_distance((*ring)[i], (*ring)[(i + 1) % ring->size()]));
+  const double area = CGAL::Polygon_mesh_processing::area(pillow);
+  EXPECT_GT(area, 2 * donut.area());
+  EXPECT_LT(area, 2 * donut.area() + 1.5 * perimeter * 1.0); // a rim is at most ~1.3 x thickness round
+  EXPECT_THROW(holed_pillow(donut, 0, 0.5), Error);
 }
 
 TEST(SyntheticDomains, ExampleFilesMatchTheirGenerators)
@@ -812,6 +840,13 @@ TEST(SyntheticDomains, ExampleFilesMatchTheirGenerators)
   EXPECT_GT(terrain.number_of_faces(), 6000u);
   EXPECT_LT(terrain.number_of_faces(), 10000u);
   EXPECT_EQ(count_boundary_loops(terrain), 4u);
+  for (const auto& [file, genus] : {std::pair<std::string, long>{"/pillow_three_holes.off", 3}, {"/pillow_four_holes.off", 4}}) {
+    Surface_mesh pillow;
+    ASSERT_TRUE(CGAL::IO::read_OFF(examples_data + file, pillow)) << file;
+    EXPECT_EQ(compute_topology(pillow).genus, genus) << file;
+    EXPECT_EQ(count_boundary_loops(pillow), 0u) << file;
+    EXPECT_GT(pillow.number_of_faces(), 10000u) << file;
+  }
 }
 
 // `cgal_qd plan` without --island-size plans with each split of

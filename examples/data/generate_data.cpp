@@ -7,7 +7,8 @@
 //   generate_data <output directory>
 //
 // Writes three_hole_donut.wkt, four_hole_domain.wkt, five_hole_domain.wkt, annulus.wkt,
-// square_kilometre_field.wkt, field_lonlat.geojson and terrain_three_lakes.off.
+// square_kilometre_field.wkt, field_lonlat.geojson, terrain_three_lakes.off and the two
+// holed pillows (closed surfaces of genus 3 and 4).
 
 #include <CGAL_QD/geographic_projection.h>
 #include <CGAL_QD/polygon_domain.h>
@@ -95,6 +96,13 @@ int main(int argc, char** argv)
     if (!CGAL::IO::write_OFF(dir + "terrain_three_lakes.off", terrain, CGAL::parameters::stream_precision(17)))
       throw std::runtime_error("cannot write terrain_three_lakes.off");
     std::cout << "wrote " << dir << "terrain_three_lakes.off (" << terrain.number_of_faces() << " faces)\n";
+    auto write_pillow = [&dir](const std::string& name, const CGAL_QD::Surface_mesh& pillow) {
+      if (!CGAL::IO::write_OFF(dir + name, pillow, CGAL::parameters::stream_precision(10)))
+        throw std::runtime_error("cannot write " + name);
+      std::cout << "wrote " << dir << name << " (" << pillow.number_of_faces() << " faces)\n";
+    };
+    write_pillow("pillow_three_holes.off", CGAL_QD::holed_pillow(CGAL_QD::three_hole_donut(), 1.0, 0.5, 12000));
+    write_pillow("pillow_four_holes.off", CGAL_QD::holed_pillow(CGAL_QD::four_hole_domain(), 0.8, 0.4, 12000));
   } catch (const std::exception& e) {
     std::cerr << "generate_data: " << e.what() << "\n";
     return 2;

@@ -15,6 +15,7 @@
 
 #include <CGAL_QD/critical_graph.h>
 #include <CGAL_QD/internal/boundary_loops.h>
+#include <CGAL_QD/internal/lane_excess.h>
 #include <CGAL_QD/internal/level_set_tracer.h>
 #include <CGAL_QD/internal/union_find.h>
 #include <CGAL_QD/natural_coordinates.h>
@@ -283,6 +284,27 @@ inline Cell_decomposition decompose_into_cells(const internal::Mesh_arrays& A, c
     else D.cells_with_irregular_sides.push_back(int(i));
   }
   return D;
+}
+
+/// \brief How many more lanes than the area needs whole leaves of the horizontal
+/// foliation would take in the cells (internal/lane_excess.h: 40 bands of Im xi per
+/// cell): about 1 when the leaves are evenly spaced along each of them. Ranks candidate
+/// differentials (a closed surface's Strebel forms) before their lanes are traced.
+inline double cell_lane_excess(const internal::Mesh_arrays& A, const Natural_coordinates& N,
+                               const Cell_decomposition& D) {
+  constexpr std::size_t bands = 40;
+  std::vector<internal::Banded_gradient> pieces;
+  pieces.reserve(D.pieces.size());
+  for (const Face_piece& p : D.pieces) {
+    if (p.cell < 0) continue;
+    const Cell& c = D.cells[p.cell];
+    const std::array<double, 3> h = N.h_face(p.face);
+    const double level = std::clamp((h[0] + h[1] + h[2]) / 3, p.lo, p.hi);
+    const double t = c.h_max > c.h_min ? (level - c.h_min) / (c.h_max - c.h_min) : 0.0;
+    const std::size_t band = std::min(bands - 1, std::size_t(std::clamp(t, 0.0, 1.0) * bands));
+    pieces.push_back({A.gradient(p.face, h).norm(), p.area, std::size_t(p.cell) * bands + band});
+  }
+  return internal::lane_excess(pieces);
 }
 
 } // namespace CGAL_QD

@@ -20,6 +20,7 @@
 
 #include <CGAL_QD/cotangent_laplacian.h>
 #include <CGAL_QD/exceptions.h>
+#include <CGAL_QD/internal/lane_excess.h>
 #include <CGAL_QD/internal/boundary_loops.h>
 #include <CGAL_QD/internal/mesh_arrays.h>
 
@@ -305,46 +306,20 @@ inline std::vector<std::array<int, 4>> disk_corner_candidates(const Mesh_arrays&
   return c;
 }
 
-/// How many more lanes than the area needs a rectangle map would take: lanes along
-/// the level lines of u are spaced as 1/|grad u|, and each is placed where the gap
-/// beside it is widest, so within a band of u (one of 40) the lanes are as dense
-/// everywhere as the band needs where |grad u| is smallest (its 5th percentile by
-/// area, so that the corner singularities do not decide). The measure is the area
-/// mean of |grad u| over that low value: 1 for an affine map, large where the lanes
-/// fan out from a reflex corner or crowd in a lobe. (The ratio of |grad u|'s
-/// percentiles over the whole disk, used before, also counts the change of spacing
-/// from one lane to the next, which costs nothing, and chose worse on the
-/// four-hole domain and on C-shaped fields.)
+/// How many more lanes than the area needs a rectangle map would take
+/// (internal/lane_excess.h), over 40 bands of u. (The ratio of |grad u|'s percentiles
+/// over the whole disk, used before, also counts the change of spacing from one lane
+/// to the next, which costs nothing, and chose worse on the four-hole domain and on
+/// C-shaped fields.)
 inline double lane_spread(const Mesh_arrays& A, const std::vector<double>& u) {
   constexpr int bands = 40;
-  std::vector<std::vector<std::pair<double, double>>> in_band(bands); // (|grad u|, area)
-  std::vector<double> grad(A.num_faces());
-  std::vector<int> band_of(A.num_faces());
+  std::vector<Banded_gradient> pieces(A.num_faces());
   for (int f = 0; f < A.num_faces(); ++f) {
     const std::array<double, 3> uf = {u[A.corner[f][0]], u[A.corner[f][1]], u[A.corner[f][2]]};
-    grad[f] = A.gradient(f, uf).norm();
-    band_of[f] = std::clamp(int(std::floor((uf[0] + uf[1] + uf[2]) / 3.0 * bands)), 0, bands - 1);
-    // a face with its three corners on one fixed arc has no gradient and no lane
-    if (grad[f] > 0) in_band[band_of[f]].push_back({grad[f], A.area[f]});
+    pieces[f] = {A.gradient(f, uf).norm(), A.area[f],
+                 std::size_t(std::clamp(int(std::floor((uf[0] + uf[1] + uf[2]) / 3.0 * bands)), 0, bands - 1))};
   }
-  std::vector<double> low(bands, 0.0);
-  for (int k = 0; k < bands; ++k) {
-    std::vector<std::pair<double, double>>& b = in_band[k];
-    std::sort(b.begin(), b.end());
-    double total = 0, acc = 0;
-    for (const auto& x : b) total += x.second;
-    for (const auto& [g, a] : b) {
-      if (acc < 0.05 * total) low[k] = g;
-      acc += a;
-    }
-  }
-  double excess = 0, area = 0;
-  for (int f = 0; f < A.num_faces(); ++f) {
-    const double lo = low[band_of[f]];
-    excess += A.area[f] * (lo > 0 ? std::max(1.0, grad[f] / lo) : 1.0);
-    area += A.area[f];
-  }
-  return area > 0 ? excess / area : std::numeric_limits<double>::infinity();
+  return lane_excess(pieces);
 }
 
 /// Tree-cotree (Eppstein): a BFS spanning tree of the vertices, a BFS spanning tree

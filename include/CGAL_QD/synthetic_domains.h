@@ -419,6 +419,61 @@ inline Surface_mesh terrain_with_three_lakes(std::size_t target_faces = 20000)
   return mesh;
 }
 
+/// \brief A closed surface of genus h: the boundary of a slab of `thickness` over the
+/// planar domain `d` with h holes, its rims rounded (a pillow with h holes through it,
+/// like a plate with holes to inspect).
+///
+/// `d` is meshed with about `target_faces` / 2 triangles; each vertex goes to the top
+/// sheet at z = thickness/2 * sqrt(1 - 0.96 (1 - min(dist / rim, 1))^2), dist its
+/// distance to the boundary, and a copy to the bottom sheet at -z; along the boundary
+/// a strip of triangles joins the sheets (a fifth of the thickness high).
+inline Surface_mesh holed_pillow(const Polygon_domain& d, double thickness, double rim,
+                                 std::size_t target_faces = 20000)
+{
+  if (!(thickness > 0) || !(rim > 0)) throw invalid_argument("holed_pillow: thickness and rim must be positive");
+  Polygon_meshing_options opt;
+  opt.target_faces = std::max<std::size_t>(target_faces / 2, 100);
+  const Surface_mesh plane = mesh_polygon_domain(d, opt);
+  std::vector<std::pair<Point_2, Point_2>> edges;
+  auto add_ring = [&edges](const std::vector<Point_2>& ring) {
+    for (std::size_t i = 0; i < ring.size(); ++i) edges.emplace_back(ring[i], ring[(i + 1) % ring.size()]);
+  };
+  add_ring(d.outer);
+  for (const auto& hole : d.holes) add_ring(hole);
+  auto boundary_distance = [&edges](const Point_3& p) {
+    double best = std::numeric_limits<double>::infinity();
+    for (const auto& [a, b] : edges) {
+      const double ex = b.x() - a.x(), ey = b.y() - a.y(), len2 = ex * ex + ey * ey;
+      const double t = std::clamp(len2 > 0 ? ((p.x() - a.x()) * ex + (p.y() - a.y()) * ey) / len2 : 0.0, 0.0, 1.0);
+      best = std::min(best, std::hypot(p.x() - a.x() - t * ex, p.y() - a.y() - t * ey));
+    }
+    return best;
+  };
+  Surface_mesh pillow;
+  using Vertex = Surface_mesh::Vertex_index;
+  std::vector<Vertex> top(plane.num_vertices()), bottom(plane.num_vertices());
+  for (const Vertex v : plane.vertices()) {
+    const Point_3& p = plane.point(v);
+    const double s = plane.is_border(v) ? 0.0 : std::min(boundary_distance(p) / rim, 1.0);
+    const double z = 0.5 * thickness * std::sqrt(1 - 0.96 * (1 - s) * (1 - s));
+    top[v.idx()] = pillow.add_vertex(Point_3(p.x(), p.y(), z));
+    bottom[v.idx()] = pillow.add_vertex(Point_3(p.x(), p.y(), -z));
+  }
+  for (const auto f : plane.faces()) {
+    std::vector<Vertex> c;
+    for (const Vertex v : CGAL::vertices_around_face(plane.halfedge(f), plane)) c.push_back(v);
+    pillow.add_face(top[c[0].idx()], top[c[1].idx()], top[c[2].idx()]);
+    pillow.add_face(bottom[c[0].idx()], bottom[c[2].idx()], bottom[c[1].idx()]); // facing down
+  }
+  for (const auto h : plane.halfedges()) {
+    if (!plane.is_border(h)) continue;
+    const std::size_t a = plane.source(h).idx(), b = plane.target(h).idx(); // the sheets' faces run b -> a
+    pillow.add_face(top[a], top[b], bottom[b]);
+    pillow.add_face(top[a], bottom[b], bottom[a]);
+  }
+  return pillow;
+}
+
 } // namespace CGAL_QD
 
 #endif // CGAL_QD_SYNTHETIC_DOMAINS_H

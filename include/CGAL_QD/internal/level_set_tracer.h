@@ -96,6 +96,13 @@ public:
     const double snap = snap_distance > 0 ? snap_distance : 0.25 * A_.mean_edge_length;
     const int f0 = f, j0 = j;
     const double t0 = t;
+    // A discrete leaf that crosses a cut continues at the level read off the other
+    // side; where that differs from its own (the levels settled at a zero) it can be
+    // drawn onto a cycle that misses its start, and would go round it to the step bound
+    // (a genus-4 surface: one lane 550 times the length of its loop). Brent's cycle
+    // detection on the crossings ends it at a checkpoint on the cycle instead.
+    struct Checkpoint { int f = -1, j = -1; double t = 0, length = 0; std::size_t points = 0, segments = 0; } cp;
+    std::size_t power = 1, since_checkpoint = 0;
     for (std::size_t step = 0; step < bound; ++step) {
       int g = A_.neighbor[f][j];
       if (g < 0) {
@@ -144,6 +151,18 @@ public:
         leaf.end = Leaf_end::closed;
         leaf.closure_gap = std::abs(t - t0) * (A_.position[A_.corner[f][j]] - A_.position[A_.corner[f][(j + 1) % 3]]).norm();
         return;
+      }
+      if (f == cp.f && j == cp.j && std::abs(t - cp.t) < 1e-7) {
+        leaf.points.resize(cp.points);
+        leaf.segments.resize(cp.segments);
+        leaf.length = cp.length;
+        leaf.end = Leaf_end::bound_reached;
+        return;
+      }
+      if (++since_checkpoint == power) {
+        power *= 2;
+        since_checkpoint = 0;
+        cp = {f, j, t, leaf.length, leaf.points.size(), leaf.segments.size()};
       }
       if (max_length > 0 && leaf.length > max_length) break;
     }
