@@ -193,16 +193,17 @@ std::size_t affordable_runs(double work, double budget) {
 // Keeps `affordable` of the runs, noting what the others were: first the island split
 // with the most islands and the best-estimated flat direction (on a field each of
 // them wins somewhere: the harmonic foliation where the outline curves, the flat one
-// where it is straight), then the others in their order (a closed surface's Strebel
-// forms: in form order); the kept ones keep theirs.
+// where it is straight), then the others in their order; the kept ones keep theirs.
+// (A closed surface's Strebel forms are ranked by their decompositions first:
+// keep_promising_strebel_forms keeps the best affordable ones.)
 void keep_affordable_runs(std::vector<std::unique_ptr<Island_run>>& runs, std::size_t affordable, std::size_t holes,
                           std::vector<std::string>& skipped) {
-  if (runs.size() <= affordable) return;
+  if (runs.size() <= affordable || runs.front()->strebel_form >= 0) return;
   std::vector<std::size_t> priority;
   std::size_t splits = 0;
-  while (splits < runs.size() && !runs[splits]->flat() && runs[splits]->strebel_form <= 0) ++splits;
+  while (splits < runs.size() && !runs[splits]->flat()) ++splits;
   if (splits > 0) priority.push_back(splits - 1);
-  if (splits < runs.size() && runs[splits]->flat()) priority.push_back(splits);
+  if (splits < runs.size()) priority.push_back(splits);
   for (std::size_t k = 0; k < runs.size(); ++k)
     if (std::find(priority.begin(), priority.end(), k) == priority.end()) priority.push_back(k);
   std::vector<char> keep(runs.size(), 0);
@@ -281,22 +282,24 @@ void decompose_run(const CGAL_QD::Surface_mesh& domain, Island_run& r,
 }
 
 // A closed surface's Strebel forms, when there are several to choose from: each is
-// decomposed (the cheap part of a run) and those whose lane excess is within 10 % of
-// the least are kept to be planned, the others noted in `skipped`. (eight.off: the
-// four forms' paths are 30.9, 60.3, 41.0 and 30.5 long.)
+// decomposed (the cheap part of a run) and, in order of lane excess, those within 10 %
+// of the least are kept to be planned, at most `affordable` of them; the others are
+// noted in `skipped`. (eight.off: the four forms' paths are 30.9, 60.3, 41.0 and 30.5
+// long, their excess 2.12, 28.7, 24.3 and 2.20.)
 void keep_promising_strebel_forms(const CGAL_QD::Surface_mesh& domain, const CGAL_QD::Coverage_options& opt,
-                                  std::size_t holes, Progress_line& progress,
+                                  std::size_t holes, std::size_t affordable, Progress_line& progress,
                                   std::vector<std::unique_ptr<Island_run>>& runs, std::vector<std::string>& skipped) {
   if (runs.size() < 2 || runs.front()->strebel_form < 0) return;
   progress.stage("decomposing with each of " + std::to_string(runs.size()) + " Strebel forms");
   CGAL_QD::internal::parallel_for(runs.size(), opt.threads, [&](std::size_t k) { decompose_run(domain, *runs[k], {}); });
-  double least = std::numeric_limits<double>::infinity();
-  for (const auto& r : runs) least = std::min(least, r->lane_excess);
+  std::stable_sort(runs.begin(), runs.end(), [](const auto& a, const auto& b) { return a->lane_excess < b->lane_excess; });
+  const double least = runs.front()->lane_excess;
   std::vector<std::unique_ptr<Island_run>> kept;
   for (auto& r : runs) {
-    if (r->lane_excess <= least * 1.1) kept.push_back(std::move(r));
+    const bool close = r->lane_excess <= least * 1.1;
+    if (close && kept.size() < affordable) kept.push_back(std::move(r));
     else skipped.push_back(run_label(*r, holes) + " (lane excess " + std::to_string(r->lane_excess) + ", least " +
-                           std::to_string(least) + ")");
+                           std::to_string(least) + (close ? "; over the candidate budget)" : ")"));
   }
   runs = std::move(kept);
 }
@@ -367,7 +370,7 @@ std::size_t plan_island_runs(const CGAL_QD::Surface_mesh& domain, bool polygon, 
     if (opt.clearance >= 0) r.options.clearance = n.to_internal(opt.clearance);
     r.options.step = n.to_internal(opt.step);
   }
-  keep_promising_strebel_forms(domain, opt, holes, progress, runs, skipped);
+  keep_promising_strebel_forms(domain, opt, holes, affordable, progress, runs, skipped);
   decompose_and_plan(domain, opt, holes, progress, runs, 0);
   const std::size_t splits = runs.size();
   for (std::size_t k = 0; k < splits; ++k)
