@@ -314,7 +314,9 @@ void decompose_and_plan(const CGAL_QD::Surface_mesh& domain, const CGAL_QD::Cove
   const bool side_by_side = count > 1 && CGAL_QD::internal::thread_count(opt.threads) > 1;
   if (side_by_side)
     progress.stage("planning " + std::to_string(count) +
-                   (first == 0 ? " candidates (choices of islands, flat directions, Strebel forms)" : " other rectangle corner sets of the disk") + ", side by side");
+                   (first > 0                       ? " other rectangle corner sets of the disk"
+                    : runs[0]->strebel_form >= 0 ? " Strebel forms"
+                                                 : " candidates (choices of islands, flat directions)") + ", side by side");
   auto which = [&](const Island_run& r) { return runs.size() > 1 ? " (" + run_label(r, holes) + ")" : std::string(); };
   CGAL_QD::internal::parallel_for(count, side_by_side ? opt.threads : 1, [&](std::size_t k) {
     Island_run& r = *runs[first + k];
