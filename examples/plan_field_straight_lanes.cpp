@@ -67,6 +67,7 @@ int main(int argc, char** argv) {
       CGAL_QD::Coverage_options options;
       options.radius = radius;
       options.island_faces = CGAL_QD::faces_outside_domain(c.mesh, field);
+      options.margin = CGAL_QD::flat_lane_margin; // straight lanes: their gaps are exact
       for (auto v : field_mesh.vertices()) options.check_points.push_back(field_mesh.point(v));
       c.plan = CGAL_QD::plan_coverage_path(*c.decomposition, options);
       std::cout << "sweep " << angle << " deg: " << c.plan.lanes << " lanes, length " << c.plan.path.length() << "\n";

@@ -230,6 +230,11 @@ int main(int argc, char** argv) {
   plan->add_option("--turn-cost", turn_cost_text, "qd, objective length: what a turn costs as a length (input units, "
                                                   "metres for lon/lat): the layout with the least length + cost x "
                                                   "turns is kept; auto: a tenth of the radius (a tie-break); 0: the length alone");
+  std::string margin_text = "auto";
+  plan->add_option("--lane-margin", margin_text, "qd, guaranteed spacing: neighbouring lanes are at most 2R(1 - M) "
+                                                 "apart, a lane at most R(1 - M) from a cell's side; M in [0, 0.5); "
+                                                 "auto: 0.01 for the flat foliation's straight lanes (their gaps "
+                                                 "are exact), 0.05 for the others (measured as chords, sampled)");
   plan->add_option("--method", method, "qd (quadratic differential), boustrophedon (baseline, polygons only) or "
                                        "auto (polygons: plan with both, keep the better path by --objective)")
       ->check(CLI::IsMember({"qd", "boustrophedon", "auto"}));
@@ -254,6 +259,12 @@ int main(int argc, char** argv) {
       if (turn_cost_text != "auto") {
         copt.turn_cost = parse_number(turn_cost_text, "--turn-cost");
         if (!(copt.turn_cost >= 0)) throw CGAL_QD::invalid_argument("--turn-cost must be a number >= 0 or auto");
+      }
+      if (margin_text != "auto") {
+        copt.margin = parse_number(margin_text, "--lane-margin");
+        if (!(copt.margin >= 0 && copt.margin < 0.5))
+          throw CGAL_QD::invalid_argument("--lane-margin must be a number in [0, 0.5) or auto");
+        in_opt.lane_margin_given = true;
       }
       copt.lane_direction = lanes == "horizontal" ? CGAL_QD::Lane_direction::horizontal
                             : lanes == "vertical" ? CGAL_QD::Lane_direction::vertical

@@ -48,6 +48,9 @@ struct Input_options {
   /// Strebel differential -zeta^2 gives the lanes; -1: each form is a candidate, the
   /// better path kept (the lanes of two forms can differ by 10 % and more in length)
   int strebel_form = -1;
+  /// plan: the lane margin was given (--lane-margin): every run takes it; otherwise
+  /// the flat foliation's runs take CGAL_QD::flat_lane_margin, the others the default
+  bool lane_margin_given = false;
 };
 
 /// A domain ready for the pipeline: the triangle mesh and, for planar inputs,

@@ -344,7 +344,8 @@ void decompose_and_plan(const CGAL_QD::Surface_mesh& domain, const CGAL_QD::Cove
 // (the others are noted in `skipped`). Only the runs without islands read the
 // domain's mesh while planning; the measures, which all read it, come after.
 std::size_t plan_island_runs(const CGAL_QD::Surface_mesh& domain, bool polygon, const Normalization& n,
-                      const CGAL_QD::Coverage_options& opt, const CGAL_QD::Measure_options& measure_options,
+                      const CGAL_QD::Coverage_options& opt, bool lane_margin_given,
+                      const CGAL_QD::Measure_options& measure_options,
                       std::size_t holes, std::size_t affordable, Progress_line& progress,
                       std::vector<std::unique_ptr<Island_run>>& runs, std::vector<std::string>& skipped) {
   // the points the point check takes on the domain's mesh: its vertices and face centroids
@@ -371,6 +372,8 @@ std::size_t plan_island_runs(const CGAL_QD::Surface_mesh& domain, bool polygon, 
     r.options.radius = n.to_internal(opt.radius);
     if (opt.clearance >= 0) r.options.clearance = n.to_internal(opt.clearance);
     r.options.step = n.to_internal(opt.step);
+    // (straight lanes: their gaps are exact, see flat_lane_margin)
+    if (r.flat() && !lane_margin_given) r.options.margin = CGAL_QD::flat_lane_margin;
   }
   keep_promising_strebel_forms(domain, opt, holes, affordable, progress, runs, skipped);
   decompose_and_plan(domain, opt, holes, progress, runs, 0);
@@ -510,7 +513,8 @@ int run_plan_qd(const std::string& input, const Input_options& in_opt, const CGA
   CGAL_QD::Measure_options measure_options = CGAL_QD::report_measure_options(n.to_internal(opt.radius));
   measure_options.threads = opt.threads;
   const std::size_t kept =
-      plan_island_runs(d.mesh, bool(d.polygon), n, opt, measure_options, holes, affordable, progress, runs, skipped_runs);
+      plan_island_runs(d.mesh, bool(d.polygon), n, opt, in_opt.lane_margin_given, measure_options, holes, affordable,
+                       progress, runs, skipped_runs);
   Island_run& run = *runs[kept];
   const auto& S = *run.S;
   CGAL_QD::Coverage_plan& plan = run.plan;
@@ -587,6 +591,7 @@ int run_plan_qd(const std::string& input, const Input_options& in_opt, const CGA
   j["radius"] = opt.radius;
   j["clearance"] = opt.clearance < 0 ? opt.radius : opt.clearance;
   j["spacing"] = plan.spacing;
+  if (opt.step <= 0) j["lane_margin"] = plan.margin;
   if (opt.step > 0) j["step"] = opt.step;
   j["lane_direction"] = plan.lane_direction;
   j["strip_sweep"] = plan.strip_sweep;

@@ -64,6 +64,31 @@ string(JSON n LENGTH "${j}" candidates planned)
 check("ee field: four candidates planned (${n})" n EQUAL 4)
 string(JSON n LENGTH "${j}" candidates skipped)
 check("ee field: no candidate skipped (${n})" n EQUAL 0)
+# The lanes' margin: in the plane the gaps are measured as the tool sees them, so
+# the lanes are 2R(1 - 0.01) apart (0.05 before session 23, 3-4 % more lanes); the
+# QD path is then no longer than the boustrophedon's at the same R and clearance
+# (session 23: 0.983 of it; 1.016 at the margin of 0.05).
+string(JSON margin GET "${j}" lane_margin)
+check("ee field: lane margin 0.01 in the plane (${margin})" margin EQUAL 0.01)
+string(JSON qd_length GET "${j}" measures length)
+plan_report(ee_bcd ${FIELD} --radius 1.5 --method boustrophedon --quiet)
+string(JSON bcd_length GET "${j}" measures length)
+check("ee field: the QD path no longer than the boustrophedon's (${qd_length} against ${bcd_length})"
+      qd_length LESS_EQUAL ${bcd_length})
+plan_report(ee_wide ${FIELD} --radius 1.5 --lane-margin 0.05 --foliation flat --flat-directions 1 --quiet)
+string(JSON margin GET "${j}" lane_margin)
+check("ee field: --lane-margin 0.05 is used (${margin})" margin EQUAL 0.05)
+string(JSON wide_length GET "${j}" measures length)
+plan_report(ee_narrow ${FIELD} --radius 1.5 --foliation flat --flat-directions 1 --quiet)
+string(JSON narrow_length GET "${j}" measures length)
+check("ee field, flat: 0.05 is longer than the automatic margin (${wide_length} against ${narrow_length})"
+      wide_length GREATER narrow_length)
+foreach(bad 0.5 -0.1 x)
+  execute_process(COMMAND ${CGAL_QD} plan ${FIELD} --radius 1.5 --lane-margin ${bad}
+                  RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  check("--lane-margin ${bad} exits non-zero (${rc})" NOT rc EQUAL 0)
+  check("--lane-margin ${bad}: the error names the option" err MATCHES "--lane-margin")
+endforeach()
 
 execute_process(COMMAND ${CGAL_QD} plan ${FIELD} --radius 1.5 --island-size 0 --report ${WORK}/holes.json
                 RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
@@ -229,6 +254,8 @@ check("torus: form 0 skipped by its lane excess (${skipped})" skipped MATCHES "f
 string(JSON kept_length GET "${j}" measures length)
 string(JSON kept_ratio GET "${j}" measures length_ratio)
 check("torus: length ratio <= 1.4 (${kept_ratio})" kept_ratio LESS_EQUAL 1.4)
+string(JSON margin GET "${j}" lane_margin)
+check("torus: lane margin 0.05 on a curved surface (gaps measured as chords) (${margin})" margin EQUAL 0.05)
 plan_report(torus_form0 ${TORUS} --radius 0.1 --strebel-form 0 --quiet)
 string(JSON length0 GET "${j}" measures length)
 string(JSON ratio0 GET "${j}" measures length_ratio)

@@ -912,6 +912,37 @@ TEST(CoveragePath, CoarseMeshIsReported) {
   EXPECT_FALSE(coarse(0.2));
 }
 
+// The lanes' margin below 2 delta (Coverage_options::margin): straight lanes in the
+// plane have exact gaps, so the flat foliation's take flat_lane_margin, 0.01 (the
+// point check's tolerance); the default stays 0.05 (chords on curved surfaces, curved
+// lanes sampled). A rectangle of 120 x 80 radii, whose rectangle map's lanes are
+// straight: at 0.01 fewer lanes than at 0.05 (one in 20 across it), a shorter path,
+// and the same guarantee, measured by the point check on the output.
+TEST(CoveragePath, StraightLanesTakeTheSmallMargin) {
+  EXPECT_EQ(Coverage_options().margin, 0.05);
+  EXPECT_EQ(flat_lane_margin, 0.01);
+  const double delta = 0.5;
+  Polygon_domain rect;
+  rect.outer = {Point_2(0, 0), Point_2(60, 0), Point_2(60, 40), Point_2(0, 40)};
+  Polygon_meshing_options mo;
+  mo.tool_radius = delta;
+  const Surface_mesh m = mesh_polygon_domain(rect, mo);
+  const auto S = decompose_surface(m);
+  Coverage_options wide;
+  wide.radius = delta;
+  Coverage_options narrow = wide;
+  narrow.margin = flat_lane_margin;
+  const Coverage_plan a = plan_coverage_path(S, narrow), b = plan_coverage_path(S, wide);
+  EXPECT_EQ(a.margin, 0.01);
+  EXPECT_EQ(b.margin, 0.05);
+  EXPECT_LT(a.lanes, b.lanes) << a.lanes << " lanes against " << b.lanes;
+  EXPECT_LT(a.path.length(), 0.985 * b.path.length());
+  for (const Coverage_plan* p : {&a, &b}) {
+    const Point_coverage pc = check_point_coverage(m, p->path, delta);
+    EXPECT_EQ(pc.uncovered_reachable, 0u) << "margin " << p->margin << ", worst gap " << pc.worst_reachable_gap;
+  }
+}
+
 TEST(CoveragePath, BadRadiusIsRefused) {
   Polygon_meshing_options coarse;
   coarse.target_faces = 4000;
@@ -921,6 +952,11 @@ TEST(CoveragePath, BadRadiusIsRefused) {
   for (double r : {0.0, -1.0, std::nan(""), 100.0}) {
     o.radius = r;
     EXPECT_THROW(plan_coverage_path(S, o), Error) << r;
+  }
+  o.radius = 0.15;
+  for (double margin : {0.5, 0.9, -0.1, std::nan("")}) {
+    o.margin = margin;
+    EXPECT_THROW(plan_coverage_path(S, o), Error) << "margin " << margin;
   }
 }
 

@@ -100,7 +100,13 @@ struct Coverage_options {
   double radius = 0;        ///< tool radius delta (required, > 0)
   double clearance = -1;    ///< distance kept from the boundary; negative: = radius
   double step = 0;          ///< > 0: lanes every `step` along the transversal (paper's epsilon mode)
-  double margin = 0.05;     ///< guaranteed mode: lane gaps are <= 2 delta (1 - margin)
+  /// Guaranteed mode: lane gaps are <= 2 delta (1 - margin), and a lane is at most
+  /// delta (1 - margin) from a cell's side (and its end that far inside the perimeter
+  /// pass's swath). The gaps are measured at the lanes' points and segment midpoints,
+  /// as chords on a curved surface; the margin covers the bulge of the surface between
+  /// two lanes and the sampling of curved ones. Straight lanes in the plane are
+  /// measured exactly: the flat foliation's take `flat_lane_margin` (flat_differential.h).
+  double margin = 0.05;
   std::size_t robots = 1;   ///< split the path into this many contiguous parts of nearly equal length
   /// Threads for the lanes (cells, or a strip and its sub-strips, side by side; 0: one
   /// per core). The plan does not depend on it.
@@ -176,6 +182,7 @@ struct Coverage_plan {
   std::string lane_direction; ///< "horizontal", "vertical" or "mixed" (per cell in `cells`)
   std::string strip_sweep = "none"; ///< how the strips on the tour were swept: "interlaced", "once", or "none" (no strip on the tour)
   std::string spacing = "guaranteed";
+  double margin = 0; ///< guaranteed mode: the lane margin used (`Coverage_options::margin`)
   /// Per path point: which traversal of its strip the segment starting there belongs
   /// to (0 or 1, the two interlaced passes), or -1 for turns, transfers, perimeter
   /// passes and cells swept once. Same length as `path.points`.
@@ -242,6 +249,7 @@ inline void check_coverage_options(const Coverage_options& opt) {
     throw invalid_argument("the tool radius must be a positive number (got " + std::to_string(opt.radius) + ")");
   if (opt.step < 0 || !std::isfinite(opt.step)) throw invalid_argument("the lane step must be >= 0");
   if (opt.robots < 1) throw invalid_argument("the number of robots must be at least 1");
+  if (!(opt.margin >= 0 && opt.margin < 0.5)) throw invalid_argument("the lane margin must be in [0, 0.5)");
   if (!std::isfinite(opt.turn_cost)) throw invalid_argument("the turn cost must be a finite number");
 }
 
@@ -281,7 +289,9 @@ inline Cell_lane_options cell_lane_options(const Coverage_options& opt, bool pla
   o.spacing.regula_falsi = planar;
   // missed: farther than the side target from all lanes, or in step mode (sparse on
   // purpose) farther than the step
-  o.miss.miss_distance = opt.step > 0 ? std::max(opt.step, 1.05 * o.spacing.side_target) : 1.05 * o.spacing.side_target;
+  // (never beyond the point check's tolerance, 1 % of the radius)
+  const double miss = std::min(1.05 * o.spacing.side_target, 1.01 * delta);
+  o.miss.miss_distance = opt.step > 0 ? std::max(opt.step, miss) : miss;
   o.miss.reach_distance = opt.step > 0 ? 0.5 * o.miss.miss_distance : o.spacing.side_target;
   // A point p with c <= d(p) <= c + x is within x of the clearance curve (d is
   // 1-Lipschitz), which the perimeter pass sweeps: planar domains leave the band to
@@ -374,6 +384,7 @@ Coverage_plan assemble_plan(const Surface_decomposition<TriangleMesh>& S, Path_s
   const std::size_t nc = cells.size();
   Coverage_plan plan;
   plan.spacing = opt.step > 0 ? "step" : "guaranteed";
+  if (opt.step <= 0) plan.margin = opt.margin;
   plan.free_space = space.free_space().arrays;
   describe_cells(S.cells, cells, plan);
   std::vector<Transversal> transversals(nc);

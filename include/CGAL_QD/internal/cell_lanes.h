@@ -298,9 +298,11 @@ private:
     const double reach = opt_.spacing.side_target;
     // The pass sweeps up to c + delta from the true clearance curve, but it drives the
     // curve's chords, which round a small island lie up to a few hundredths of delta
-    // inside it: the points from half the margin below c + delta are checked too.
+    // inside it: the points from half the margin below c + delta (at least 0.025 delta
+    // below) are checked too.
     const double swept_by_pass =
-        opt_.spacing.clearance + 0.5 * (opt_.spacing.delta + opt_.spacing.side_target);
+        opt_.spacing.clearance +
+        std::min(0.975 * opt_.spacing.delta, 0.5 * (opt_.spacing.delta + opt_.spacing.side_target));
     std::vector<Seg3d> kept, dropped;
     std::vector<std::size_t> dropped_end; // 2 * record + end
     for (const auto& runs : lanes)
