@@ -49,19 +49,6 @@
 /// }
 /// \endcode
 
-/// \brief The lane margin for the flat foliation's straight lanes
-/// (`Coverage_options::margin`): their gaps 2 delta (1 - 0.01) at most, the
-/// boustrophedon's 2 delta within the point check's tolerance.
-///
-/// The default margin, 0.05, covers what the measured gap misses between two lanes:
-/// the chords on a curved surface and the sampling of curved lanes (the lanes' points
-/// and segment midpoints). Straight parallel lanes in the plane have neither, their
-/// gap is exact; with 0.05 they were 5 % more lanes than needed, and the flat plans
-/// 3-4 % longer than the boustrophedon's at the same radius (doc/coverage_tables.md,
-/// session 23). The harmonic foliation keeps 0.05: with 0.01 the curved lanes of a
-/// random holed domain of the robustness suite (seed 176) left points 1.037 delta
-/// from the path.
-constexpr double flat_lane_margin = 0.01;
 
 #include <CGAL_QD/boustrophedon.h>
 #include <CGAL_QD/default_types.h>
@@ -80,6 +67,20 @@ constexpr double flat_lane_margin = 0.01;
 #include <vector>
 
 namespace CGAL_QD {
+
+/// \brief The lane margin for the flat foliation's straight lanes
+/// (`Coverage_options::margin`): their gaps 2 delta (1 - 0.01) at most, the
+/// boustrophedon's 2 delta within the point check's tolerance.
+///
+/// The default margin, 0.05, covers what the measured gap misses between two lanes:
+/// the chords on a curved surface and the sampling of curved lanes (the lanes' points
+/// and segment midpoints). Straight parallel lanes in the plane have neither, their
+/// gap is exact; with 0.05 they were 5 % more lanes than needed, and the flat plans
+/// 3-4 % longer than the boustrophedon's at the same radius (doc/coverage_tables.md,
+/// session 23). The harmonic foliation keeps 0.05: with 0.01 the curved lanes of a
+/// random holed domain of the robustness suite (seed 176) left points 1.037 delta
+/// from the path.
+constexpr double flat_lane_margin = 0.01;
 
 /// \brief A planar domain inside a rectangle for the flat differential at one
 /// direction: mesh `rectangle` with `rings` as constraint rings.
