@@ -64,12 +64,12 @@ string(JSON n LENGTH "${j}" candidates planned)
 check("ee field: four candidates planned (${n})" n EQUAL 4)
 string(JSON n LENGTH "${j}" candidates skipped)
 check("ee field: no candidate skipped (${n})" n EQUAL 0)
-# The lanes' margin: in the plane the gaps are measured as the tool sees them, so
-# the lanes are 2R(1 - 0.01) apart (0.05 before session 23, 3-4 % more lanes); the
-# QD path is then no longer than the boustrophedon's at the same R and clearance
-# (session 23: 0.983 of it; 1.016 at the margin of 0.05).
+# The lanes' margin: the flat foliation's straight lanes have exact gaps, so they
+# are 2R(1 - 0.01) apart (0.05 before session 23, 5 % more lanes); the kept flat
+# path is then no longer than the boustrophedon's at the same R and clearance
+# (session 23: 0.983 of it; 1.017 at the margin of 0.05).
 string(JSON margin GET "${j}" lane_margin)
-check("ee field: lane margin 0.01 in the plane (${margin})" margin EQUAL 0.01)
+check("ee field: the kept flat run's lane margin is 0.01 (${margin})" margin EQUAL 0.01)
 string(JSON qd_length GET "${j}" measures length)
 plan_report(ee_bcd ${FIELD} --radius 1.5 --method boustrophedon --quiet)
 string(JSON bcd_length GET "${j}" measures length)
@@ -255,7 +255,7 @@ string(JSON kept_length GET "${j}" measures length)
 string(JSON kept_ratio GET "${j}" measures length_ratio)
 check("torus: length ratio <= 1.4 (${kept_ratio})" kept_ratio LESS_EQUAL 1.4)
 string(JSON margin GET "${j}" lane_margin)
-check("torus: lane margin 0.05 on a curved surface (gaps measured as chords) (${margin})" margin EQUAL 0.05)
+check("torus: lane margin 0.05 (gaps measured as chords) (${margin})" margin EQUAL 0.05)
 plan_report(torus_form0 ${TORUS} --radius 0.1 --strebel-form 0 --quiet)
 string(JSON length0 GET "${j}" measures length)
 string(JSON ratio0 GET "${j}" measures length_ratio)
