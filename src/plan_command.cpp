@@ -544,7 +544,7 @@ int run_plan_qd(const std::string& input, const Input_options& in_opt, const CGA
     else if (r->strebel_form >= 0)
       add_summary(strebel_planned, {{"form", r->strebel_form}, {"lane_excess", r->lane_excess}}, *r);
     else if (r->island_size == run.island_size) add_summary(disk_corners_planned, {{"set", r->disk_corner_set}}, *r);
-    if (r->disk_corners.empty() && !r->flat())
+    if (r->disk_corners.empty() && !r->flat() && r->strebel_form < 0)
       add_summary(island_candidates, {{"size", r->island_size}, {"islands", r->island_hole.size()}}, *r);
   }
   CGAL_QD::Coverage_measures& M = run.measures;
@@ -591,8 +591,8 @@ int run_plan_qd(const std::string& input, const Input_options& in_opt, const CGA
   j["radius"] = opt.radius;
   j["clearance"] = opt.clearance < 0 ? opt.radius : opt.clearance;
   j["spacing"] = plan.spacing;
-  if (opt.step <= 0) j["lane_margin"] = plan.margin;
   if (opt.step > 0) j["step"] = opt.step;
+  else j["lane_margin"] = plan.margin;
   j["lane_direction"] = plan.lane_direction;
   j["strip_sweep"] = plan.strip_sweep;
   j["objective"] = opt.objective == CGAL_QD::Path_objective::turns ? "turns" : "length";
