@@ -1368,6 +1368,44 @@ TEST(PathPieces, SegmentGridListsEveryNearSegmentInSmallAndLargeBoxes) {
   }
 }
 
+// The spur check settles the points beyond its band without computing a distance:
+// by the corners of a fine face (the distance is 1-Lipschitz) or by an empty grid
+// cell of the boundary (where the faces are coarse). Neither may claim a point that
+// the exact distance puts nearer, and together they settle most far points of a mesh
+// graded coarse inside (else they save nothing).
+TEST(PathPieces, DistanceBoundsWithoutAQueryNeverOverclaim) {
+  Polygon_domain d;
+  d.outer = {Point_2(0, 0), Point_2(60, 0), Point_2(60, 40), Point_2(25, 40), Point_2(0, 55)};
+  d.holes = {{Point_2(20, 20), Point_2(20, 22), Point_2(22, 22), Point_2(22, 20)}};
+  Polygon_meshing_options mo;
+  mo.tool_radius = 1.0; // (0.5 at the rings, graded to the interior bound)
+  const Surface_mesh m = mesh_polygon_domain(d, mo);
+  const internal::Indexed_mesh<Surface_mesh> I = internal::index_mesh_np(m, CGAL::parameters::default_values());
+  const internal::Mesh_arrays& A = I.A();
+  const double reach = 3 + A.mean_edge_length, band = 3;
+  const internal::Boundary_distance dist(A, reach), uncapped(A, 100); // (the domain is 60 x 55)
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> w(0, 1);
+  std::size_t far = 0, settled = 0;
+  for (int f = 0; f < A.num_faces(); ++f) {
+    // a random point of the face
+    double a = w(rng), b = w(rng);
+    if (a + b > 1) { a = 1 - a; b = 1 - b; }
+    const internal::Vec3& p0 = A.position[A.corner[f][0]];
+    const internal::Vec3 p = p0 + a * (A.position[A.corner[f][1]] - p0) + b * (A.position[A.corner[f][2]] - p0);
+    const double exact = uncapped(p);
+    const bool by_corners = dist.surely_at_least(p, f, band), by_grid = dist.beyond_reach(p);
+    if (by_corners) ASSERT_GE(exact, band) << "face " << f;
+    if (by_grid) ASSERT_GE(exact, reach) << "face " << f;
+    if (exact >= reach + A.mean_edge_length) {
+      ++far;
+      settled += by_corners || by_grid;
+    }
+  }
+  ASSERT_GT(far, 100u);
+  EXPECT_GT(double(settled), 0.9 * double(far));
+}
+
 TEST(PathPieces, SplitAmongRobotsGivesContiguousPartsOfNearlyEqualLength) {
   Coverage_path path;
   for (int i = 0; i <= 100; ++i) path.push_back(Point_3(i % 2 ? 10 : 0, i, 0), Path_tag::lane); // zig-zag

@@ -262,9 +262,18 @@ inline Spur_report add_spurs_to_missed_points(const Mesh_arrays& P, const Bounda
   bool counted = true;
   // (`near_corner`: p is a point the corners' witnesses are for: a probe round a
   // corner, or another mesh's point)
-  auto check = [&](const Vec3& p, bool near_corner = false) -> double {
+  // (`face`: a face of P that holds p, or -1. Most points are beyond the band, and
+  // two tests that compute no distance settle them: the corners of a fine face, the
+  // empty grid cells of the boundary where the faces are coarse; on a square-
+  // kilometre field nearly all points are)
+  const bool band_within_reach = band <= dist.reach();
+  auto beyond_band = [&](const Vec3& p, int face) {
+    return band_within_reach && ((face >= 0 && dist.surely_at_least(p, face, band)) || dist.beyond_reach(p));
+  };
+  auto check = [&](const Vec3& p, int face, bool near_corner = false) -> double {
     if (R.spurs >= opt.max_spurs) return -1;
-    const double gap = to_path(p); // (first: most points are covered, and it is the cheaper query)
+    if (beyond_band(p, face)) return -1;
+    const double gap = to_path(p); // (then the path: most points are covered, and it is the cheaper query)
     if (gap <= opt.missed_beyond) return gap;
     if (!(dist(p) < band)) return -1;
     if (near_spur(p)) return gap;
@@ -345,27 +354,32 @@ inline Spur_report add_spurs_to_missed_points(const Mesh_arrays& P, const Bounda
   // (edge midpoints, points near each corner), since the point check may run on
   // another mesh of the domain
   for (int v = 0; v < P.num_vertices(); ++v) // (the free space keeps the vertices inside islands, faceless)
-    if (!P.vertex_faces[std::size_t(v)].empty()) check(P.position[std::size_t(v)]);
+    if (!P.vertex_faces[std::size_t(v)].empty()) check(P.position[std::size_t(v)], P.vertex_faces[std::size_t(v)].front());
   // (not counted in `not_reached`, nor the probes round the corners below: such a
   // point near a tongue's tip or a corner in a neck can lie where no straight spur
   // reaches, and the point check then counts it unreachable)
   counted = false;
-  for (const Vec3& p : opt.extra_points)
-    if (faces.face_of(p) >= 0) check(p, true);
+  for (const Vec3& p : opt.extra_points) {
+    if (beyond_band(p, -1)) continue;
+    const int f = faces.face_of(p);
+    if (f >= 0) check(p, f, true);
+  }
   counted = true;
   for (int f = 0; f < P.num_faces(); ++f) {
     const Vec3 g = P.centroid(f);
-    const double gap = check(g);
     // the face's other points are within its centroid's gap plus its size of the path
     double size = 0;
     for (int k = 0; k < 3; ++k) size = std::max(size, (P.position[P.corner[f][k]] - g).norm());
+    if (band + size <= dist.reach() && (dist.surely_at_least(g, f, band + size) || dist.beyond_reach(g)))
+      continue; // (the whole face beyond the band)
+    const double gap = check(g, f);
     const bool covered = gap >= 0 && gap + size <= opt.missed_beyond;
     if (covered || !(dist(g) < band + size)) continue;
     for (int k = 0; k < 3; ++k) {
       const Vec3& a = P.position[P.corner[f][k]];
       const Vec3& b = P.position[P.corner[f][(k + 1) % 3]];
-      check(0.5 * (a + b));
-      check(0.5 * (a + g));
+      check(0.5 * (a + b), f);
+      check(0.5 * (a + g), f);
     }
   }
   // and the reachable points nearest each convex corner: the clearance curve as the
@@ -373,7 +387,7 @@ inline Spur_report add_spurs_to_missed_points(const Mesh_arrays& P, const Bounda
   counted = false;
   for (const Offset_corner& k : corners)
     for (double da : {0.0, -0.4, 0.4, -0.8, 0.8})
-      check(k.o + 0.98 * opt.reach * Vec3(std::cos(k.towards_corner + da), std::sin(k.towards_corner + da), 0), true);
+      check(k.o + 0.98 * opt.reach * Vec3(std::cos(k.towards_corner + da), std::sin(k.towards_corner + da), 0), -1, true);
   if (targets.empty()) return R;
 
   // the path again, with each spur after the point it leaves from (in path order)

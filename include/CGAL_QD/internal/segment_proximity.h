@@ -193,6 +193,13 @@ public:
     for (std::size_t j = offsets_[c]; j < offsets_[c + 1]; ++j) f(ids_[j]);
   }
 
+  /// Whether no segment is registered in the cell of `p` (then none is within `margin`).
+  bool empty_at(const Vec3d& p) const {
+    bool empty = true;
+    for_each_candidate(p, [&](std::uint32_t) { empty = false; });
+    return empty;
+  }
+
   /// Appends to `out` (sorted, unique) every segment that can be within
   /// `margin_ + extra` of segment `s`.
   void candidates(const Seg3d& s, double extra, std::vector<std::uint32_t>& out) const {
