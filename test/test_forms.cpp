@@ -4,6 +4,7 @@
 #include <CGAL_QD/holomorphic_one_forms.h>
 #include <CGAL_QD/mesh_io.h>
 #include <CGAL_QD/mesh_polygon_domain.h>
+#include <CGAL_QD/natural_coordinates.h>
 #include <CGAL_QD/synthetic_domains.h>
 #include <CGAL_QD/topology.h>
 #include <CGAL_QD/zeros.h>
@@ -229,6 +230,69 @@ TEST(HarmonicForms, DiskCornerPointsFixTheRectangleSides) {
   for (int k : {0, 2, 1, 3}) crossed.disk_corner_points.push_back({P[k].x(), P[k].y(), 0});
   EXPECT_THROW(compute_harmonic_one_forms(A, 0, three), Error);
   EXPECT_THROW(compute_harmonic_one_forms(A, 0, crossed), Error);
+}
+
+// The flat foliation's two solves are skipped where their answer is affine, and
+// checked, not assumed: a rectangle's map is the affine function (the solver's to
+// 1e-9), while a trapezoid's free slanted sides (zero Neumann) and a boundary value
+// off the plane by 1e-3 have none. A constant field is integrated exactly on the
+// wedges; a rotating one (not a gradient) is not.
+TEST(HarmonicForms, AffineAnswersAreTakenOnlyWhereTheySolve) {
+  auto boundary_problem = [](const Polygon_domain& d, const internal::Mesh_arrays& A, std::vector<char>& fixed,
+                             std::vector<double>& values) {
+    fixed.assign(A.num_vertices(), 0);
+    values.assign(A.num_vertices(), 0.0);
+    const double top = d.outer[2].y();
+    for (int v = 0; v < A.num_vertices(); ++v) {
+      const double y = A.position[v].y();
+      if (std::abs(y) < 1e-12 || std::abs(y - top) < 1e-12) {
+        fixed[v] = 1;
+        values[v] = y / top;
+      }
+    }
+  };
+  Polygon_meshing_options mo;
+  mo.target_faces = 3000;
+  Polygon_domain rectangle, trapezoid;
+  rectangle.outer = {Point_2(0, 0), Point_2(3, 0), Point_2(3, 2), Point_2(0, 2)};
+  trapezoid.outer = {Point_2(0, 0), Point_2(3, 0), Point_2(2.5, 2), Point_2(0.5, 2)};
+  for (const Polygon_domain* d : {&rectangle, &trapezoid}) {
+    const Surface_mesh m = mesh_polygon_domain(*d, mo);
+    auto M = indexed(m);
+    const internal::Mesh_arrays& A = M.A();
+    const Cotangent_weights W = cotangent_weights(A);
+    std::vector<char> fixed;
+    std::vector<double> values;
+    boundary_problem(*d, A, fixed, values);
+    const auto affine = affine_harmonic_extension(A, W, fixed, values);
+    if (d == &trapezoid) {
+      EXPECT_FALSE(affine); // (the solver's u bends towards the slanted sides)
+      continue;
+    }
+    ASSERT_TRUE(affine);
+    Dirichlet_solver<> D(A, W, fixed);
+    const std::vector<double> solved = D.solve(values);
+    for (int v = 0; v < A.num_vertices(); ++v) ASSERT_NEAR((*affine)[v], solved[v], 1e-9) << v;
+    for (int v = 0; v < A.num_vertices(); ++v)
+      if (fixed[v] && values[v] > 0.5) { values[v] += 1e-3; break; }
+    EXPECT_FALSE(affine_harmonic_extension(A, W, fixed, values));
+
+    // the wedges of a mesh with no cut: one per vertex, vertex 0 pinned
+    Natural_coordinates N;
+    N.num_wedges = A.num_vertices();
+    N.cut_edge.assign(A.num_edges(), 0);
+    N.wedge = A.corner;
+    std::vector<char> pinned(A.num_vertices(), 0);
+    pinned[0] = 1;
+    const internal::Vec3 G(0.3, -1.2, 0), p0 = A.position[0];
+    std::vector<double> x;
+    ASSERT_TRUE(internal::integrate_exact_gradient(A, N, pinned, [&](int) { return G; }, x));
+    for (int v = 0; v < A.num_vertices(); ++v) ASSERT_NEAR(x[v], G.dot(A.position[v] - p0), 1e-12) << v;
+    EXPECT_FALSE(internal::integrate_exact_gradient(A, N, pinned, [&](int f) {
+      const internal::Vec3 c = A.centroid(f);
+      return internal::Vec3(-c.y(), c.x(), 0); // (curl 2: no potential)
+    }, x));
+  }
 }
 
 namespace {

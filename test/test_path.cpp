@@ -1395,8 +1395,12 @@ TEST(PathPieces, DistanceBoundsWithoutAQueryNeverOverclaim) {
     const internal::Vec3 p = p0 + a * (A.position[A.corner[f][1]] - p0) + b * (A.position[A.corner[f][2]] - p0);
     const double exact = uncapped(p);
     const bool by_corners = dist.surely_at_least(p, f, band), by_grid = dist.beyond_reach(p);
-    if (by_corners) ASSERT_GE(exact, band) << "face " << f;
-    if (by_grid) ASSERT_GE(exact, reach) << "face " << f;
+    if (by_corners) {
+      ASSERT_GE(exact, band) << "face " << f;
+    }
+    if (by_grid) {
+      ASSERT_GE(exact, reach) << "face " << f;
+    }
     if (exact >= reach + A.mean_edge_length) {
       ++far;
       settled += by_corners || by_grid;

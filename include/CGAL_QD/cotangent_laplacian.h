@@ -21,7 +21,12 @@
 #include <Eigen/Sparse>
 #include <Eigen/SparseCholesky>
 
+#include <Eigen/Dense>
+
+#include <algorithm>
+#include <cmath>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -53,6 +58,63 @@ inline Cotangent_weights cotangent_weights(const internal::Mesh_arrays& A) {
     }
   for (double w : W.edge_weight) W.negative += (w < 0);
   return W;
+}
+
+/// \brief The affine function of the positions that takes `values` on the `fixed`
+/// vertices and solves L u = 0 (zero Neumann on the free border) at the others, when
+/// there is one; empty otherwise.
+///
+/// The cotangent Laplacian reproduces affine functions on a planar mesh (its linear
+/// precision), and so does the natural Neumann condition on a straight side parallel
+/// to the gradient: a rectangle's map on a mesh of the rectangle (the flat
+/// foliation's runs) is affine, and needs no factorization. Checked, not assumed:
+/// the fit of the fixed values and every free vertex's equation, each to within
+/// 1e-11 of its own terms.
+inline std::optional<std::vector<double>> affine_harmonic_extension(const internal::Mesh_arrays& A,
+                                                                     const Cotangent_weights& W,
+                                                                     const std::vector<char>& fixed,
+                                                                     const std::vector<double>& values) {
+  const int n = A.num_vertices();
+  std::vector<int> at;
+  for (int v = 0; v < n; ++v)
+    if (fixed[v]) at.push_back(v);
+  if (at.size() < 3) return std::nullopt;
+  internal::Vec3 centre = internal::Vec3::Zero();
+  for (int v : at) centre += A.position[v] / double(at.size());
+  Eigen::MatrixXd M(at.size(), 4);
+  Eigen::VectorXd b(at.size());
+  double lo = 1e300, hi = -1e300;
+  for (std::size_t i = 0; i < at.size(); ++i) {
+    const internal::Vec3 p = A.position[at[i]] - centre;
+    M.row(Eigen::Index(i)) << p.x(), p.y(), p.z(), 1.0;
+    b[Eigen::Index(i)] = values[at[i]];
+    lo = std::min(lo, values[at[i]]);
+    hi = std::max(hi, values[at[i]]);
+  }
+  // (rank-revealing: a planar mesh's z column is constant)
+  const Eigen::Vector4d c = M.colPivHouseholderQr().solve(b);
+  if (!c.allFinite()) return std::nullopt;
+  std::vector<double> u(n);
+  for (int v = 0; v < n; ++v) {
+    const internal::Vec3 p = A.position[v] - centre;
+    u[v] = c[0] * p.x() + c[1] * p.y() + c[2] * p.z() + c[3];
+  }
+  const double scale = std::max({std::abs(lo), std::abs(hi), hi - lo, 1e-300});
+  for (int v : at)
+    if (!(std::abs(u[v] - values[v]) <= 1e-11 * scale)) return std::nullopt;
+  std::vector<double> residual(n, 0.0), terms(n, 0.0);
+  for (int e = 0; e < A.num_edges(); ++e) {
+    const int a = A.edge_vertices[e][0], o = A.edge_vertices[e][1];
+    const double t = W.edge_weight[e] * (u[a] - u[o]);
+    residual[a] += t;
+    residual[o] -= t;
+    terms[a] += std::abs(t);
+    terms[o] += std::abs(t);
+  }
+  for (int v = 0; v < n; ++v)
+    if (!fixed[v] && !(std::abs(residual[v]) <= 1e-11 * terms[v])) return std::nullopt;
+  for (int v : at) u[v] = values[v];
+  return u;
 }
 
 /// \brief Solves L u = 0 on free vertices with u prescribed on fixed vertices, for

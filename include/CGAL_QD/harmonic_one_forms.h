@@ -35,6 +35,7 @@
 #include <cmath>
 #include <limits>
 #include <numeric>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -544,10 +545,14 @@ Harmonic_one_forms compute_harmonic_one_forms(const internal::Mesh_arrays& A, lo
       H.form_loop.push_back(int(k));
     }
   }
-  Dirichlet_solver<SparseSolver> D(A, W, fixed, solver);
+  // (factored only for values with no affine harmonic extension: the flat foliation's
+  // rectangles have one)
+  std::optional<Dirichlet_solver<SparseSolver>> D;
   H.flux.resize(boundary_values.size(), H.loops.size());
   for (std::size_t k = 0; k < boundary_values.size(); ++k) {
-    std::vector<double> u = D.solve(boundary_values[k]);
+    std::optional<std::vector<double>> affine = affine_harmonic_extension(A, W, fixed, boundary_values[k]);
+    if (!affine && !D) D.emplace(A, W, fixed, solver);
+    std::vector<double> u = affine ? std::move(*affine) : D->solve(boundary_values[k]);
     std::vector<double> ev;
     edge_values_from_potential(A, u, ev);
     std::vector<Vec3> g(A.num_faces());

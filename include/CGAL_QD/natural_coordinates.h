@@ -30,7 +30,9 @@
 #include <Eigen/Sparse>
 #include <Eigen/SparseCholesky>
 
+#include <algorithm>
 #include <array>
+#include <cmath>
 #include <complex>
 #include <deque>
 #include <limits>
@@ -63,6 +65,74 @@ inline Vec3 target_gradient_im(const Mesh_arrays& A, int f, std::complex<double>
 }
 inline Vec3 target_gradient_re(const Mesh_arrays& A, int f, std::complex<double> s) {
   return s.real() * A.e1[f] - s.imag() * A.e2[f];
+}
+
+/// The wedge values whose gradient is `gradient(f)` on every face f, when the field is
+/// the gradient of one (the flat differential's is constant): integrated along the
+/// faces of each component of the cut mesh from its `pinned` wedge (set to 0), each
+/// face's corners checked against its gradient to within 1e-9 of the field's largest
+/// change across the mesh. Such values make the
+/// least-squares misfit 0: they are the system's solution, found without a
+/// factorization. False (and `x` unspecified) when the field is not a gradient.
+template <class Gradient>
+bool integrate_exact_gradient(const Mesh_arrays& A, const Natural_coordinates& N, const std::vector<char>& pinned,
+                              Gradient&& gradient, std::vector<double>& x) {
+  const int nf = A.num_faces();
+  std::vector<Vec3> g(nf);
+  double steepest = 0;
+  for (int f = 0; f < nf; ++f) {
+    g[f] = gradient(f);
+    steepest = std::max(steepest, g[f].norm());
+  }
+  std::array<double, 6> box = {1e300, 1e300, 1e300, -1e300, -1e300, -1e300};
+  for (const Vec3& p : A.position)
+    for (int k = 0; k < 3; ++k) { box[k] = std::min(box[k], p[k]); box[k + 3] = std::max(box[k + 3], p[k]); }
+  const double diameter = std::sqrt(std::pow(box[3] - box[0], 2) + std::pow(box[4] - box[1], 2) + std::pow(box[5] - box[2], 2));
+  const double tol = 1e-9 * steepest * diameter;
+  if (!(tol > 0) || !std::isfinite(tol)) return false;
+  x.assign(std::size_t(N.num_wedges), 0.0);
+  std::vector<char> known(std::size_t(N.num_wedges), 0), done(std::size_t(nf), 0);
+  std::vector<int> queue;
+  for (int f0 = 0; f0 < nf; ++f0) {
+    if (done[f0]) continue;
+    // (a component's values are fixed up to a constant: its pinned wedge's is 0 below)
+    known[N.wedge[f0][0]] = 1;
+    queue.assign(1, f0);
+    done[f0] = 1;
+    std::vector<int> component;
+    for (std::size_t head = 0; head < queue.size(); ++head) {
+      const int f = queue[head];
+      component.push_back(f);
+      int ref = -1;
+      for (int k = 0; k < 3 && ref < 0; ++k)
+        if (known[N.wedge[f][k]]) ref = k;
+      if (ref < 0) return false; // (reached across an edge: cannot happen)
+      const Vec3& p = A.position[A.corner[f][ref]];
+      const double value = x[N.wedge[f][ref]];
+      for (int k = 0; k < 3; ++k) {
+        const int w = N.wedge[f][k];
+        const double v = value + g[f].dot(A.position[A.corner[f][k]] - p);
+        if (!known[w]) { x[w] = v; known[w] = 1; }
+        else if (!(std::abs(x[w] - v) <= tol)) return false;
+      }
+      for (int j = 0; j < 3; ++j) {
+        const int h = A.neighbor[f][j];
+        if (h < 0 || done[h] || N.cut_edge[A.edge_id[f][j]]) continue;
+        done[h] = 1;
+        queue.push_back(h);
+      }
+    }
+    double shift = 0;
+    for (int f : component)
+      for (int k = 0; k < 3; ++k)
+        if (pinned[N.wedge[f][k]]) shift = x[N.wedge[f][k]];
+    for (int f : component)
+      for (int k = 0; k < 3; ++k) {
+        const int w = N.wedge[f][k];
+        if (known[w] == 1) { x[w] -= shift; known[w] = 2; } // (once: wedges are shared)
+      }
+  }
+  return true;
 }
 
 /// Marks the edges of shortest paths (Dijkstra, multi-source) from `starts` to `targets`.
@@ -295,37 +365,46 @@ Natural_coordinates compute_natural_coordinates(const internal::Mesh_arrays& A, 
     for (int w = 0; w < W; ++w)
       if (!done[comp.find(w)]) { done[comp.find(w)] = 1; pinned[w] = 1; }
   }
-  using Matrix = typename SparseSolver::Matrix;
-  using Vector = typename SparseSolver::Vector;
-  Matrix M(W, W);
-  Vector rhs_im(W), rhs_re(W), x_im(W), x_re(W);
-  for (int w = 0; w < W; ++w) {
-    rhs_im[w] = rhs_re[w] = 0;
-    if (pinned[w]) M.add_coef(w, w, 1.0);
-  }
-  for (int f = 0; f < nf; ++f) {
-    Vec3 gi = target_gradient_im(A, f, N.root[f]), gr = target_gradient_re(A, f, N.root[f]);
-    for (int a = 0; a < 3; ++a) {
-      const int wa = N.wedge[f][a];
-      if (pinned[wa]) continue;
-      rhs_im[wa] += A.area[f] * A.hat_gradient[f][a].dot(gi);
-      rhs_re[wa] += A.area[f] * A.hat_gradient[f][a].dot(gr);
-      for (int b = 0; b < 3; ++b)
-        if (!pinned[N.wedge[f][b]])
-          M.add_coef(wa, N.wedge[f][b], A.area[f] * A.hat_gradient[f][a].dot(A.hat_gradient[f][b]));
+  // A field that is a gradient on the cut mesh (the flat differential's) is
+  // integrated; any other is fitted by least squares.
+  std::vector<double> exact_h, exact_r;
+  if (integrate_exact_gradient(A, N, pinned, [&](int f) { return target_gradient_im(A, f, N.root[f]); }, exact_h) &&
+      integrate_exact_gradient(A, N, pinned, [&](int f) { return target_gradient_re(A, f, N.root[f]); }, exact_r)) {
+    N.h = std::move(exact_h);
+    N.r = std::move(exact_r);
+  } else {
+    using Matrix = typename SparseSolver::Matrix;
+    using Vector = typename SparseSolver::Vector;
+    Matrix M(W, W);
+    Vector rhs_im(W), rhs_re(W), x_im(W), x_re(W);
+    for (int w = 0; w < W; ++w) {
+      rhs_im[w] = rhs_re[w] = 0;
+      if (pinned[w]) M.add_coef(w, w, 1.0);
     }
-  }
-  M.assemble_matrix();
-  double D;
-  if (!solver.factor(M, D)) throw numerical_failure("the natural-coordinate system could not be factored");
-  if (!solver.linear_solver(rhs_im, x_im) || !solver.linear_solver(rhs_re, x_re))
-    throw numerical_failure("the natural-coordinate solve failed");
-  N.h.resize(W);
-  N.r.resize(W);
-  for (int w = 0; w < W; ++w) {
-    N.h[w] = x_im[w];
-    N.r[w] = x_re[w];
-    if (!std::isfinite(N.h[w]) || !std::isfinite(N.r[w])) throw numerical_failure("the natural-coordinate solve failed");
+    for (int f = 0; f < nf; ++f) {
+      Vec3 gi = target_gradient_im(A, f, N.root[f]), gr = target_gradient_re(A, f, N.root[f]);
+      for (int a = 0; a < 3; ++a) {
+        const int wa = N.wedge[f][a];
+        if (pinned[wa]) continue;
+        rhs_im[wa] += A.area[f] * A.hat_gradient[f][a].dot(gi);
+        rhs_re[wa] += A.area[f] * A.hat_gradient[f][a].dot(gr);
+        for (int b = 0; b < 3; ++b)
+          if (!pinned[N.wedge[f][b]])
+            M.add_coef(wa, N.wedge[f][b], A.area[f] * A.hat_gradient[f][a].dot(A.hat_gradient[f][b]));
+      }
+    }
+    M.assemble_matrix();
+    double D;
+    if (!solver.factor(M, D)) throw numerical_failure("the natural-coordinate system could not be factored");
+    if (!solver.linear_solver(rhs_im, x_im) || !solver.linear_solver(rhs_re, x_re))
+      throw numerical_failure("the natural-coordinate solve failed");
+    N.h.resize(W);
+    N.r.resize(W);
+    for (int w = 0; w < W; ++w) {
+      N.h[w] = x_im[w];
+      N.r[w] = x_re[w];
+      if (!std::isfinite(N.h[w]) || !std::isfinite(N.r[w])) throw numerical_failure("the natural-coordinate solve failed");
+    }
   }
   if (leaf_potential) {
     // Phi = -zeta^2 with Re zeta = omega: Im xi is the integral of the closed form
