@@ -1368,9 +1368,10 @@ TEST(PathPieces, SegmentGridListsEveryNearSegmentInSmallAndLargeBoxes) {
   }
 }
 
-// The spur check settles the points beyond its band without computing a distance:
-// by the corners of a fine face (the distance is 1-Lipschitz) or by an empty grid
-// cell of the boundary (where the faces are coarse). Neither may claim a point that
+// The spur check settles the points beyond its band without computing a distance
+// (Boundary_distance::surely_at_least): by the corners of a fine face (the distance
+// is 1-Lipschitz) or by an empty grid cell of the boundary (where the faces are
+// coarse; asked alone with no face). Neither may claim a point that
 // the exact distance puts nearer, and together they settle most far points of a mesh
 // graded coarse inside (else they save nothing).
 TEST(PathPieces, DistanceBoundsWithoutAQueryNeverOverclaim) {
@@ -1394,7 +1395,7 @@ TEST(PathPieces, DistanceBoundsWithoutAQueryNeverOverclaim) {
     const internal::Vec3& p0 = A.position[A.corner[f][0]];
     const internal::Vec3 p = p0 + a * (A.position[A.corner[f][1]] - p0) + b * (A.position[A.corner[f][2]] - p0);
     const double exact = uncapped(p);
-    const bool by_corners = dist.surely_at_least(p, f, band), by_grid = dist.beyond_reach(p);
+    const bool by_corners = dist.surely_at_least(p, f, band), by_grid = dist.surely_at_least(p, -1, reach);
     if (by_corners) {
       ASSERT_GE(exact, band) << "face " << f;
     }

@@ -84,10 +84,8 @@ bool integrate_exact_gradient(const Mesh_arrays& A, const Natural_coordinates& N
     g[f] = gradient(f);
     steepest = std::max(steepest, g[f].norm());
   }
-  std::array<double, 6> box = {1e300, 1e300, 1e300, -1e300, -1e300, -1e300};
-  for (const Vec3& p : A.position)
-    for (int k = 0; k < 3; ++k) { box[k] = std::min(box[k], p[k]); box[k + 3] = std::max(box[k + 3], p[k]); }
-  const double diameter = std::sqrt(std::pow(box[3] - box[0], 2) + std::pow(box[4] - box[1], 2) + std::pow(box[5] - box[2], 2));
+  const std::array<double, 6> box = bounding_box(A);
+  const double diameter = std::hypot(box[3] - box[0], box[4] - box[1], box[5] - box[2]);
   const double tol = 1e-9 * steepest * diameter;
   if (!(tol > 0) || !std::isfinite(tol)) return false;
   x.assign(std::size_t(N.num_wedges), 0.0);

@@ -262,17 +262,11 @@ inline Spur_report add_spurs_to_missed_points(const Mesh_arrays& P, const Bounda
   bool counted = true;
   // (`near_corner`: p is a point the corners' witnesses are for: a probe round a
   // corner, or another mesh's point)
-  // (`face`: a face of P that holds p, or -1. Most points are beyond the band, and
-  // two tests that compute no distance settle them: the corners of a fine face, the
-  // empty grid cells of the boundary where the faces are coarse; on a square-
-  // kilometre field nearly all points are)
-  const bool band_within_reach = band <= dist.reach();
-  auto beyond_band = [&](const Vec3& p, int face) {
-    return band_within_reach && ((face >= 0 && dist.surely_at_least(p, face, band)) || dist.beyond_reach(p));
-  };
+  // (`face`: a face of P that holds p, or -1. Many points are beyond the band, settled
+  // without a distance: Boundary_distance::surely_at_least)
   auto check = [&](const Vec3& p, int face, bool near_corner = false) -> double {
     if (R.spurs >= opt.max_spurs) return -1;
-    if (beyond_band(p, face)) return -1;
+    if (dist.surely_at_least(p, face, band)) return -1;
     const double gap = to_path(p); // (then the path: most points are covered, and it is the cheaper query)
     if (gap <= opt.missed_beyond) return gap;
     if (!(dist(p) < band)) return -1;
@@ -360,7 +354,7 @@ inline Spur_report add_spurs_to_missed_points(const Mesh_arrays& P, const Bounda
   // reaches, and the point check then counts it unreachable)
   counted = false;
   for (const Vec3& p : opt.extra_points) {
-    if (beyond_band(p, -1)) continue;
+    if (dist.surely_at_least(p, -1, band)) continue;
     const int f = faces.face_of(p);
     if (f >= 0) check(p, f, true);
   }
@@ -370,8 +364,7 @@ inline Spur_report add_spurs_to_missed_points(const Mesh_arrays& P, const Bounda
     // the face's other points are within its centroid's gap plus its size of the path
     double size = 0;
     for (int k = 0; k < 3; ++k) size = std::max(size, (P.position[P.corner[f][k]] - g).norm());
-    if (band + size <= dist.reach() && (dist.surely_at_least(g, f, band + size) || dist.beyond_reach(g)))
-      continue; // (the whole face beyond the band)
+    if (dist.surely_at_least(g, f, band + size)) continue; // (the whole face beyond the band)
     const double gap = check(g, f);
     const bool covered = gap >= 0 && gap + size <= opt.missed_beyond;
     if (covered || !(dist(g) < band + size)) continue;

@@ -37,12 +37,13 @@ public:
     corner_distance_.resize(A.position.size());
     for (std::size_t v = 0; v < A.position.size(); ++v) corner_distance_[v] = (*this)(A.position[v]);
   }
-  /// Whether the corners of `face` alone prove the distance at p at least d (no query;
-  /// false says nothing).
-  bool surely_at_least(const Vec3& p, int face, double d) const { return d <= reach_ && corner_bound(p, face) >= d; }
-  /// Whether p is surely at least `reach` from the boundary: no border edge is
-  /// registered near it (no distance is computed; false says nothing).
-  bool beyond_reach(const Vec3& p) const { return grid_.empty_at({p.x(), p.y(), p.z()}); }
+  /// Whether the distance at p is proved at least d (d at most `reach`) without being
+  /// computed: by the corners of `face` (a face that holds p, or -1), or by an empty
+  /// grid cell at p (no border edge within `reach`: where the faces are coarse). False
+  /// says nothing.
+  bool surely_at_least(const Vec3& p, int face, double d) const {
+    return d <= reach_ && ((face >= 0 && corner_bound(p, face) >= d) || grid_.empty_at({p.x(), p.y(), p.z()}));
+  }
   /// Whether the distance at p (as `operator()` gives it) is at least d. The corners
   /// of `face` settle it first when they can: the distance is 1-Lipschitz, so it is
   /// at least d(v) - |p - v| for every corner v, wherever p is. The lane spacing asks
