@@ -73,6 +73,13 @@ add_test(NAME cli_determinism COMMAND ${CMAKE_COMMAND}
   -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli_determinism -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_determinism.cmake)
 set_tests_properties(cli_determinism PROPERTIES TIMEOUT 600)
 
+# Stability (issue 10): nl_field_188 planned flat at 0, 0.01 and 0.1 degrees gives
+# lengths within 2 % of each other.
+add_test(NAME cli_stability COMMAND ${CMAKE_COMMAND}
+  -DCGAL_QD=$<TARGET_FILE:cgal_qd> -DDATA=${CGAL_QD_TEST_DATA_DIR}
+  -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli_stability -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_stability.cmake)
+set_tests_properties(cli_stability PROPERTIES TIMEOUT 600)
+
 # A downstream project finds the installed package with find_package(CGAL_QD).
 add_test(NAME install_and_consume COMMAND ${CMAKE_COMMAND}
   -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/consumer

@@ -13,6 +13,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <fstream>
@@ -478,4 +479,70 @@ TEST(BoustrophedonCellOrder, SolverOnALine) {
   EXPECT_NEAR(t.length, 1 + 4 * 2, 1e-12);
   EXPECT_NEAR(S.lower_bound(), 1 + 4 * 2, 1e-12);
   EXPECT_GE(S.length(t), S.lower_bound() - 1e-12);
+}
+
+// The solver with the moves as they are driven (solve_with_moves): six runs x = 0..5,
+// y from 0 to 10, driven either way, from (0, 0); a wall x = 2.5, y in [0.5, 11]
+// between runs 2 and 3, which a move crossing it drives round its foot (2.5, 0.5).
+// By straight joins the boustrophedon 0..5 is best (5 long), but its join
+// (2, 10) -> (3, 10) is driven as 19.0: 23.0 in all. Driven, the best tour (found here
+// by trying all 46 080) leaves the left runs at the wall's foot: 0 up, an empty
+// diagonal to 1, 1 up, 2 down, under the foot to 3, 3, 4, 5: 4 + sqrt(101) = 14.05.
+// The tour found is that one, and its length is its moves' driven lengths.
+TEST(BoustrophedonCellOrder, SolverLearnsTheMovesAsDriven) {
+  std::vector<internal::Tour_stop> runs;
+  for (int k = 0; k < 6; ++k) {
+    internal::Tour_stop r;
+    const internal::Vec3d a{double(k), 0, 0}, b{double(k), 10, 0};
+    r.entry = {a, b, a, b};
+    r.exit = {b, a, b, a};
+    r.valid = {true, true, false, false};
+    runs.push_back(r);
+  }
+  const internal::Vec3d foot{2.5, 0.5, 0};
+  auto dist = [](const internal::Vec3d& p, const internal::Vec3d& q) { return internal::norm3(internal::sub3(p, q)); };
+  auto driven = [&](const internal::Vec3d& p, const internal::Vec3d& q) {
+    if ((p[0] - 2.5) * (q[0] - 2.5) < 0) {
+      const double y = p[1] + (q[1] - p[1]) * (2.5 - p[0]) / (q[0] - p[0]);
+      if (y >= 0.5) return dist(p, foot) + dist(foot, q);
+    }
+    return dist(p, q);
+  };
+  const internal::Vec3d start = runs[0].entry[0];
+  int asked = 0;
+  auto move = [&](std::size_t from, int fv, std::size_t to, int tv) {
+    ++asked;
+    return driven(from == internal::Open_tour_solver::from_start ? start : runs[from].exit[fv], runs[to].entry[tv]);
+  };
+  auto driven_length = [&](const internal::Open_tour& t) {
+    double L = driven(start, runs[t.order[0]].entry[t.variant[0]]);
+    for (std::size_t i = 1; i < t.order.size(); ++i)
+      L += driven(runs[t.order[i - 1]].exit[t.variant[i - 1]], runs[t.order[i]].entry[t.variant[i]]);
+    return L;
+  };
+  internal::Open_tour_solver S(runs, start);
+  const internal::Open_tour straight = S.solve();
+  ASSERT_EQ(straight.order.size(), 6u);
+  EXPECT_NEAR(straight.length, 5, 1e-12);
+  EXPECT_NEAR(driven_length(straight), 4 + 2 * std::sqrt(0.25 + 9.5 * 9.5), 1e-9);
+  const internal::Open_tour t = S.solve_with_moves(straight, move);
+  ASSERT_EQ(t.order.size(), 6u);
+  std::vector<std::size_t> sorted = t.order;
+  std::sort(sorted.begin(), sorted.end());
+  EXPECT_EQ(sorted, (std::vector<std::size_t>{0, 1, 2, 3, 4, 5}));
+  EXPECT_NEAR(t.length, driven_length(t), 1e-9);
+  double optimum = 1e300;
+  internal::Open_tour any;
+  any.order = {0, 1, 2, 3, 4, 5};
+  any.variant.assign(6, 0);
+  do {
+    for (int ways = 0; ways < 64; ++ways) {
+      for (int i = 0; i < 6; ++i) any.variant[std::size_t(i)] = (ways >> i) & 1;
+      optimum = std::min(optimum, driven_length(any));
+    }
+  } while (std::next_permutation(any.order.begin(), any.order.end()));
+  EXPECT_NEAR(optimum, 4 + std::sqrt(101.0), 1e-9);
+  EXPECT_NEAR(t.length, optimum, 1e-9);
+  EXPECT_GT(asked, 0);
+  EXPECT_LT(asked, 6 * 6 * 4);  // asked of the tours' moves, not of every pair
 }

@@ -372,6 +372,28 @@ inline void describe_cells(const Cell_decomposition& D, const std::vector<Cell_l
   plan.lane_direction = vertical == 0 ? "horizontal" : vertical == strips ? "vertical" : "mixed";
 }
 
+// The run orders of the cells swept once (Cell_lanes::nearest_first, by straight
+// joins, planned with the lanes) searched again with the moves as the path drives
+// them (run_order.h), for the cells listed in `only`, one after the other: the probe's
+// routes use the space's router, which keeps its search state.
+inline void order_runs_as_driven(Path_space& space, bool planar, const Cell_lane_options& lane_options,
+                                 const std::vector<std::size_t>& only, std::vector<Cell_lanes>& cells) {
+  std::vector<std::string> probe_warnings;  // a probe's moves are not the path's
+  Path_assembler probe(space, planar, probe_warnings, lane_options.lane_end_clearance);
+  const Move_length driven = [&](const Vec3& a, int a_face, const Vec3& b, int b_face) {
+    return probe.move_length(a, a_face, b, b_face);
+  };
+  for (std::size_t ci : only) {
+    Cell_lanes& cl = cells[ci];
+    if (!cl.nearest_first.empty()) cl.nearest_first = driven_run_order(cl.nearest_first, driven);
+    if (cl.split && !cl.split->nearest_first.empty()) {
+      auto split = std::make_shared<Cell_lanes>(*cl.split);  // (copies of the lanes may share it)
+      split->nearest_first = driven_run_order(split->nearest_first, driven);
+      cl.split = std::move(split);
+    }
+  }
+}
+
 // The path through the cells' lanes: the visits along the Euler tour of the doubled
 // dual graph. Cells swept once may offer their runs nearest first and their
 // sub-strips: the path is assembled with each (all such cells at once) and the
@@ -403,6 +425,11 @@ Coverage_plan assemble_plan(const Surface_decomposition<TriangleMesh>& S, Path_s
     std::vector<std::string> warnings;
     std::vector<int> visits;
   };
+  // The runs ordered as driven (run_order.h) keep their tour's orientations where the
+  // cell is the whole plan (a flat run: sample_2 1-2 % shorter than each run from its
+  // nearer end). A cell entered from another is driven run by run from the nearer
+  // end: the shark's seven cells, 103.7 against 109.2 with the tours' orientations.
+  const bool tour_kept_whole = nc == 1;
   auto assemble = [&](int k) {
     Layout out;
     std::vector<std::vector<int>> pass(nc);
@@ -414,7 +441,8 @@ Coverage_plan assemble_plan(const Surface_decomposition<TriangleMesh>& S, Path_s
     out.visits.assign(nc, 0);
     for (const Cell_visit& v : cell_visits(S.cells, pass, transversals, out.tour)) {
       ++out.visits[v.cell];
-      assembler.drive(v, runs_of(k, v.cell), plan.cells[v.cell].vertical_lanes);
+      assembler.drive(v, runs_of(k, v.cell), plan.cells[v.cell].vertical_lanes,
+                      tour_kept_whole && k % 2 == 1 && !layout_of(k, v.cell).nearest_first.empty());
     }
     out.assembled = assembler.finish();
     return out;
@@ -567,7 +595,10 @@ Coverage_plan plan_coverage_path(const Surface_decomposition<TriangleMesh>& S, c
   std::vector<Cell_lanes> horizontal(nc);
   std::vector<Spaced_lanes> vertical;
   std::vector<std::size_t> vertical_cells;
-  if (direction != Lane_direction::vertical) plan_cells(planner, {}, every_cell, o, horizontal, 0, nc);
+  if (direction != Lane_direction::vertical) {
+    plan_cells(planner, {}, every_cell, o, horizontal, 0, nc);
+    if (lane_options.reorder_runs) order_runs_as_driven(space, planar, lane_options, every_cell, horizontal);
+  }
   if (direction != Lane_direction::horizontal) {
     vertical = choose_vertical_lanes(planner, S.cells, horizontal, direction == Lane_direction::vertical);
     for (std::size_t ci = 0; ci < nc; ++ci)
@@ -578,6 +609,7 @@ Coverage_plan plan_coverage_path(const Surface_decomposition<TriangleMesh>& S, c
     mixed = horizontal; // the cells that keep horizontal lanes
     const std::size_t done = direction == Lane_direction::vertical ? 0 : nc;
     plan_cells(planner, vertical, vertical_cells, o, mixed, done, done + vertical_cells.size());
+    if (lane_options.reorder_runs) order_runs_as_driven(space, planar, lane_options, vertical_cells, mixed);
   }
   timings.emplace_back("lanes", lap(clock));
 

@@ -86,10 +86,11 @@ public:
         lane_end_reach_(std::max(0.0, lane_end_clearance - c_)), swept_(curves_.size(), 0) {}
 
   /// Drives one visit: its lanes (each as its runs that keep the clearance) in order,
-  /// each from the end nearer to where the path is.
-  void drive(Cell_visit v, const std::vector<std::vector<Lane>>& lanes, bool vertical_lanes) {
+  /// each from the end nearer to where the path is (`oriented`: as given, the runs
+  /// ordered by the moves as driven, run_order.h).
+  void drive(Cell_visit v, const std::vector<std::vector<Lane>>& lanes, bool vertical_lanes, bool oriented = false) {
     pass_now_ = v.pass;
-    if (vertical_lanes && v.lanes.size() > 1 && here_face_ >= 0) {
+    if (vertical_lanes && !oriented && v.lanes.size() > 1 && here_face_ >= 0) {
       // vertical lanes are ordered along the boundary arcs, not from zero to zero:
       // start from the end nearer to where the path is
       auto end_distance = [&](int k) {
@@ -97,9 +98,16 @@ public:
       };
       if (end_distance(v.lanes.back()) < end_distance(v.lanes.front())) std::reverse(v.lanes.begin(), v.lanes.end());
     }
+    // runs ordered as driven are an open tour with free ends, as short either way:
+    // driven from the end nearer to where the path is
+    const bool backwards = oriented && here_face_ >= 0 && !v.lanes.empty() && !lanes[v.lanes.front()].front().closed &&
+                           (lanes[v.lanes.back()].back().points.back() - here_).squaredNorm() <
+                               (lanes[v.lanes.front()].front().points.front() - here_).squaredNorm();
+    if (backwards) std::reverse(v.lanes.begin(), v.lanes.end());
     for (int k : v.lanes) {
       std::vector<Lane> runs = lanes[k];
-      orient_towards_here(runs);
+      if (!oriented || runs.front().closed) orient_towards_here(runs);
+      else if (backwards) reverse_runs(runs);
       for (std::size_t r = 0; r < runs.size(); ++r) {
         const bool first_of_visit = k == v.lanes.front() && r == 0;
         connect(runs[r].points.front(), runs[r].faces.front(), first_of_visit ? Path_tag::transfer : Path_tag::turn);
@@ -124,6 +132,32 @@ public:
         sweep_if_new();
       }
     }
+  }
+
+  /// The length of the move from `from` to `to` (points of the faces given) as
+  /// `drive` makes it between two runs: along the clearance curve, straight, or routed
+  /// round what is in the way (then the route along the mesh edges, not pulled
+  /// straight: a few percent longer, and the pulling was most of the run orders'
+  /// time). The path and the warnings are left as they were.
+  double move_length(const Vec3& from, int from_face, const Vec3& to, int to_face) {
+    Assembled_path kept;
+    std::swap(kept, out_);
+    const Vec3 here = here_;
+    const int here_face = here_face_;
+    const std::size_t warned = warnings_.size();
+    here_ = from;
+    here_face_ = from_face;
+    emit(from, Path_tag::turn);
+    estimating_ = true;
+    connect(to, to_face, Path_tag::turn);
+    estimating_ = false;
+    emit(to, Path_tag::turn);
+    const double length = out_.path.length();
+    std::swap(kept, out_);
+    here_ = here;
+    here_face_ = here_face;
+    warnings_.resize(warned);
+    return length;
   }
 
   /// Sweeps the clearance curves that no lane ends on (round a boundary loop bordered
@@ -173,11 +207,16 @@ private:
       first.faces.push_back(first.faces.front());
     } else if (here_face_ >= 0 &&
                (runs.back().points.back() - here_).squaredNorm() < (runs.front().points.front() - here_).squaredNorm()) {
-      std::reverse(runs.begin(), runs.end());
-      for (Lane& run : runs) {
-        std::reverse(run.points.begin(), run.points.end());
-        std::reverse(run.faces.begin(), run.faces.end());
-      }
+      reverse_runs(runs);
+    }
+  }
+
+  // The runs of an open lane driven from its other end.
+  static void reverse_runs(std::vector<Lane>& runs) {
+    std::reverse(runs.begin(), runs.end());
+    for (Lane& run : runs) {
+      std::reverse(run.points.begin(), run.points.end());
+      std::reverse(run.faces.begin(), run.faces.end());
     }
   }
 
@@ -239,6 +278,10 @@ private:
     const std::vector<int> r = router_.route(r_from, r_to);
     if (along < route_length(r, to)) return follow_curve(a, b, tag);
     if (r.empty()) return pass_neck(r_from, r_to, to);
+    if (estimating_) {
+      for (int v : r) emit(P_.position[v], tag);
+      return;
+    }
     pull_straight(r, to, to_face, tag);
   }
 
@@ -346,6 +389,7 @@ private:
   std::vector<char> swept_;
   std::vector<Vec3> way_;
   Assembled_path out_;
+  bool estimating_ = false;  // (move_length: routes not pulled straight)
   Vec3 here_ = Vec3::Zero();
   int here_face_ = -1;
   int pass_now_ = -1;

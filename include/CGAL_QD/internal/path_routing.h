@@ -173,26 +173,31 @@ public:
     return best >= 0 ? best : nearest_corner(f, p);
   }
 
-  /// Vertex path from a to b (inclusive); empty if none.
+  /// Vertex path from a to b (inclusive); empty if none. A* search: an edge costs at
+  /// least its length, so the straight distance to b is a consistent estimate, and a
+  /// route searches the faces near the straight line instead of a disk round a (the
+  /// run orders ask for hundreds of routes, run_order.h).
   std::vector<int> route(int a, int b) {
-    using Item = std::pair<double, int>;
+    using Item = std::pair<double, int>;  // (distance from a + straight distance to b, vertex)
     std::priority_queue<Item, std::vector<Item>, std::greater<Item>> pq;
     for (int v : touched_) { d_[v] = std::numeric_limits<double>::infinity(); pred_[v] = -1; }
     touched_.clear();
+    const Vec3 target = A_.position[b];
+    auto to_go = [&](int v) { return (A_.position[v] - target).norm(); };
     d_[a] = 0;
     touched_.push_back(a);
-    pq.push({0, a});
+    pq.push({to_go(a), a});
     while (!pq.empty()) {
-      auto [d, v] = pq.top();
+      const auto [f, v] = pq.top();
       pq.pop();
-      if (d > d_[v]) continue;
+      if (f > d_[v] + to_go(v)) continue;  // a stale entry
       if (v == b) break;
       for (const auto& [w, cost] : adj_[v]) {
         if (!allowed_[w] && w != b) continue;
-        const double nd = d + cost;
+        const double nd = d_[v] + cost;
         if (nd < d_[w]) {
           if (std::isinf(d_[w])) touched_.push_back(w);
-          d_[w] = nd; pred_[w] = v; pq.push({nd, w});
+          d_[w] = nd; pred_[w] = v; pq.push({nd + to_go(w), w});
         }
       }
     }
