@@ -192,8 +192,9 @@ int main(int argc, char** argv) {
   plan->add_option("--foliation", foliation, "qd, polygon domains: harmonic (the harmonic forms' foliation: lanes that "
                                              "follow the outline and the holes), flat (the flat differential: "
                                              "straight lanes across --sweep-angle, the holes as islands) or auto "
-                                             "(both planned, the better path kept by --objective; harmonic when "
-                                             "--island-size is given)")
+                                             "(both planned, the better path kept by --objective, a harmonic candidate "
+                                             "only when its leaves are evenly spaced, lane excess <= 1.05; harmonic "
+                                             "when --island-size is given)")
       ->check(CLI::IsMember({"auto", "harmonic", "flat"}));
   plan->add_option("--flat-directions", in_opt.flat_directions,
                    "qd's flat foliation with --sweep-angle auto: how many of the best-estimated directions are "

@@ -65,7 +65,12 @@ struct Island_run {
   /// Closed surfaces of genus >= 1: the harmonic basis form of the Strebel differential
   /// (Quadratic_differential_options::strebel_form); -1 for the other surfaces.
   int strebel_form = -1;
-  double lane_excess = 0; ///< the Strebel form's (CGAL_QD::cell_lane_excess)
+  double lane_excess = 0; ///< its decomposition's CGAL_QD::cell_lane_excess
+  bool excess_too_high = false; ///< decomposed, not planned (CGAL_QD::harmonic_candidate_excess_limit)
+  /// Screened: `filled` is a coarse mesh (screening_input_options) that decides the
+  /// lane excess first; `fine_mesh` makes the run's own mesh when the excess passes.
+  bool screening = false;
+  std::function<CGAL_QD::Surface_mesh()> fine_mesh; ///< (normalized once planned); empty: the domain's own mesh
   CGAL_QD::Surface_mesh filled; ///< the domain with the islands meshed through or filled (unused without islands)
   std::optional<CGAL_QD::Surface_decomposition<CGAL_QD::Surface_mesh>> S;
   CGAL_QD::Coverage_options options; ///< in the computation's units, with the islands
@@ -85,7 +90,7 @@ struct Island_run {
   bool has_islands() const { return !island_hole.empty(); }
   bool flat() const { return !std::isnan(flat_sweep_deg); }
   const CGAL_QD::Surface_mesh& decomposed(const CGAL_QD::Surface_mesh& domain) const {
-    return has_islands() || flat() ? filled : domain;
+    return has_islands() || flat() || screening ? filled : domain;
   }
 };
 
@@ -216,6 +221,23 @@ void keep_affordable_runs(std::vector<std::unique_ptr<Island_run>>& runs, std::s
   runs = std::move(kept);
 }
 
+// The meshing of a harmonic run's screening mesh: six times coarser than the run's
+// own (a 36th of the faces). The lane excess on it is within a few per cent of the
+// excess on the run's own mesh (ee_field_103 1.059 and 1.112, nl_field_188 2.00 and
+// 2.25, the twelve fields of scripts/field-comparison within 7 %, the donut's disk
+// 1.000 on both). So only a run within a few per cent of the limit can be screened
+// out wrongly, where the two foliations' paths are about even anyway (the donut's
+// disk won by 0.2 %, the strips' splits at 1.12 lost by 3 %); a run it lets through is
+// decided again on its own mesh.
+Input_options screening_input_options(const Input_options& in_opt) {
+  constexpr double coarser = 6;
+  Input_options o = in_opt;
+  o.tool_radius *= coarser;
+  o.max_edge *= coarser;
+  o.target_faces = std::max<std::size_t>(500, std::size_t(double(in_opt.target_faces) / (coarser * coarser)));
+  return o;
+}
+
 // Makes `r`, a flat candidate with its sweep direction set (CGAL_QD/flat_differential.h),
 // ready to plan: the domain meshed inside a rectangle whose sides follow that
 // direction, 2 radii beyond the outer ring, whose corners are the disk's; the faces
@@ -277,7 +299,7 @@ void decompose_run(const CGAL_QD::Surface_mesh& domain, Island_run& r,
     r.disk_corner_excess = r.S->harmonic.disk_corner_spreads;
     r.disk_corner_set = CGAL_QD::chosen_disk_corner_set(r.S->harmonic);
   }
-  if (r.strebel_form >= 0) r.lane_excess = CGAL_QD::cell_lane_excess(r.S->arrays(), r.S->coordinates, r.S->cells);
+  r.lane_excess = CGAL_QD::cell_lane_excess(r.S->arrays(), r.S->coordinates, r.S->cells);
   r.decompose_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - c0).count();
 }
 
@@ -304,12 +326,16 @@ void keep_promising_strebel_forms(const CGAL_QD::Surface_mesh& domain, const CGA
   runs = std::move(kept);
 }
 
-// Decomposes and plans runs[first ...] (and checks their points when there are
-// several to choose from), side by side (a core each) when there are
-// several: the plans do not depend on the threads.
+// Decomposes and plans runs[first ...], side by side (a core each) when there are
+// several: the plans do not depend on the threads. Where a flat run is among them, a
+// harmonic island split whose lane excess is above
+// CGAL_QD::harmonic_candidate_excess_limit is only decomposed: it is marked
+// `excess_too_high`, not planned.
 void decompose_and_plan(const CGAL_QD::Surface_mesh& domain, const CGAL_QD::Coverage_options& opt,
                         std::size_t holes, Progress_line& progress, std::vector<std::unique_ptr<Island_run>>& runs,
                         std::size_t first) {
+  bool flat_planned = false;
+  for (const auto& r : runs) flat_planned = flat_planned || r->flat();
   const std::size_t count = runs.size() - first;
   const bool side_by_side = count > 1 && CGAL_QD::internal::thread_count(opt.threads) > 1;
   if (side_by_side)
@@ -328,13 +354,41 @@ void decompose_and_plan(const CGAL_QD::Surface_mesh& domain, const CGAL_QD::Cove
         progress.cells(done, cells, lanes);
       };
     }
+    auto excess_too_high = [&] {
+      return flat_planned && !r.flat() && r.strebel_form < 0 &&
+             r.lane_excess > CGAL_QD::harmonic_candidate_excess_limit;
+    };
     if (!r.S) decompose_run(domain, r, stages);
+    if (r.screening && !excess_too_high()) { // (the run's own mesh and decomposition decide again)
+      r.S.reset();
+      r.filled = r.fine_mesh ? r.fine_mesh() : CGAL_QD::Surface_mesh();
+      r.screening = false;
+      decompose_run(domain, r, stages);
+    }
+    if (excess_too_high()) {
+      r.excess_too_high = true;
+      return;
+    }
     if (!side_by_side) progress.stage("lanes and tour" + which(r));
     auto c1 = std::chrono::steady_clock::now();
     r.plan = CGAL_QD::plan_coverage_path(*r.S, r.options);
     r.plan_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - c1).count();
-    if (count > 1 || first > 0) check_points_of_run(domain, r); // (on the same core: the runs are to be compared)
   });
+}
+
+// Notes in `skipped` the runs that decompose_and_plan decomposed but did not plan, and
+// drops them.
+void drop_runs_whose_excess_is_too_high(std::size_t holes, std::vector<std::unique_ptr<Island_run>>& runs,
+                                        std::vector<std::string>& skipped) {
+  std::vector<std::unique_ptr<Island_run>> planned;
+  for (auto& r : runs) {
+    if (!r->excess_too_high) planned.push_back(std::move(r));
+    else skipped.push_back(run_label(*r, holes) + " (lane excess " + std::to_string(r->lane_excess) + " > " +
+                           std::to_string(CGAL_QD::harmonic_candidate_excess_limit) +
+                           (r->screening ? " on a coarse mesh" : "") +
+                           ": its leaves fan out, the flat runs' lanes are straight)");
+  }
+  runs = std::move(planned);
 }
 
 // Decomposes, plans and measures every run, in the computation's units: first the
@@ -360,7 +414,13 @@ std::size_t plan_island_runs(const CGAL_QD::Surface_mesh& domain, bool polygon, 
   }
   for (auto& run : runs) {
     Island_run& r = *run;
-    if ((r.has_islands() || r.flat()) && polygon) apply_normalization(n, r.filled);
+    if ((r.has_islands() || r.flat() || r.screening) && polygon) apply_normalization(n, r.filled);
+    if (r.fine_mesh)
+      r.fine_mesh = [input_units = std::move(r.fine_mesh), &n] {
+        CGAL_QD::Surface_mesh m = input_units();
+        apply_normalization(n, m);
+        return m;
+      };
     for (auto& p : r.disk_corner_points) p = {n.to_internal(p[0]), n.to_internal(p[1]), n.to_internal(p[2])};
     r.options = opt;
     for (auto ring : r.polygon_islands.islands) {
@@ -377,6 +437,7 @@ std::size_t plan_island_runs(const CGAL_QD::Surface_mesh& domain, bool polygon, 
   }
   keep_promising_strebel_forms(domain, opt, holes, affordable, progress, runs, skipped);
   decompose_and_plan(domain, opt, holes, progress, runs, 0);
+  drop_runs_whose_excess_is_too_high(holes, runs, skipped);
   const std::size_t splits = runs.size();
   for (std::size_t k = 0; k < splits; ++k)
     if (!runs[k]->flat())
@@ -390,11 +451,8 @@ std::size_t plan_island_runs(const CGAL_QD::Surface_mesh& domain, bool polygon, 
   // few missed points near the boundary that decide between two plans.
   std::size_t kept = 0;
   if (runs.size() > 1) {
-    for (auto& run : runs)
-      if (!run->point_check) { // (a lone first run, before its other disk corners)
-        progress.stage("checking the points (" + run_label(*run, holes) + ")");
-        check_points_of_run(domain, *run);
-      }
+    progress.stage("checking the points of " + std::to_string(runs.size()) + " plans");
+    CGAL_QD::internal::parallel_for(runs.size(), opt.threads, [&](std::size_t k) { check_points_of_run(domain, *runs[k]); });
     for (std::size_t k = 1; k < runs.size(); ++k)
       if (better_run(*runs[k], *runs[kept])) kept = k;
   }
@@ -478,14 +536,31 @@ int run_plan_qd(const std::string& input, const Input_options& in_opt, const CGA
     work_each = candidate_work(d.polygon->area(), opt.radius);
     affordable = affordable_runs(work_each, in_opt.candidate_budget);
     keep_affordable_runs(runs, affordable, holes, skipped_runs);
+    // Beside flat runs, the harmonic ones are screened on a coarse mesh first (their
+    // lane excess, CGAL_QD::harmonic_candidate_excess_limit): on fields every one of
+    // them loses, and most of their meshing and decomposition is saved.
+    bool flat_runs = false;
+    for (const auto& r : runs) flat_runs = flat_runs || r->flat();
+    const bool screen = flat_runs && in_opt.foliation == "auto";
+    const Input_options coarse = screening_input_options(in_opt);
+    auto mesh_harmonic_run = [&](const Input_options& io, const Island_run& r) {
+      return r.has_islands() ? mesh_polygon_input(r.polygon_islands.domain, io, input, r.polygon_islands.islands,
+                                                  &*d.polygon)
+                             : mesh_polygon_input(*d.polygon, io, input);
+    };
     // the meshes are independent: one per core
     CGAL_QD::internal::parallel_for(runs.size() + 1, opt.threads, [&](std::size_t k) {
       if (k == 0) d.mesh = mesh_polygon_input(*d.polygon, in_opt, input);
       else if (runs[k - 1]->flat()) mesh_flat_run(*d.polygon, opt.radius, in_opt, input, *runs[k - 1]);
-      else if (runs[k - 1]->has_islands())
-        runs[k - 1]->filled = mesh_polygon_input(runs[k - 1]->polygon_islands.domain, in_opt, input,
-                                                 runs[k - 1]->polygon_islands.islands, &*d.polygon);
+      else if (screen) {
+        runs[k - 1]->screening = true;
+        runs[k - 1]->filled = mesh_harmonic_run(coarse, *runs[k - 1]);
+      } else if (runs[k - 1]->has_islands())
+        runs[k - 1]->filled = mesh_harmonic_run(in_opt, *runs[k - 1]);
     });
+    for (auto& run : runs)
+      if (run->screening && run->has_islands())
+        run->fine_mesh = [mesh_harmonic_run, &in_opt, &r = *run] { return mesh_harmonic_run(in_opt, r); };
   }
   check_tool_fits(d.mesh, opt.radius, opt.clearance);
   auto t_read = std::chrono::steady_clock::now();
@@ -527,7 +602,8 @@ int run_plan_qd(const std::string& input, const Input_options& in_opt, const CGA
     nlohmann::json s{{"length", n.to_input(r.measured ? r.measures.length : r.plan.path.length())},
                      {"turns", r.measured ? r.measures.turns : CGAL_QD::internal::path_turns(r.plan.path)},
                      {"point_coverage", r.point_coverage},
-                     {"missed_points", r.missed_points}};
+                     {"missed_points", r.missed_points},
+                     {"lane_excess", r.lane_excess}};
     if (r.measured) s["coverage_rate"] = r.measures.coverage_rate;
     return s;
   };

@@ -59,11 +59,19 @@ string(JSON outside GET "${j}" measures length_outside_domain)
 check("nothing outside the domain (${outside})" outside EQUAL 0)
 check("no mesh warning" NOT err MATCHES "remesh")
 check("nothing joined straight" NOT j MATCHES "joined straight")
-# a field of 6 800 m2 at R = 1.5 m: every candidate within the default budget
+# a field of 6 800 m2 at R = 1.5 m: every candidate within the default budget; the
+# three flat directions planned, the harmonic split (its leaves fan out from the
+# obstacles: lane excess 1.11 on its own mesh) only decomposed, on a coarse mesh, and
+# skipped (its path was 10 % longer than the flat one's)
 string(JSON n LENGTH "${j}" candidates planned)
-check("ee field: four candidates planned (${n})" n EQUAL 4)
+check("ee field: three candidates planned (${n})" n EQUAL 3)
 string(JSON n LENGTH "${j}" candidates skipped)
-check("ee field: no candidate skipped (${n})" n EQUAL 0)
+check("ee field: one candidate skipped (${n})" n EQUAL 1)
+string(JSON skipped GET "${j}" candidates skipped 0)
+check("ee field: the harmonic split skipped by its lane excess (${skipped})"
+      skipped MATCHES "^3 of 3 holes as islands \\(lane excess 1\\.[0-9]+ > 1\\.05")
+string(JSON foliation GET "${j}" foliation)
+check("ee field: the flat foliation kept (${foliation})" foliation STREQUAL "flat")
 # The lanes' margin: the flat foliation's straight lanes have exact gaps, so they
 # are 2R(1 - 0.01) apart (0.05 before session 23, 5 % more lanes); the kept flat
 # path is then no longer than the boustrophedon's at the same R and clearance
@@ -124,16 +132,25 @@ foreach(k RANGE ${last})
   check("sample_2: flat direction ${k} misses no point (${m})" m EQUAL 0)
 endforeach()
 
+# The donut's disk (every hole an island) has evenly spaced leaves (lane excess 1.00)
+# and is planned beside the flat runs, and kept (1.194 against 1.196 x the lower
+# bound); its holes-as-holes split (excess 1.9: 1.56 x) is skipped after screening.
 plan_report(donut ${DONUT} --radius 0.15 --quiet)
-check_islands(donut 2 3)
+check_islands(donut 1 3)
+string(JSON foliation GET "${j}" foliation)
+check("donut: the harmonic foliation kept (${foliation})" foliation STREQUAL "harmonic")
+string(JSON skipped GET "${j}" candidates skipped 0)
+check("donut: the holes-as-holes split skipped by its lane excess (${skipped})"
+      skipped MATCHES "^0 of 3 holes as islands \\(lane excess")
 string(JSON ratio GET "${j}" measures length_ratio)
 check("donut: length ratio <= 1.30 (${ratio})" ratio LESS_EQUAL 1.30)
 # with room for two of its candidates: the split with every hole an island and the
 # best flat direction; the holes-as-holes split and the other directions skipped
 string(JSON work GET "${j}" candidates work_each)
 string(JSON best_flat GET "${j}" flat planned 0 sweep_angle_deg)
-string(JSON all LENGTH "${j}" candidates planned)
-math(EXPR others "${all} - 2")
+string(JSON planned LENGTH "${j}" candidates planned)
+string(JSON skipped LENGTH "${j}" candidates skipped)
+math(EXPR others "${planned} + ${skipped} - 2")
 string(REGEX REPLACE "\\..*" "" whole "${work}")
 math(EXPR two_runs "(${whole} + 1) * 2") # (a little over two runs' work)
 plan_report(donut_budget ${DONUT} --radius 0.15 --candidate-budget ${two_runs} --quiet)
@@ -147,8 +164,15 @@ string(JSON flat_angle GET "${j}" flat planned 0 sweep_angle_deg)
 check("donut, budget of two runs: then the best flat direction (${second}: ${flat_angle}, ${best_flat})"
       second MATCHES "^flat" AND flat_angle STREQUAL "${best_flat}")
 
+# The annulus's rings (lane excess 1.01) beat straight lanes (319 against 356); the
+# split with its hole an island, a disk whose leaves fan out (1.20: 409), is skipped.
 plan_report(annulus ${ANNULUS} --radius 0.3 --quiet)
-check_islands(annulus 2 0)
+check_islands(annulus 1 0)
+string(JSON foliation GET "${j}" foliation)
+check("annulus: the harmonic foliation kept (${foliation})" foliation STREQUAL "harmonic")
+string(JSON skipped GET "${j}" candidates skipped 0)
+check("annulus: the disk split skipped by its lane excess (${skipped})"
+      skipped MATCHES "^1 of 1 holes as islands \\(lane excess")
 string(JSON turns GET "${j}" measures turns)
 check("annulus: rings, at most 20 turns (${turns})" turns LESS_EQUAL 20)
 

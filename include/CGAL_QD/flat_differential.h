@@ -82,6 +82,20 @@ namespace CGAL_QD {
 /// from the path.
 constexpr double flat_lane_margin = 0.01;
 
+/// \brief Where a planar domain is planned with both foliations (`cgal_qd plan
+/// --foliation auto`), a harmonic candidate is planned only when its lane excess
+/// (`cell_lane_excess`) is at most this: the flat foliation's lanes are straight and
+/// evenly spaced (excess 1), so a harmonic one whose leaves fan out or crowd by more
+/// needs that many more lanes, and its path has lost before it is traced.
+///
+/// Measured (doc/coverage_tables.md, session 26): the harmonic runs that won, the
+/// annulus's concentric rings and the three-hole donut's disk, have excess 1.008 and
+/// 1.000; on the two shared fields, the twelve of `scripts/field-comparison` and the
+/// four-hole, pgn and sample_2 domains, every harmonic candidate has 1.11 or more and
+/// its path was 3-300 % longer than the flat one's. Its decomposition is a fraction of
+/// its plan, which it saves.
+constexpr double harmonic_candidate_excess_limit = 1.05;
+
 /// \brief A planar domain inside a rectangle for the flat differential at one
 /// direction: mesh `rectangle` with `rings` as constraint rings.
 struct Flat_enclosure {
