@@ -222,13 +222,13 @@ void keep_affordable_runs(std::vector<std::unique_ptr<Island_run>>& runs, std::s
 }
 
 // The meshing of a harmonic run's screening mesh: six times coarser than the run's
-// own (a 36th of the faces). The lane excess on it is within a few per cent of the
-// excess on the run's own mesh (ee_field_103 1.059 and 1.112, nl_field_188 2.00 and
-// 2.25, the twelve fields of scripts/field-comparison within 7 %, the donut's disk
-// 1.000 on both). So only a run within a few per cent of the limit can be screened
-// out wrongly, where the two foliations' paths are about even anyway (the donut's
-// disk won by 0.2 %, the strips' splits at 1.12 lost by 3 %); a run it lets through is
-// decided again on its own mesh.
+// own (a 36th of the faces). The lane excess on it came out up to 14 % lower than on
+// the run's own mesh (the fields of scripts/field-comparison, f10_lobes 1.30 and 1.12;
+// ee_field_103 1.112 and 1.059, nl_field_188 2.25 and 2.00) and at most 2 % higher
+// (f01_L 3.99 and 4.07; the donut's disk 1.000 on both). So only a run within about
+// 2 % of the limit can be screened out wrongly, where the two foliations' paths are
+// about even anyway (the donut's disk won by 0.2 %, splits at 1.12 lost by 3 %); a run
+// it lets through is decided again on its own mesh.
 Input_options screening_input_options(const Input_options& in_opt) {
   constexpr double coarser = 6;
   Input_options o = in_opt;

@@ -386,11 +386,10 @@ inline void order_runs_as_driven(Path_space& space, bool planar, const Cell_lane
   for (std::size_t ci : only) {
     Cell_lanes& cl = cells[ci];
     if (!cl.nearest_first.empty()) cl.nearest_first = driven_run_order(cl.nearest_first, driven);
-    if (cl.split && !cl.split->nearest_first.empty()) {
-      auto split = std::make_shared<Cell_lanes>(*cl.split);  // (copies of the lanes may share it)
-      split->nearest_first = driven_run_order(split->nearest_first, driven);
-      cl.split = std::move(split);
-    }
+    // (in place: a cell's split is shared only by copies of its whole lanes, and the
+    // cells reordered here were all just planned, by plan_cells, which replaces them)
+    if (cl.split && !cl.split->nearest_first.empty())
+      cl.split->nearest_first = driven_run_order(cl.split->nearest_first, driven);
   }
 }
 

@@ -92,8 +92,8 @@ constexpr double flat_lane_margin = 0.01;
 /// annulus's concentric rings and the three-hole donut's disk, have excess 1.008 and
 /// 1.000; on the two shared fields, the twelve of `scripts/field-comparison` and the
 /// four-hole, pgn and sample_2 domains, every harmonic candidate has 1.11 or more and
-/// its path was 3-300 % longer than the flat one's. Its decomposition is a fraction of
-/// its plan, which it saves.
+/// its path was 3-530 % longer than the best flat one's. Its decomposition is a
+/// fraction of its plan, which it saves.
 constexpr double harmonic_candidate_excess_limit = 1.05;
 
 /// \brief A planar domain inside a rectangle for the flat differential at one
