@@ -65,6 +65,10 @@ struct Island_run {
   /// Closed surfaces of genus >= 1: the harmonic basis form of the Strebel differential
   /// (Quadratic_differential_options::strebel_form); -1 for the other surfaces.
   int strebel_form = -1;
+  /// Or, when not empty, the combination of basis forms that builds it
+  /// (Quadratic_differential_options::strebel_combination; `strebel_form` is then its
+  /// first form).
+  std::vector<int> strebel_combination;
   double lane_excess = 0; ///< its decomposition's CGAL_QD::cell_lane_excess
   bool excess_too_high = false; ///< decomposed, not planned (CGAL_QD::harmonic_candidate_excess_limit)
   /// Screened: `filled` is a coarse mesh (screening_input_options) that decides the
@@ -180,9 +184,15 @@ void add_strebel_form_runs(int forms, const Input_options& in_opt, std::vector<s
   }
 }
 
+// A Strebel run's form: "harmonic form 3" or "omega_0 - omega_3".
+std::string strebel_name(const Island_run& r) {
+  return r.strebel_combination.empty() ? "harmonic form " + std::to_string(r.strebel_form)
+                                       : CGAL_QD::strebel_combination_name(r.strebel_combination);
+}
+
 std::string run_label(const Island_run& r, std::size_t holes) {
   if (r.flat()) return "flat, sweep " + std::to_string(r.flat_sweep_deg) + " deg";
-  if (r.strebel_form >= 0) return "Strebel differential of harmonic form " + std::to_string(r.strebel_form);
+  if (r.strebel_form >= 0) return "Strebel differential of " + strebel_name(r);
   return islands_label(r, holes) + (r.disk_corners.empty() ? std::string() : ", other disk corners");
 }
 
@@ -292,6 +302,7 @@ void decompose_run(const CGAL_QD::Surface_mesh& domain, Island_run& r,
   dopt.forms.disk_corners = r.disk_corners;
   dopt.forms.disk_corner_points = r.disk_corner_points;
   dopt.phi.strebel_form = std::max(0, r.strebel_form);
+  dopt.phi.strebel_combination = r.strebel_combination;
   dopt.progress = stages;
   auto c0 = std::chrono::steady_clock::now();
   r.S.emplace(CGAL_QD::decompose_surface(r.decomposed(domain), dopt));
@@ -303,23 +314,62 @@ void decompose_run(const CGAL_QD::Surface_mesh& domain, Island_run& r,
   r.decompose_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - c0).count();
 }
 
+// The Strebel runs of the sums and differences omega_i +- omega_j of the `best` basis
+// forms of runs (sorted by lane excess), undecomposed. Their periods are integers too,
+// so their leaves close; their lanes wind across both forms' cycles, and can be more
+// even than either's (eight.off: omega_0 - omega_3 has excess 1.53 and a path 1.71 x
+// the lower bound, against 2.12 / 1.83 and 2.20 / 1.81 for the two forms).
+std::vector<std::unique_ptr<Island_run>> strebel_pair_runs(const std::vector<std::unique_ptr<Island_run>>& runs,
+                                                          int forms, std::size_t best) {
+  std::vector<std::unique_ptr<Island_run>> pairs;
+  const std::size_t n = std::min(best, runs.size());
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t j = i + 1; j < n; ++j)
+      for (int sign : {1, -1}) {
+        const int a = std::min(runs[i]->strebel_form, runs[j]->strebel_form);
+        const int b = std::max(runs[i]->strebel_form, runs[j]->strebel_form);
+        auto r = std::make_unique<Island_run>();
+        r->island_size = runs[i]->island_size;
+        r->strebel_form = a;
+        r->strebel_combination.assign(std::size_t(forms), 0);
+        r->strebel_combination[std::size_t(a)] = 1;
+        r->strebel_combination[std::size_t(b)] = sign;
+        r->options = runs[i]->options;
+        pairs.push_back(std::move(r));
+      }
+  return pairs;
+}
+
+// At most this many Strebel runs are planned (a plan costs several decompositions):
+// on the genus-4 pillow five of its fourteen candidates are within 10 % of the least
+// excess, and the path kept is the fourth's.
+constexpr std::size_t max_strebel_runs_planned = 4;
+
 // A closed surface's Strebel forms, when there are several to choose from: each is
-// decomposed (the cheap part of a run) and, in order of lane excess, those within 10 %
-// of the least are kept to be planned, at most `affordable` of them; the others are
-// noted in `skipped`. (eight.off: the four forms' paths are 30.9, 60.3, 41.0 and 30.5
-// long, their excess 2.12, 28.7, 24.3 and 2.20.)
+// decomposed (the cheap part of a run), then the sums and differences of the three
+// best (strebel_pair_runs) are, and in order of lane excess those within 10 % of the
+// least are kept to be planned, at most `affordable` of them and
+// max_strebel_runs_planned; the others are noted in `skipped`. (eight.off: the four forms' paths are 30.9, 60.3, 41.0 and 30.5 long,
+// their excess 2.12, 28.7, 24.3 and 2.20; omega_0 - omega_3's 26.6 and 1.53.)
 void keep_promising_strebel_forms(const CGAL_QD::Surface_mesh& domain, const CGAL_QD::Coverage_options& opt,
                                   std::size_t holes, std::size_t affordable, Progress_line& progress,
                                   std::vector<std::unique_ptr<Island_run>>& runs, std::vector<std::string>& skipped) {
   if (runs.size() < 2 || runs.front()->strebel_form < 0) return;
+  const int forms = int(runs.size());
+  auto by_excess = [](const auto& a, const auto& b) { return a->lane_excess < b->lane_excess; };
   progress.stage("decomposing with each of " + std::to_string(runs.size()) + " Strebel forms");
   CGAL_QD::internal::parallel_for(runs.size(), opt.threads, [&](std::size_t k) { decompose_run(domain, *runs[k], {}); });
-  std::stable_sort(runs.begin(), runs.end(), [](const auto& a, const auto& b) { return a->lane_excess < b->lane_excess; });
+  std::stable_sort(runs.begin(), runs.end(), by_excess);
+  std::vector<std::unique_ptr<Island_run>> pairs = strebel_pair_runs(runs, forms, 3);
+  progress.stage("decomposing with " + std::to_string(pairs.size()) + " sums and differences of the best forms");
+  CGAL_QD::internal::parallel_for(pairs.size(), opt.threads, [&](std::size_t k) { decompose_run(domain, *pairs[k], {}); });
+  for (auto& r : pairs) runs.push_back(std::move(r));
+  std::stable_sort(runs.begin(), runs.end(), by_excess);
   const double least = runs.front()->lane_excess;
   std::vector<std::unique_ptr<Island_run>> kept;
   for (auto& r : runs) {
     const bool close = r->lane_excess <= least * 1.1;
-    if (close && kept.size() < affordable) kept.push_back(std::move(r));
+    if (close && kept.size() < std::min(affordable, max_strebel_runs_planned)) kept.push_back(std::move(r));
     else skipped.push_back(run_label(*r, holes) + " (lane excess " + std::to_string(r->lane_excess) + ", least " +
                            std::to_string(least) + (close ? "; over the candidate budget)" : ")"));
   }
@@ -618,7 +668,12 @@ int run_plan_qd(const std::string& input, const Input_options& in_opt, const CGA
     if (r->flat())
       add_summary(flat_planned, {{"sweep_angle_deg", r->flat_sweep_deg}, {"from", r->flat_from}}, *r);
     else if (r->strebel_form >= 0)
-      add_summary(strebel_planned, {{"form", r->strebel_form}, {"lane_excess", r->lane_excess}}, *r);
+      add_summary(strebel_planned,
+                r->strebel_combination.empty()
+                    ? nlohmann::json{{"form", r->strebel_form}, {"lane_excess", r->lane_excess}}
+                    : nlohmann::json{{"combination", r->strebel_combination}, {"name", strebel_name(*r)},
+                                     {"lane_excess", r->lane_excess}},
+                *r);
     else if (r->island_size == run.island_size) add_summary(disk_corners_planned, {{"set", r->disk_corner_set}}, *r);
     if (r->disk_corners.empty() && !r->flat() && r->strebel_form < 0)
       add_summary(island_candidates, {{"size", r->island_size}, {"islands", r->island_hole.size()}}, *r);
@@ -709,14 +764,18 @@ int run_plan_qd(const std::string& input, const Input_options& in_opt, const CGA
                                  "planned and the better path kept"}};
   }
   if (run.strebel_form >= 0)
-    j["strebel_forms"] = {{"planned", strebel_planned}, {"used", run.strebel_form},
+    j["strebel_forms"] = {{"planned", strebel_planned},
+                          {"used", run.strebel_combination.empty() ? nlohmann::json(run.strebel_form)
+                                                                   : nlohmann::json(strebel_name(run))},
                           {"why", "a closed surface of genus g: the Strebel differential -zeta^2 with Re zeta = "
                                   "harmonic basis form k (integer periods) has closed leaves, which the lanes follow; "
                                   "the 2g forms' lanes differ by much in length (the leaves' spacing varies along "
                                   "them by a different factor): each is decomposed, those whose lane excess (the "
                                   "area mean of the leaves' density over the least needed, per band of leaves) is "
                                   "within 10 % of the least are planned (within --candidate-budget; the others are "
-                                  "in candidates.skipped) and the better path kept; --strebel-form K plans one"}};
+                                  "in candidates.skipped) and the better path kept; the sums and differences "
+                                  "omega_i +- omega_j of the three best forms are candidates too (integer periods "
+                                  "as well: `combination`, `name`); --strebel-form K plans one"}};
   {
     nlohmann::json planned = nlohmann::json::array();
     for (const auto& r : runs) planned.push_back(run_label(*r, holes));
@@ -785,7 +844,7 @@ int run_plan_qd(const std::string& input, const Input_options& in_opt, const CGA
   if (run.flat())
     std::cout << "flat foliation, sweep " << run.flat_sweep_deg << " deg (holes and outside as islands); ";
   else if (run.strebel_form >= 0)
-    std::cout << "Strebel differential of harmonic form " << run.strebel_form << "; ";
+    std::cout << "Strebel differential of " << strebel_name(run) << "; ";
   else if (run.has_islands())
     std::cout << run.island_hole.size() << " of " << holes << " holes are islands (at most " << run.island_size
               << " across); ";

@@ -49,6 +49,7 @@ add_test(NAME cli_islands COMMAND ${CMAKE_COMMAND}
   -DPGN=${CMAKE_CURRENT_SOURCE_DIR}/data/pgn_holes.dat
   -DTERRAIN=${PROJECT_SOURCE_DIR}/examples/data/terrain_three_lakes.off
   -DTORUS=${CMAKE_CURRENT_SOURCE_DIR}/data/torus.obj
+  -DEIGHT=${CMAKE_CURRENT_SOURCE_DIR}/data/eight.off
   -DPILLOW=${PROJECT_SOURCE_DIR}/examples/data/pillow_four_holes.off
   -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli_islands -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_islands.cmake)
 set_tests_properties(cli_islands PROPERTIES TIMEOUT 300)

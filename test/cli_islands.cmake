@@ -21,10 +21,11 @@ cmake_minimum_required(VERSION 3.19)  # string(JSON)
 # polygon domain is also planned with the flat foliation (straight lanes, two sweep
 # directions) and the better path kept: the four-hole domain keeps it.
 # A closed surface is planned with each of its Strebel forms that its lane excess ranks
-# close to the best (the torus, the genus-4 pillow), and the shorter path kept.
+# close to the best, and with the sums and differences of the best three (the torus,
+# eight.off, the genus-4 pillow), and the shorter path kept.
 #
 # Usage: cmake -DCGAL_QD=<cgal_qd> -DFIELD=<wkt> -DSAMPLE2=<dat> -DDONUT=<wkt> -DANNULUS=<wkt>
-#        -DFOUR=<wkt> -DPGN=<dat> -DTERRAIN=<off> -DTORUS=<obj> -DPILLOW=<off> -DWORK=<scratch dir> -P cli_islands.cmake
+#        -DFOUR=<wkt> -DPGN=<dat> -DTERRAIN=<off> -DTORUS=<obj> -DEIGHT=<off> -DPILLOW=<off> -DWORK=<scratch dir> -P cli_islands.cmake
 file(MAKE_DIRECTORY ${WORK})
 include(${CMAKE_CURRENT_LIST_DIR}/cli_check.cmake)
 
@@ -273,8 +274,10 @@ string(JSON used GET "${j}" strebel_forms used)
 check("torus: the parallels' form kept (${used})" used EQUAL 1)
 string(JSON n LENGTH "${j}" strebel_forms planned)
 check("torus: one form planned (${n})" n EQUAL 1)
-string(JSON skipped GET "${j}" candidates skipped 0)
-check("torus: form 0 skipped by its lane excess (${skipped})" skipped MATCHES "form 0 \\(lane excess")
+string(JSON skipped GET "${j}" candidates skipped)
+check("torus: form 0 skipped by its lane excess (${skipped})" skipped MATCHES "harmonic form 0 \\(lane excess")
+check("torus: the sum and difference of its forms ranked and skipped (${skipped})"
+      skipped MATCHES "omega_0 \\+ omega_1 \\(lane excess" AND skipped MATCHES "omega_0 - omega_1 \\(lane excess")
 string(JSON kept_length GET "${j}" measures length)
 string(JSON kept_ratio GET "${j}" measures length_ratio)
 check("torus: length ratio <= 1.4 (${kept_ratio})" kept_ratio LESS_EQUAL 1.4)
@@ -298,7 +301,7 @@ plan_report(pillow ${PILLOW} --radius 0.3 --check --quiet)
 string(JSON planned LENGTH "${j}" strebel_forms planned)
 string(JSON skipped LENGTH "${j}" candidates skipped)
 math(EXPR forms "${planned} + ${skipped}")
-check("pillow: 8 forms ranked (${forms})" forms EQUAL 8)
+check("pillow: 8 forms and the 6 sums and differences of the best three ranked (${forms})" forms EQUAL 14)
 check("pillow: 2 to 4 forms planned (${planned})" planned GREATER_EQUAL 2 AND planned LESS_EQUAL 4)
 string(JSON why GET "${j}" candidates skipped 0)
 check("pillow: the skipped ones by their lane excess (${why})" why MATCHES "lane excess")
@@ -306,8 +309,8 @@ string(JSON kept_length GET "${j}" measures length)
 math(EXPR last "${planned} - 1")
 foreach(k RANGE ${last})
   string(JSON length GET "${j}" strebel_forms planned ${k} length)
-  string(JSON form GET "${j}" strebel_forms planned ${k} form)
-  check("pillow: the kept path is no longer than form ${form}'s (${kept_length}, ${length})"
+  string(JSON excess GET "${j}" strebel_forms planned ${k} lane_excess)
+  check("pillow: the kept path is no longer than planned run ${k}'s (excess ${excess}) (${kept_length}, ${length})"
         kept_length LESS_EQUAL length)
 endforeach()
 string(JSON missed GET "${j}" point_check missed)
@@ -318,13 +321,28 @@ string(JSON warnings LENGTH "${j}" warnings)
 check("pillow: no warning (${warnings})" warnings EQUAL 0)
 # with a budget of one run: the form of least lane excess only (the first planned above)
 string(JSON work GET "${j}" candidates work_each)
-string(JSON best_form GET "${j}" strebel_forms planned 0 form)
+string(JSON best_excess GET "${j}" strebel_forms planned 0 lane_excess)
 plan_report(pillow_budget ${PILLOW} --radius 0.3 --candidate-budget ${work} --quiet)
 string(JSON n LENGTH "${j}" strebel_forms planned)
 check("pillow, budget of one run: one form planned (${n})" n EQUAL 1)
-string(JSON used GET "${j}" strebel_forms used)
-check("pillow, budget of one run: the least excess's form (${used}, ${best_form})" used EQUAL best_form)
+string(JSON excess GET "${j}" strebel_forms planned 0 lane_excess)
+check("pillow, budget of one run: the least excess's run (${excess}, ${best_excess})" excess STREQUAL best_excess)
 check("pillow, budget of one run: the others skipped, some over the budget" j MATCHES "over the candidate budget")
+# Genus 2 (eight.off): the difference omega_0 - omega_3 of its two best forms has
+# leaves more even than either's (lane excess 1.53 against 2.12 and 2.20): it is kept,
+# 1.71 x the lower bound against 1.81 for form 3 alone.
+plan_report(eight ${EIGHT} --radius 0.03 --check --quiet)
+string(JSON used GET "${j}" strebel_forms used)
+check("eight: a combination of two forms kept (${used})" used MATCHES "^omega_[0-3] [-+] omega_[0-3]$")
+string(JSON ratio GET "${j}" measures length_ratio)
+check("eight: length ratio <= 1.75 (${ratio})" ratio LESS_EQUAL 1.75)
+string(JSON missed GET "${j}" point_check missed)
+check("eight: no missed point (${missed})" missed EQUAL 0)
+string(JSON kept_length GET "${j}" measures length)
+plan_report(eight_form3 ${EIGHT} --radius 0.03 --strebel-form 3 --quiet)
+string(JSON length3 GET "${j}" measures length)
+check("eight: shorter than form 3 alone (${kept_length}, ${length3})" kept_length LESS length3)
+
 foreach(bad "${TORUS};--strebel-form;2" "${TORUS};--strebel-form;x" "${TORUS};--strebel-form;-1"
             "${TERRAIN};--strebel-form;0" "${FIELD};--strebel-form;0")
   execute_process(COMMAND ${CGAL_QD} plan ${bad} --radius 0.1 --quiet

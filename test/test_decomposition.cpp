@@ -6,6 +6,7 @@
 #include <CGAL_QD/mesh_islands.h>
 #include <CGAL_QD/mesh_polygon_domain.h>
 #include <CGAL_QD/polygon_domain.h>
+#include <CGAL_QD/remesh_for_tool.h>
 #include <CGAL_QD/synthetic_domains.h>
 
 #include <CGAL/Polyhedron_3.h>
@@ -242,6 +243,59 @@ TEST(Decomposition, GenusTwoStrebelCylinders) {
   }
   EXPECT_GT(total, 30);
   EXPECT_EQ(closed, total);
+}
+
+// A combination of harmonic basis forms with integer coefficients has integer periods
+// too, so its Strebel differential's leaves close as well (eight.off remeshed for a
+// tool of radius 0.03, as `cgal_qd plan` does, omega_0 - omega_3: the one it keeps
+// there). A unit combination is the basis form.
+TEST(Decomposition, StrebelCombinationOfFormsHasClosedLeaves) {
+  Surface_mesh m = mesh_file("eight.off");
+  ASSERT_TRUE(remesh_for_tool(m, 0.03).done);
+  Decomposition_options unit;
+  unit.phi.strebel_combination = {0, 0, 0, 1};
+  Decomposition_options form3;
+  form3.phi.strebel_form = 3;
+  const auto U = decompose_surface(m, unit);
+  const auto F = decompose_surface(m, form3);
+  ASSERT_EQ(U.phi.phi.size(), F.phi.phi.size());
+  for (std::size_t f = 0; f < U.phi.phi.size(); ++f) EXPECT_EQ(U.phi.phi[f], F.phi.phi[f]);
+  EXPECT_EQ(U.cells.cells.size(), F.cells.cells.size());
+
+  Decomposition_options mixed;
+  mixed.phi.strebel_combination = {1, 0, 0, -1};
+  const auto S = decompose_surface(m, mixed);
+  EXPECT_TRUE(S.phi.closed_leaves_expected);
+  EXPECT_EQ(S.phi.construction.find("omega_0 - omega_3") != std::string::npos, true) << S.phi.construction;
+  EXPECT_EQ(S.zeros.total_order(), 4); // 4g - 4
+  EXPECT_NEAR(S.cells.total_area, S.topology.area, 1e-9 * S.topology.area);
+  for (const Cell& c : S.cells.cells) EXPECT_EQ(c.kind, Cell_kind::cylinder);
+  const auto& A = S.arrays();
+  std::vector<char> none(A.num_vertices(), 0);
+  internal::Level_set_tracer tracer(A, S.coordinates, none);
+  tracer.snap_to_zeros = false;
+  int closed = 0, total = 0;
+  for (std::size_t i = 0; i < S.cells.pieces.size(); i += 7) {
+    Leaf leaf;
+    if (!leaf_through_piece(tracer, S.coordinates, S.cells.pieces[i], leaf)) continue;
+    ++total;
+    closed += leaf.end == Leaf_end::closed;
+  }
+  EXPECT_GT(total, 30);
+  EXPECT_EQ(closed, total);
+  // its leaves are more evenly spaced than either form's (the estimate that ranks them)
+  const double e = cell_lane_excess(S.arrays(), S.coordinates, S.cells);
+  EXPECT_LT(e, cell_lane_excess(F.arrays(), F.coordinates, F.cells));
+  Decomposition_options form0;
+  form0.phi.strebel_form = 0;
+  const auto F0 = decompose_surface(m, form0);
+  EXPECT_LT(e, cell_lane_excess(F0.arrays(), F0.coordinates, F0.cells));
+
+  Decomposition_options bad;
+  bad.phi.strebel_combination = {1, -1};
+  EXPECT_THROW(decompose_surface(m, bad), Error);
+  bad.phi.strebel_combination = {0, 0, 0, 0};
+  EXPECT_THROW(decompose_surface(m, bad), Error);
 }
 
 // The genus-4 pillow (holed_pillow over the four-hole domain), Strebel form 5: a leaf

@@ -102,9 +102,19 @@ Surface_decomposition<TriangleMesh> decompose_surface(const TriangleMesh& tm, co
       for (Zero& z : *list) { z.order *= 2; z.monodromy_odd = false; }
   }
   stage("natural_coordinates");
-  S.coordinates = compute_natural_coordinates(
-      A, S.harmonic, S.phi.phi, S.zeros,
-      S.phi.leaf_potential_form >= 0 ? &S.harmonic.edge_value[S.phi.leaf_potential_form] : nullptr, solver);
+  // Im xi where it is a harmonic form's integral (a Strebel differential's leaves)
+  std::vector<double> combined;
+  const std::vector<double>* leaf_potential = nullptr;
+  if (S.phi.leaf_potential_form >= 0) {
+    leaf_potential = &S.harmonic.edge_value[S.phi.leaf_potential_form];
+  } else if (!S.phi.leaf_potential_combination.empty()) {
+    combined.assign(S.harmonic.edge_value[0].size(), 0.0);
+    for (std::size_t k = 0; k < S.phi.leaf_potential_combination.size(); ++k)
+      if (const int a = S.phi.leaf_potential_combination[k]; a != 0)
+        for (std::size_t e = 0; e < combined.size(); ++e) combined[e] += double(a) * S.harmonic.edge_value[k][e];
+    leaf_potential = &combined;
+  }
+  S.coordinates = compute_natural_coordinates(A, S.harmonic, S.phi.phi, S.zeros, leaf_potential, solver);
   stage("critical_graph");
   Critical_graph_options critical = opt.critical;
   critical.closed_leaves_expected = S.phi.closed_leaves_expected;

@@ -25,6 +25,7 @@
 
 #include <Eigen/Dense>
 
+#include <algorithm>
 #include <complex>
 #include <string>
 #include <vector>
@@ -37,6 +38,10 @@ struct Quadratic_differential_options {
   Eigen::MatrixXd coefficients;
   /// Closed surfaces: which harmonic basis form (integer periods) builds the Strebel differential.
   int strebel_form = 0;
+  /// Closed surfaces: integer coefficients a_k, one per harmonic basis form (2g), not
+  /// all 0: the Strebel differential of Re zeta = sum a_k omega_k, whose periods are
+  /// integers too, so its leaves close as well. Empty: the basis form `strebel_form`.
+  std::vector<int> strebel_combination;
 };
 
 struct Quadratic_differential {
@@ -49,7 +54,23 @@ struct Quadratic_differential {
   std::vector<std::complex<double>> root_form;
   /// When Phi = -zeta^2 with Re zeta = omega_k: k, so that Im xi = int omega_k exactly.
   int leaf_potential_form = -1;
+  /// When Phi = -zeta^2 with Re zeta = sum a_k omega_k, a combination of the closed
+  /// surface's basis forms: the a_k (Im xi = int sum a_k omega_k exactly); else empty.
+  std::vector<int> leaf_potential_combination;
 };
+
+/// \brief The combination sum a_k omega_k of harmonic basis forms in words: "omega_0 -
+/// omega_3", "2 omega_1 + omega_2".
+inline std::string strebel_combination_name(const std::vector<int>& a) {
+  std::string s;
+  for (std::size_t k = 0; k < a.size(); ++k) {
+    if (a[k] == 0) continue;
+    const int m = a[k] < 0 ? -a[k] : a[k];
+    s += s.empty() ? (a[k] < 0 ? "-" : "") : (a[k] < 0 ? " - " : " + ");
+    s += (m == 1 ? std::string() : std::to_string(m) + " ") + "omega_" + std::to_string(k);
+  }
+  return s;
+}
 
 inline Quadratic_differential make_quadratic_differential(const internal::Mesh_arrays& A,
                                                           const Harmonic_one_forms& H,
@@ -60,14 +81,30 @@ inline Quadratic_differential make_quadratic_differential(const internal::Mesh_a
   const int nf = A.num_faces();
   Q.phi.assign(nf, Complex(0, 0));
   if (H.kind == One_form_kind::closed_cohomology) {
-    if (opt.strebel_form < 0 || opt.strebel_form >= int(Z.of_real_form.size()))
-      throw invalid_argument("strebel form index out of range");
-    const auto& z = Z.of_real_form[opt.strebel_form];
-    for (int f = 0; f < nf; ++f) Q.phi[f] = -z[f] * z[f];
-    Q.root_form = z;
-    Q.leaf_potential_form = opt.strebel_form;
-    Q.construction = "Strebel: Phi = -zeta^2, Re zeta = harmonic form " + std::to_string(opt.strebel_form) +
-                     " (integer periods)";
+    const int forms = int(Z.of_real_form.size());
+    if (opt.strebel_combination.empty()) {
+      if (opt.strebel_form < 0 || opt.strebel_form >= forms) throw invalid_argument("strebel form index out of range");
+      const auto& z = Z.of_real_form[opt.strebel_form];
+      for (int f = 0; f < nf; ++f) Q.phi[f] = -z[f] * z[f];
+      Q.root_form = z;
+      Q.leaf_potential_form = opt.strebel_form;
+      Q.construction = "Strebel: Phi = -zeta^2, Re zeta = harmonic form " + std::to_string(opt.strebel_form) +
+                       " (integer periods)";
+    } else {
+      const std::vector<int>& a = opt.strebel_combination;
+      if (int(a.size()) != forms)
+        throw invalid_argument("the Strebel combination needs one coefficient per harmonic basis form (" +
+                               std::to_string(forms) + "), got " + std::to_string(a.size()));
+      if (std::all_of(a.begin(), a.end(), [](int c) { return c == 0; }))
+        throw invalid_argument("the Strebel combination's coefficients are all 0");
+      Q.root_form.assign(nf, Complex(0, 0));
+      for (int k = 0; k < forms; ++k)
+        if (a[k] != 0)
+          for (int f = 0; f < nf; ++f) Q.root_form[f] += double(a[k]) * Z.of_real_form[k][f];
+      for (int f = 0; f < nf; ++f) Q.phi[f] = -Q.root_form[f] * Q.root_form[f];
+      Q.leaf_potential_combination = a;
+      Q.construction = "Strebel: Phi = -zeta^2, Re zeta = " + strebel_combination_name(a) + " (integer periods)";
+    }
     Q.closed_leaves_expected = true;
     return Q;
   }
