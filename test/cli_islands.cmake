@@ -37,6 +37,16 @@ macro(check_islands tag splits islands)
   check("${tag}: ${islands} holes kept as islands (${n})" n EQUAL ${islands})
 endmacro()
 
+# Checks that the report `j` kept the foliation `kept` and skipped first the run
+# labelled `skipped` by its lane excess.
+macro(check_kept_and_skipped tag kept skipped)
+  string(JSON foliation GET "${j}" foliation)
+  check("${tag}: the ${kept} foliation kept (${foliation})" foliation STREQUAL "${kept}")
+  string(JSON first_skipped GET "${j}" candidates skipped 0)
+  check("${tag}: ${skipped} skipped by its lane excess (${first_skipped})"
+        first_skipped MATCHES "^${skipped} \\(lane excess")
+endmacro()
+
 # Runs `cgal_qd plan ARGN --report WORK/TAG.json`, checks it exits 0, reads the report into `j`.
 macro(plan_report tag)
   execute_process(COMMAND ${CGAL_QD} plan ${ARGN} --report ${WORK}/${tag}.json
@@ -138,11 +148,7 @@ endforeach()
 # bound); its holes-as-holes split (excess 1.9: 1.56 x) is skipped after screening.
 plan_report(donut ${DONUT} --radius 0.15 --quiet)
 check_islands(donut 1 3)
-string(JSON foliation GET "${j}" foliation)
-check("donut: the harmonic foliation kept (${foliation})" foliation STREQUAL "harmonic")
-string(JSON skipped GET "${j}" candidates skipped 0)
-check("donut: the holes-as-holes split skipped by its lane excess (${skipped})"
-      skipped MATCHES "^0 of 3 holes as islands \\(lane excess")
+check_kept_and_skipped(donut harmonic "0 of 3 holes as islands")
 string(JSON ratio GET "${j}" measures length_ratio)
 check("donut: length ratio <= 1.30 (${ratio})" ratio LESS_EQUAL 1.30)
 # with room for two of its candidates: the split with every hole an island and the
@@ -169,11 +175,7 @@ check("donut, budget of two runs: then the best flat direction (${second}: ${fla
 # split with its hole an island, a disk whose leaves fan out (1.20: 409), is skipped.
 plan_report(annulus ${ANNULUS} --radius 0.3 --quiet)
 check_islands(annulus 1 0)
-string(JSON foliation GET "${j}" foliation)
-check("annulus: the harmonic foliation kept (${foliation})" foliation STREQUAL "harmonic")
-string(JSON skipped GET "${j}" candidates skipped 0)
-check("annulus: the disk split skipped by its lane excess (${skipped})"
-      skipped MATCHES "^1 of 1 holes as islands \\(lane excess")
+check_kept_and_skipped(annulus harmonic "1 of 1 holes as islands")
 string(JSON turns GET "${j}" measures turns)
 check("annulus: rings, at most 20 turns (${turns})" turns LESS_EQUAL 20)
 

@@ -220,16 +220,10 @@ TEST(MeshIslands, TerrainLakesFilledOnTwoMeshTypes) {
   check_terrain_islands(poly);
 }
 
-TEST(Decomposition, GenusTwoStrebelCylinders) {
-  Surface_mesh m = mesh_file("eight.off");
-  auto S = decompose_surface(m);
-  EXPECT_TRUE(S.phi.closed_leaves_expected);
-  EXPECT_EQ(S.zeros.total_order(), 4); // 4g - 4
-  for (const auto& T : S.critical.trajectories) EXPECT_EQ(T.leaf.end, Leaf_end::zero);
-  EXPECT_EQ(S.cells.cells.size(), 3u); // 3g - 3 cylinders
-  for (const Cell& c : S.cells.cells) EXPECT_EQ(c.kind, Cell_kind::cylinder);
-  EXPECT_NEAR(S.cells.total_area, S.topology.area, 1e-9 * S.topology.area);
-  // every sampled regular leaf closes
+// Of the regular leaves through every seventh piece of S's cells: how many close, and
+// how many were traced.
+template <class TM>
+std::pair<int, int> closed_sampled_leaves(const Surface_decomposition<TM>& S) {
   const auto& A = S.arrays();
   std::vector<char> none(A.num_vertices(), 0);
   internal::Level_set_tracer tracer(A, S.coordinates, none);
@@ -241,6 +235,20 @@ TEST(Decomposition, GenusTwoStrebelCylinders) {
     ++total;
     closed += leaf.end == Leaf_end::closed;
   }
+  return {closed, total};
+}
+
+TEST(Decomposition, GenusTwoStrebelCylinders) {
+  Surface_mesh m = mesh_file("eight.off");
+  auto S = decompose_surface(m);
+  EXPECT_TRUE(S.phi.closed_leaves_expected);
+  EXPECT_EQ(S.zeros.total_order(), 4); // 4g - 4
+  for (const auto& T : S.critical.trajectories) EXPECT_EQ(T.leaf.end, Leaf_end::zero);
+  EXPECT_EQ(S.cells.cells.size(), 3u); // 3g - 3 cylinders
+  for (const Cell& c : S.cells.cells) EXPECT_EQ(c.kind, Cell_kind::cylinder);
+  EXPECT_NEAR(S.cells.total_area, S.topology.area, 1e-9 * S.topology.area);
+  // every sampled regular leaf closes
+  const auto [closed, total] = closed_sampled_leaves(S);
   EXPECT_GT(total, 30);
   EXPECT_EQ(closed, total);
 }
@@ -270,17 +278,7 @@ TEST(Decomposition, StrebelCombinationOfFormsHasClosedLeaves) {
   EXPECT_EQ(S.zeros.total_order(), 4); // 4g - 4
   EXPECT_NEAR(S.cells.total_area, S.topology.area, 1e-9 * S.topology.area);
   for (const Cell& c : S.cells.cells) EXPECT_EQ(c.kind, Cell_kind::cylinder);
-  const auto& A = S.arrays();
-  std::vector<char> none(A.num_vertices(), 0);
-  internal::Level_set_tracer tracer(A, S.coordinates, none);
-  tracer.snap_to_zeros = false;
-  int closed = 0, total = 0;
-  for (std::size_t i = 0; i < S.cells.pieces.size(); i += 7) {
-    Leaf leaf;
-    if (!leaf_through_piece(tracer, S.coordinates, S.cells.pieces[i], leaf)) continue;
-    ++total;
-    closed += leaf.end == Leaf_end::closed;
-  }
+  const auto [closed, total] = closed_sampled_leaves(S);
   EXPECT_GT(total, 30);
   EXPECT_EQ(closed, total);
   // its leaves are more evenly spaced than either form's (the estimate that ranks them)
