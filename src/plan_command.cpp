@@ -70,7 +70,11 @@ struct Island_run {
   /// first form).
   std::vector<int> strebel_combination;
   double lane_excess = 0; ///< its decomposition's CGAL_QD::cell_lane_excess
-  bool excess_too_high = false; ///< decomposed, not planned (CGAL_QD::harmonic_candidate_excess_limit)
+  /// A harmonic split beside flat runs: planned only if its lane excess is at most
+  /// CGAL_QD::harmonic_candidate_excess_limit (a disk's other corners, variants of a
+  /// split kept, are not held to it)
+  bool excess_decides = false;
+  bool excess_too_high = false; ///< decomposed, not planned
   /// Screened: `filled` is a coarse mesh (screening_input_options) that decides the
   /// lane excess first; `fine_mesh` makes the run's own mesh when the excess passes.
   bool screening = false;
@@ -324,10 +328,10 @@ std::vector<std::unique_ptr<Island_run>> strebel_pair_runs(const std::vector<std
   std::vector<std::unique_ptr<Island_run>> pairs;
   const std::size_t n = std::min(best, runs.size());
   for (std::size_t i = 0; i < n; ++i)
-    for (std::size_t j = i + 1; j < n; ++j)
+    for (std::size_t j = i + 1; j < n; ++j) {
+      const int a = std::min(runs[i]->strebel_form, runs[j]->strebel_form);
+      const int b = std::max(runs[i]->strebel_form, runs[j]->strebel_form);
       for (int sign : {1, -1}) {
-        const int a = std::min(runs[i]->strebel_form, runs[j]->strebel_form);
-        const int b = std::max(runs[i]->strebel_form, runs[j]->strebel_form);
         auto r = std::make_unique<Island_run>();
         r->island_size = runs[i]->island_size;
         r->strebel_form = a;
@@ -337,6 +341,7 @@ std::vector<std::unique_ptr<Island_run>> strebel_pair_runs(const std::vector<std
         r->options = runs[i]->options;
         pairs.push_back(std::move(r));
       }
+    }
   return pairs;
 }
 
@@ -377,15 +382,12 @@ void keep_promising_strebel_forms(const CGAL_QD::Surface_mesh& domain, const CGA
 }
 
 // Decomposes and plans runs[first ...], side by side (a core each) when there are
-// several: the plans do not depend on the threads. Where a flat run is among them, a
-// harmonic island split whose lane excess is above
-// CGAL_QD::harmonic_candidate_excess_limit is only decomposed: it is marked
-// `excess_too_high`, not planned.
+// several: the plans do not depend on the threads. A run whose lane excess decides
+// (Island_run::excess_decides) and is above CGAL_QD::harmonic_candidate_excess_limit
+// is only decomposed: it is marked `excess_too_high`, not planned.
 void decompose_and_plan(const CGAL_QD::Surface_mesh& domain, const CGAL_QD::Coverage_options& opt,
                         std::size_t holes, Progress_line& progress, std::vector<std::unique_ptr<Island_run>>& runs,
                         std::size_t first) {
-  bool flat_planned = false;
-  for (const auto& r : runs) flat_planned = flat_planned || r->flat();
   const std::size_t count = runs.size() - first;
   const bool side_by_side = count > 1 && CGAL_QD::internal::thread_count(opt.threads) > 1;
   if (side_by_side)
@@ -404,10 +406,7 @@ void decompose_and_plan(const CGAL_QD::Surface_mesh& domain, const CGAL_QD::Cove
         progress.cells(done, cells, lanes);
       };
     }
-    auto excess_too_high = [&] {
-      return flat_planned && !r.flat() && r.strebel_form < 0 &&
-             r.lane_excess > CGAL_QD::harmonic_candidate_excess_limit;
-    };
+    auto excess_too_high = [&] { return r.excess_decides && r.lane_excess > CGAL_QD::harmonic_candidate_excess_limit; };
     if (!r.S) decompose_run(domain, r, stages);
     if (r.screening && !excess_too_high()) { // (the run's own mesh and decomposition decide again)
       r.S.reset();
@@ -603,7 +602,7 @@ int run_plan_qd(const std::string& input, const Input_options& in_opt, const CGA
       if (k == 0) d.mesh = mesh_polygon_input(*d.polygon, in_opt, input);
       else if (runs[k - 1]->flat()) mesh_flat_run(*d.polygon, opt.radius, in_opt, input, *runs[k - 1]);
       else if (screen) {
-        runs[k - 1]->screening = true;
+        runs[k - 1]->excess_decides = runs[k - 1]->screening = true;
         runs[k - 1]->filled = mesh_harmonic_run(coarse, *runs[k - 1]);
       } else if (runs[k - 1]->has_islands())
         runs[k - 1]->filled = mesh_harmonic_run(in_opt, *runs[k - 1]);
